@@ -1,0 +1,1 @@
+//! Time-varying excitation: mesh stiffness, transmission error, bearing stiffness (placeholder).

@@ -1,0 +1,17 @@
+//! Finite-element dynamic model of a two-stage spur gear transmission.
+//!
+//! Layers, from the data to the answers:
+//! - [`config`]: the user-facing parameter file (TOML, paper defaults, validation);
+//! - [`model`]: element kernels (shaft, gear, mesh, bearing) and the general system they form;
+//! - [`assembly`]: DOF map and global M, C, K;
+//! - [`solve`]: statics, static transmission error, modal analysis.
+//!
+//! SI units everywhere inside: m, kg, s, N, rad.
+
+pub mod assembly;
+pub mod config;
+pub mod error;
+pub mod excitation;
+pub mod fmi;
+pub mod model;
+pub mod solve;

@@ -1,0 +1,3 @@
+//! Analyses on the assembled system.
+
+pub mod newmark;

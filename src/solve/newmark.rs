@@ -1,0 +1,1 @@
+//! Newmark time integration (placeholder, filled by the dynamics work).
