@@ -1,1 +1,46 @@
+//! Errors of the library: every data error names the parameter, its value and the rule.
 
+use thiserror::Error;
+
+/// An error in the data or in a computation, with the numbers that explain it.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum Error {
+    /// A parameter violates its rule: `key = value: rule`.
+    #[error("{key} = {value}: {rule}")]
+    InvalidParameter {
+        /// Dotted configuration key, e.g. `shaft.input.length_m`.
+        key: String,
+        /// The offending value as written.
+        value: String,
+        /// The rule it breaks, e.g. "must be > 0".
+        rule: String,
+    },
+    /// The configuration file could not be read or parsed.
+    #[error("configuration: {0}")]
+    Config(String),
+    /// A linear-algebra or integration failure, with the cause.
+    #[error("numerical failure: {0}")]
+    Numerical(String),
+    /// File input/output failed.
+    #[error("{path}: {message}")]
+    Io {
+        /// The file concerned.
+        path: String,
+        /// What went wrong.
+        message: String,
+    },
+}
+
+impl Error {
+    /// Shorthand for [`Error::InvalidParameter`].
+    pub fn invalid(key: impl Into<String>, value: impl ToString, rule: impl Into<String>) -> Self {
+        Error::InvalidParameter {
+            key: key.into(),
+            value: value.to_string(),
+            rule: rule.into(),
+        }
+    }
+}
+
+/// Result with the library's [`Error`].
+pub type Result<T> = std::result::Result<T, Error>;

@@ -4,7 +4,9 @@
 //! - [`config`]: the user-facing parameter file (TOML, paper defaults, validation);
 //! - [`model`]: element kernels (shaft, gear, mesh, bearing) and the general system they form;
 //! - [`assembly`]: DOF map and global M, C, K;
-//! - [`solve`]: statics, static transmission error, modal analysis.
+//! - [`solve`]: statics, static transmission error, modal analysis, time integration;
+//! - [`gearbox`]: the paper's two-stage gearbox as one object (config -> system -> matrices);
+//! - [`paper`]: the published numbers, for side-by-side reports.
 //!
 //! SI units everywhere inside: m, kg, s, N, rad.
 
@@ -13,5 +15,8 @@ pub mod config;
 pub mod error;
 pub mod excitation;
 pub mod fmi;
+pub mod gearbox;
 pub mod model;
+pub mod paper;
+pub mod report;
 pub mod solve;

@@ -1,3 +1,12 @@
 //! Analyses on the assembled system.
+//!
+//! - [`statics`]: static deflection, mesh forces, bearing reactions, force balance;
+//! - [`ste`]: static transmission error over a mesh cycle;
+//! - [`modal`]: natural frequencies, M-orthonormal mode shapes, mode kinds from energy;
+//! - [`newmark`]: time integration.
 
+pub mod linear;
+pub mod modal;
 pub mod newmark;
+pub mod statics;
+pub mod ste;

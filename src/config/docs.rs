@@ -1,0 +1,144 @@
+//! One line of documentation per configuration key (unit, meaning, rule), and the complete
+//! commented default file that `gearbox config` prints.
+
+use super::Config;
+use toml::Value;
+
+/// Every leaf key of the configuration with its one-line comment. A test keeps this table
+/// and the [`Config`] structure in step.
+pub const KEY_DOCS: &[(&str, &str)] = &[
+    ("shaft.formulation", "shaft element: \"paper\" (seed 3.1: shear + torsion only) | \"timoshenko\" (bending, shear, rotary inertia)"),
+    ("shaft.youngs_modulus_pa", "Young's modulus E (Pa); used by the Timoshenko element only (the paper gives none)"),
+    ("shaft.shear_modulus_pa", "shear modulus G (Pa), Table 1"),
+    ("shaft.density_kg_m3", "density rho (kg/m^3), Table 1"),
+    ("shaft.shear_coefficient", "kappa in GA/(kappa l) (-): 10/9 for a solid circle (kappa' = 0.9 in the kappa' G A form)"),
+    ("shaft.stiffness_factor", "shaft stiffness factor (-), the paper's 0.25k..10k study; > 0"),
+    ("shaft.rigid", "rigid shafts (Table 6): shaft stiffness times rigid_factor"),
+    ("shaft.rigid_factor", "stiffness multiplier of the rigid-shaft model (-), >= 1"),
+    ("shaft.input.length_m", "input shaft length (m), Table 1"),
+    ("shaft.input.radius_m", "input shaft radius (m), Table 1"),
+    ("shaft.input.elements", "input shaft element count (paper 12)"),
+    ("shaft.input.bearing_nodes", "local 1-based nodes of the two input-shaft bearings (global 1, 13)"),
+    ("shaft.intermediate.length_m", "intermediate shaft length (m), Table 1"),
+    ("shaft.intermediate.radius_m", "intermediate shaft radius (m), Table 1"),
+    ("shaft.intermediate.elements", "intermediate shaft element count (paper 8)"),
+    ("shaft.intermediate.bearing_nodes", "local 1-based nodes of the intermediate-shaft bearings (global 14, 22)"),
+    ("shaft.output.length_m", "output shaft length (m), Table 1"),
+    ("shaft.output.radius_m", "output shaft radius (m), Table 1"),
+    ("shaft.output.elements", "output shaft element count (paper 9)"),
+    ("shaft.output.bearing_nodes", "local 1-based nodes of the output-shaft bearings (global 23, 32)"),
+    ("gear.module_m", "module m (m), Table 2"),
+    ("gear.pressure_angle_deg", "pressure angle alpha (deg), Table 2"),
+    ("gear.face_width_m", "face width b (m), Table 2"),
+    ("gear.addendum_coefficient", "addendum coefficient h_a* (-): addendum = h_a* m, standard full depth 1"),
+    ("gear.pinion1.teeth", "first-stage pinion teeth, Table 2"),
+    ("gear.pinion1.mass_kg", "first-stage pinion mass (kg), Table 2"),
+    ("gear.pinion1.polar_inertia_kg_m2", "first-stage pinion polar inertia (kg m^2), Table 2"),
+    ("gear.pinion1.diametral_inertia_kg_m2", "first-stage pinion diametral inertia (kg m^2), Timoshenko only; default J_p/2"),
+    ("gear.pinion1.node", "local 1-based node on the input shaft (global 7)"),
+    ("gear.gear1.teeth", "first-stage gear teeth, Table 2"),
+    ("gear.gear1.mass_kg", "first-stage gear mass (kg), Table 2"),
+    ("gear.gear1.polar_inertia_kg_m2", "first-stage gear polar inertia (kg m^2), Table 2"),
+    ("gear.gear1.diametral_inertia_kg_m2", "first-stage gear diametral inertia (kg m^2), Timoshenko only; default J_p/2"),
+    ("gear.gear1.node", "local 1-based node on the intermediate shaft (global 16)"),
+    ("gear.pinion2.teeth", "second-stage pinion teeth, Table 2"),
+    ("gear.pinion2.mass_kg", "second-stage pinion mass (kg), Table 2"),
+    ("gear.pinion2.polar_inertia_kg_m2", "second-stage pinion polar inertia (kg m^2), Table 2"),
+    ("gear.pinion2.diametral_inertia_kg_m2", "second-stage pinion diametral inertia (kg m^2), Timoshenko only; default J_p/2"),
+    ("gear.pinion2.node", "local 1-based node on the intermediate shaft (global 20)"),
+    ("gear.gear2.teeth", "second-stage gear teeth, Table 2"),
+    ("gear.gear2.mass_kg", "second-stage gear mass (kg), Table 2"),
+    ("gear.gear2.polar_inertia_kg_m2", "second-stage gear polar inertia (kg m^2), Table 2"),
+    ("gear.gear2.diametral_inertia_kg_m2", "second-stage gear diametral inertia (kg m^2), Timoshenko only; default J_p/2"),
+    ("gear.gear2.node", "local 1-based node on the output shaft (global 29)"),
+    ("mesh.phase_angle_deg", "two-stage phase angle beta (deg), 54..=306; stage-2 line of action alpha_2 = beta - 90 + alpha"),
+    ("mesh.stage1.model", "first-stage mesh stiffness: \"constant\" | \"rectangular\" (double contact for eps - 1 of each cycle)"),
+    ("mesh.stage1.stiffness_n_per_m", "first-stage mean mesh stiffness (N/m)"),
+    ("mesh.stage1.stiffness_ratio", "first-stage double/single contact stiffness ratio (-), rectangular model, >= 1"),
+    ("mesh.stage1.contact_ratio", "first-stage contact ratio (-); 0 = from the gear geometry (1.7664)"),
+    ("mesh.stage2.model", "second-stage mesh stiffness: \"constant\" | \"rectangular\""),
+    ("mesh.stage2.stiffness_n_per_m", "second-stage mean mesh stiffness (N/m)"),
+    ("mesh.stage2.stiffness_ratio", "second-stage double/single contact stiffness ratio (-), rectangular model, >= 1"),
+    ("mesh.stage2.contact_ratio", "second-stage contact ratio (-); 0 = from the gear geometry (1.7492)"),
+    ("bearing.stiffness_n_per_m", "static radial stiffness k_bs (N/m) on both transverse directions: mean of 8.95e8 and 8.21e8 (Table 3)"),
+    ("bearing.fluctuation_n_per_m", "stiffness fluctuation amplitude k_a (N/m): half the even/odd difference; < k_bs"),
+    ("bearing.balls", "number of balls Z, Table 3"),
+    ("bearing.ball_diameter_m", "ball diameter d (m), Table 3"),
+    ("bearing.pitch_diameter_m", "pitch diameter D (m), Table 3"),
+    ("bearing.phase_deg", "initial phase of the stiffness fluctuation (deg)"),
+    ("damping.mode", "Rayleigh damping C = alpha M + beta K from \"coefficients\" (alpha, beta) | \"ratios\" (two f, zeta pairs)"),
+    ("damping.alpha_per_s", "alpha (1/s), mode \"coefficients\""),
+    ("damping.beta_s", "beta (s), mode \"coefficients\""),
+    ("damping.f1_hz", "first frequency (Hz), mode \"ratios\""),
+    ("damping.zeta1", "damping ratio at f1 (-), mode \"ratios\""),
+    ("damping.f2_hz", "second frequency (Hz), mode \"ratios\"; > f1"),
+    ("damping.zeta2", "damping ratio at f2 (-), mode \"ratios\""),
+    ("boundary.torsion", "torsional boundary: \"free\" | \"input_held\" | \"output_held\" (paper, 95 DOF) | \"both_held\" | \"inertias\""),
+    ("boundary.motor_inertia_kg_m2", "motor inertia at input node 1 (kg m^2), boundary \"inertias\""),
+    ("boundary.load_inertia_kg_m2", "load inertia at the last output node (kg m^2), boundary \"inertias\""),
+    ("load.output_torque_n_m", "output (load) torque (N m); input torque = this / overall ratio (8.6207)"),
+    ("load.input_speed_rpm", "input shaft speed (rpm)"),
+];
+
+/// The one-line documentation of a key, if it has one.
+pub fn doc_of(key: &str) -> Option<&'static str> {
+    KEY_DOCS.iter().find(|(k, _)| *k == key).map(|(_, d)| *d)
+}
+
+/// All leaf keys of a TOML table, dotted, in document order.
+pub fn leaf_keys(v: &Value) -> Vec<String> {
+    fn walk(prefix: &str, v: &Value, out: &mut Vec<String>) {
+        match v {
+            Value::Table(t) => {
+                for (k, v) in t {
+                    let key = if prefix.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{prefix}.{k}")
+                    };
+                    walk(&key, v, out);
+                }
+            }
+            _ => out.push(prefix.to_string()),
+        }
+    }
+    let mut out = Vec::new();
+    walk("", v, &mut out);
+    out
+}
+
+impl Config {
+    /// The configuration as a commented TOML document: every key with its value and its
+    /// one-line documentation. Parsing it back gives the same configuration.
+    pub fn to_documented_toml(&self) -> String {
+        let value = Value::try_from(self).expect("configuration serialises to TOML");
+        let mut out = String::from(
+            "# Two-stage spur gear transmission (paper Tables 1-3). SI units; angles in deg where the key says _deg.\n\
+             # Node numbers are 1-based and local to their shaft; global numbers as in the paper in comments.\n",
+        );
+        fn section(out: &mut String, prefix: &str, t: &toml::Table) {
+            let leaves: Vec<_> = t.iter().filter(|(_, v)| !v.is_table()).collect();
+            if !leaves.is_empty() {
+                out.push_str(&format!("\n[{prefix}]\n"));
+                for (k, v) in leaves {
+                    let key = format!("{prefix}.{k}");
+                    let doc = doc_of(&key).unwrap_or("");
+                    out.push_str(&format!("{k} = {v}  # {doc}\n"));
+                }
+            }
+            for (k, v) in t.iter() {
+                if let Value::Table(sub) = v {
+                    section(out, &format!("{prefix}.{k}"), sub);
+                }
+            }
+        }
+        if let Value::Table(top) = value {
+            for (k, v) in &top {
+                if let Value::Table(t) = v {
+                    section(&mut out, k, t);
+                }
+            }
+        }
+        out
+    }
+}

@@ -1,0 +1,359 @@
+//! The user-facing configuration of the two-stage gearbox: one TOML file whose `Default` is
+//! the paper's system (Tables 1-3, MODEL.md), validated when the system is built.
+//!
+//! - [`docs`]: one documentation line (with unit) per key, and the commented default file;
+//! - [`overrides`]: loading a file and `--set key=value` overrides with clear errors;
+//! - [`build`]: validation with key names, and the [`crate::model::System`] it describes.
+
+pub mod build;
+pub mod docs;
+pub mod overrides;
+
+use crate::model::Formulation;
+use serde::{Deserialize, Serialize};
+
+/// The whole configuration. Every length in m, mass in kg, stiffness in N/m, angle in deg
+/// where the key says `_deg`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct Config {
+    /// Shafts: material, element formulation, stiffness factor, and the three shafts.
+    pub shaft: ShaftsConfig,
+    /// Gear data common to both stages and the four gears.
+    pub gear: GearsConfig,
+    /// Gear meshes: phase angle and per-stage mesh stiffness.
+    pub mesh: MeshesConfig,
+    /// Ball bearings (the same six).
+    pub bearing: BearingConfig,
+    /// Rayleigh damping.
+    pub damping: DampingConfig,
+    /// Torsional boundary.
+    pub boundary: BoundaryConfig,
+    /// Operating point.
+    pub load: LoadConfig,
+}
+
+/// Shaft material and modelling options (Table 1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ShaftsConfig {
+    /// Element formulation: "paper" or "timoshenko".
+    pub formulation: Formulation,
+    /// Young's modulus E (Pa): bending stiffness of the Timoshenko element.
+    pub youngs_modulus_pa: f64,
+    /// Shear modulus G (Pa).
+    pub shear_modulus_pa: f64,
+    /// Density (kg/m^3).
+    pub density_kg_m3: f64,
+    /// Shear coefficient kappa of GA/(kappa l): 10/9 for a solid circle.
+    pub shear_coefficient: f64,
+    /// Shaft stiffness factor (the paper's 0.25k ... 10k; 1 = nominal).
+    pub stiffness_factor: f64,
+    /// Rigid shafts (Table 6): multiplies shaft stiffness by `rigid_factor`.
+    pub rigid: bool,
+    /// Stiffness multiplier of the rigid-shaft model.
+    pub rigid_factor: f64,
+    /// Input shaft.
+    pub input: ShaftConfig,
+    /// Intermediate shaft.
+    pub intermediate: ShaftConfig,
+    /// Output shaft.
+    pub output: ShaftConfig,
+}
+
+/// One shaft.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShaftConfig {
+    /// Length (m).
+    pub length_m: f64,
+    /// Radius (m).
+    pub radius_m: f64,
+    /// Number of equal elements.
+    pub elements: usize,
+    /// Local 1-based nodes of the two bearings.
+    pub bearing_nodes: [usize; 2],
+}
+
+impl Default for ShaftsConfig {
+    fn default() -> Self {
+        ShaftsConfig {
+            formulation: Formulation::Paper,
+            youngs_modulus_pa: 2.08e11,
+            shear_modulus_pa: 8e10,
+            density_kg_m3: 7850.0,
+            shear_coefficient: 10.0 / 9.0,
+            stiffness_factor: 1.0,
+            rigid: false,
+            rigid_factor: 1e3,
+            input: ShaftConfig {
+                length_m: 0.24,
+                radius_m: 0.0125,
+                elements: 12,
+                bearing_nodes: [1, 13],
+            },
+            intermediate: ShaftConfig {
+                length_m: 0.16,
+                radius_m: 0.0125,
+                elements: 8,
+                bearing_nodes: [1, 9],
+            },
+            output: ShaftConfig {
+                length_m: 0.18,
+                radius_m: 0.0125,
+                elements: 9,
+                bearing_nodes: [1, 10],
+            },
+        }
+    }
+}
+
+/// Gear data (Table 2).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GearsConfig {
+    /// Module m (m).
+    pub module_m: f64,
+    /// Pressure angle alpha (deg).
+    pub pressure_angle_deg: f64,
+    /// Face width b (m).
+    pub face_width_m: f64,
+    /// Addendum coefficient h_a* (addendum = h_a* m).
+    pub addendum_coefficient: f64,
+    /// First-stage pinion (input shaft).
+    pub pinion1: GearConfig,
+    /// First-stage gear (intermediate shaft).
+    pub gear1: GearConfig,
+    /// Second-stage pinion (intermediate shaft).
+    pub pinion2: GearConfig,
+    /// Second-stage gear (output shaft).
+    pub gear2: GearConfig,
+}
+
+/// One gear.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GearConfig {
+    /// Number of teeth.
+    pub teeth: u32,
+    /// Mass (kg).
+    pub mass_kg: f64,
+    /// Polar moment of inertia (kg m^2).
+    pub polar_inertia_kg_m2: f64,
+    /// Diametral moment of inertia (kg m^2), Timoshenko element only.
+    pub diametral_inertia_kg_m2: f64,
+    /// Local 1-based node on its shaft.
+    pub node: usize,
+}
+
+impl Default for GearsConfig {
+    fn default() -> Self {
+        let g = |teeth, mass_kg, polar_inertia_kg_m2: f64, node| GearConfig {
+            teeth,
+            mass_kg,
+            polar_inertia_kg_m2,
+            diametral_inertia_kg_m2: polar_inertia_kg_m2 / 2.0,
+            node,
+        };
+        GearsConfig {
+            module_m: 1.5e-3,
+            pressure_angle_deg: 20.0,
+            face_width_m: 0.012,
+            addendum_coefficient: 1.0,
+            pinion1: g(36, 0.16, 2e-4, 7),
+            gear1: g(90, 1.3, 3.04e-3, 3),
+            pinion2: g(29, 0.09, 1e-4, 7),
+            gear2: g(100, 1.6, 8.71e-3, 7),
+        }
+    }
+}
+
+/// Mesh stiffness model of a stage.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MeshModel {
+    /// Constant stiffness equal to `stiffness_n_per_m`.
+    Constant,
+    /// Rectangular wave: double contact for the fraction eps - 1 of each mesh cycle, with
+    /// mean `stiffness_n_per_m` and double/single ratio `stiffness_ratio`.
+    Rectangular,
+}
+
+/// Gear meshes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MeshesConfig {
+    /// Two-stage phase angle beta (deg), 54..=306: alpha_2 = beta - 90 deg + alpha.
+    pub phase_angle_deg: f64,
+    /// First stage.
+    pub stage1: StageConfig,
+    /// Second stage.
+    pub stage2: StageConfig,
+}
+
+/// One stage's mesh stiffness.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct StageConfig {
+    /// Mesh stiffness model.
+    pub model: MeshModel,
+    /// Mean mesh stiffness (N/m).
+    pub stiffness_n_per_m: f64,
+    /// Double-contact / single-contact stiffness ratio (rectangular model).
+    pub stiffness_ratio: f64,
+    /// Contact ratio; 0 = from the gear geometry.
+    pub contact_ratio: f64,
+}
+
+impl Default for StageConfig {
+    fn default() -> Self {
+        StageConfig {
+            model: MeshModel::Rectangular,
+            stiffness_n_per_m: 2.4e8,
+            stiffness_ratio: 1.8,
+            contact_ratio: 0.0,
+        }
+    }
+}
+
+impl Default for MeshesConfig {
+    fn default() -> Self {
+        MeshesConfig {
+            phase_angle_deg: 180.0,
+            stage1: StageConfig::default(),
+            stage2: StageConfig::default(),
+        }
+    }
+}
+
+/// Ball bearings (Table 3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BearingConfig {
+    /// Static stiffness k_bs (N/m): mean of the even (8.95e8) and odd (8.21e8) loading values.
+    pub stiffness_n_per_m: f64,
+    /// Stiffness fluctuation amplitude k_a (N/m): half their difference.
+    pub fluctuation_n_per_m: f64,
+    /// Number of balls Z.
+    pub balls: u32,
+    /// Ball diameter d (m).
+    pub ball_diameter_m: f64,
+    /// Pitch diameter D (m).
+    pub pitch_diameter_m: f64,
+    /// Initial phase of the stiffness fluctuation (deg).
+    pub phase_deg: f64,
+}
+
+impl Default for BearingConfig {
+    fn default() -> Self {
+        BearingConfig {
+            stiffness_n_per_m: 8.58e8,
+            fluctuation_n_per_m: 3.7e7,
+            balls: 8,
+            ball_diameter_m: 8.7e-3,
+            pitch_diameter_m: 37.65e-3,
+            phase_deg: 0.0,
+        }
+    }
+}
+
+/// How the Rayleigh coefficients are given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DampingMode {
+    /// alpha and beta given directly.
+    Coefficients,
+    /// From two (frequency, damping ratio) pairs.
+    Ratios,
+}
+
+/// Rayleigh damping C = alpha M + beta K.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DampingConfig {
+    /// "coefficients" or "ratios".
+    pub mode: DampingMode,
+    /// alpha (1/s), mode "coefficients".
+    pub alpha_per_s: f64,
+    /// beta (s), mode "coefficients".
+    pub beta_s: f64,
+    /// First frequency (Hz), mode "ratios".
+    pub f1_hz: f64,
+    /// Damping ratio at f1.
+    pub zeta1: f64,
+    /// Second frequency (Hz), mode "ratios".
+    pub f2_hz: f64,
+    /// Damping ratio at f2.
+    pub zeta2: f64,
+}
+
+impl Default for DampingConfig {
+    fn default() -> Self {
+        DampingConfig {
+            mode: DampingMode::Ratios,
+            alpha_per_s: 0.0,
+            beta_s: 0.0,
+            f1_hz: 100.0,
+            zeta1: 0.02,
+            f2_hz: 5000.0,
+            zeta2: 0.02,
+        }
+    }
+}
+
+/// Torsional boundary condition of the gear train.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TorsionBoundary {
+    /// No torsional support: one rigid-body rotation.
+    Free,
+    /// Input end (input node 1) held.
+    InputHeld,
+    /// Output end (last output node) held: the paper's 95-DOF model.
+    OutputHeld,
+    /// Both ends held.
+    BothHeld,
+    /// Motor inertia at the input end and load inertia at the output end, torsion free.
+    Inertias,
+}
+
+/// Torsional boundary.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BoundaryConfig {
+    /// "free", "input_held", "output_held", "both_held" or "inertias".
+    pub torsion: TorsionBoundary,
+    /// Motor rotor inertia at the input end (kg m^2), boundary "inertias".
+    pub motor_inertia_kg_m2: f64,
+    /// Load inertia at the output end (kg m^2), boundary "inertias".
+    pub load_inertia_kg_m2: f64,
+}
+
+impl Default for BoundaryConfig {
+    fn default() -> Self {
+        BoundaryConfig {
+            torsion: TorsionBoundary::OutputHeld,
+            motor_inertia_kg_m2: 5e-3,
+            load_inertia_kg_m2: 0.5,
+        }
+    }
+}
+
+/// Operating point.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LoadConfig {
+    /// Output (load) torque (N m); the input torque balances it through the ratio.
+    pub output_torque_n_m: f64,
+    /// Input shaft speed (rpm).
+    pub input_speed_rpm: f64,
+}
+
+impl Default for LoadConfig {
+    fn default() -> Self {
+        LoadConfig {
+            output_torque_n_m: 100.0,
+            input_speed_rpm: 500.0,
+        }
+    }
+}

@@ -1,0 +1,151 @@
+//! Loading a configuration file and applying `--set key=value` overrides.
+//!
+//! Both work on the TOML tree of the default configuration, so that every key a user writes
+//! is checked against the known keys and types before deserialisation, and errors name the
+//! key (and the line of the file).
+
+use super::Config;
+use crate::error::{Error, Result};
+use toml::Value;
+
+fn type_name(v: &Value) -> &'static str {
+    match v {
+        Value::String(_) => "a string",
+        Value::Integer(_) => "an integer",
+        Value::Float(_) => "a number",
+        Value::Boolean(_) => "a boolean",
+        Value::Datetime(_) => "a date",
+        Value::Array(_) => "an array",
+        Value::Table(_) => "a table",
+    }
+}
+
+/// Line (1-based) of `key` in a TOML text, found by following `[section]` headers; best effort.
+fn line_of(text: &str, key: &str) -> Option<usize> {
+    let (section, leaf) = key.rsplit_once('.').unwrap_or(("", key));
+    let mut current = String::new();
+    for (i, line) in text.lines().enumerate() {
+        let l = line.trim();
+        if let Some(h) = l.strip_prefix('[').and_then(|r| r.strip_suffix(']')) {
+            current = h.trim().to_string();
+            continue;
+        }
+        if let Some((k, _)) = l.split_once('=') {
+            let k = k.trim();
+            let full = if current.is_empty() {
+                k.to_string()
+            } else {
+                format!("{current}.{k}")
+            };
+            if full == key || (current == section && k == leaf) {
+                return Some(i + 1);
+            }
+        }
+    }
+    None
+}
+
+/// Puts `new` at `key` of `base`, checking that the key exists and the type matches.
+fn assign(base: &mut Value, key: &str, new: Value, line: Option<usize>) -> Result<()> {
+    let at = |msg: String| match line {
+        Some(l) => Error::Config(format!("line {l}: {msg}")),
+        None => Error::Config(msg),
+    };
+    let mut slot = &mut *base;
+    for part in key.split('.') {
+        slot = match slot {
+            Value::Table(t) => t
+                .get_mut(part)
+                .ok_or_else(|| at(format!("unknown key {key}")))?,
+            _ => return Err(at(format!("unknown key {key}"))),
+        };
+    }
+    let new = match (&*slot, new) {
+        (Value::Float(_), Value::Integer(i)) => Value::Float(i as f64),
+        (_, v) => v,
+    };
+    let same_kind = std::mem::discriminant(&*slot) == std::mem::discriminant(&new);
+    if !same_kind {
+        return Err(at(format!(
+            "{key} = {new}: expected {}, got {}",
+            type_name(slot),
+            type_name(&new)
+        )));
+    }
+    if let (Value::Table(_), _) = (&*slot, &new) {
+        return Err(at(format!("{key} is a section, not a value")));
+    }
+    *slot = new;
+    Ok(())
+}
+
+fn merge(base: &mut Value, prefix: &str, file: &toml::Table, text: &str) -> Result<()> {
+    for (k, v) in file {
+        let key = if prefix.is_empty() {
+            k.clone()
+        } else {
+            format!("{prefix}.{k}")
+        };
+        match v {
+            Value::Table(t) => merge(base, &key, t, text)?,
+            _ => assign(base, &key, v.clone(), line_of(text, &key))?,
+        }
+    }
+    Ok(())
+}
+
+fn finish(tree: Value) -> Result<Config> {
+    tree.try_into::<Config>()
+        .map_err(|e| Error::Config(e.to_string().trim().replace('\n', " ")))
+}
+
+impl Config {
+    /// Parses a configuration text on top of the defaults (keys not written keep their
+    /// default). `origin` names the file in errors.
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Config> {
+        let file: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+            Error::Config(format!("{origin}: {}", e.to_string().trim()))
+        })?;
+        let mut tree = Value::try_from(Config::default()).expect("default serialises");
+        merge(&mut tree, "", &file, text)
+            .map_err(|e| Error::Config(format!("{origin}: {}", strip(e))))?;
+        finish(tree).map_err(|e| Error::Config(format!("{origin}: {}", strip(e))))
+    }
+
+    /// Reads a configuration file.
+    pub fn load(path: &std::path::Path) -> Result<Config> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        Config::from_toml_str(&text, &path.display().to_string())
+    }
+
+    /// Applies overrides `key=value` (dotted keys of the file; the value is a TOML value,
+    /// or a bare word taken as a string): `mesh.stage1.stiffness_n_per_m=2.4e8`.
+    pub fn with_overrides<S: AsRef<str>>(&self, sets: &[S]) -> Result<Config> {
+        let mut tree = Value::try_from(self).expect("configuration serialises");
+        for s in sets {
+            let s = s.as_ref();
+            let (key, raw) = s
+                .split_once('=')
+                .ok_or_else(|| Error::Config(format!("--set {s}: expected key=value")))?;
+            let (key, raw) = (key.trim(), raw.trim());
+            let value = format!("v = {raw}")
+                .parse::<toml::Table>()
+                .ok()
+                .and_then(|mut t| t.remove("v"))
+                .unwrap_or_else(|| Value::String(raw.to_string()));
+            assign(&mut tree, key, value, None)
+                .map_err(|e| Error::Config(format!("--set: {}", strip(e))))?;
+        }
+        finish(tree)
+    }
+}
+
+fn strip(e: Error) -> String {
+    match e {
+        Error::Config(m) => m,
+        other => other.to_string(),
+    }
+}

@@ -1,0 +1,266 @@
+//! Human-readable tables and CSV files of the analyses (units in every column header), and
+//! atomic file output.
+
+use crate::error::{Error, Result};
+use crate::gearbox::Gearbox;
+use crate::model::dof::DofKind;
+use crate::paper;
+use crate::solve::modal::ModalResult;
+use crate::solve::statics::StaticResult;
+use crate::solve::ste::SteCurve;
+use std::fmt::Write;
+use std::path::Path;
+
+/// Writes `text` to `path` atomically: a temporary file beside it, then a rename, so a
+/// failed run never leaves a half-written result.
+pub fn write_atomic(path: &Path, text: &str) -> Result<()> {
+    let io = |e: std::io::Error| Error::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    };
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir).map_err(io)?;
+    let tmp = dir.join(format!(
+        ".{}.tmp{}",
+        path.file_name().and_then(|s| s.to_str()).unwrap_or("out"),
+        std::process::id()
+    ));
+    std::fs::write(&tmp, text).map_err(io)?;
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        io(e)
+    })
+}
+
+fn header(g: &Gearbox) -> String {
+    let c = &g.config;
+    format!(
+        "# {} element, torsion {:?}, shaft stiffness factor {}{}, phase angle {} deg, {} DOF\n",
+        c.shaft.formulation.name(),
+        c.boundary.torsion,
+        c.shaft.stiffness_factor,
+        if c.shaft.rigid {
+            format!(" x rigid {}", c.shaft.rigid_factor)
+        } else {
+            String::new()
+        },
+        c.mesh.phase_angle_deg,
+        g.assembly.n()
+    )
+}
+
+/// The static result as tables, with the paper's Section 5.1 values beside.
+pub fn statics_table(g: &Gearbox, r: &StaticResult) -> String {
+    let mut s = header(g);
+    let c = &g.config;
+    let _ = writeln!(
+        s,
+        "# load: output torque {} N m, input torque {:.4} N m (ratio {:.4})\n",
+        c.load.output_torque_n_m,
+        c.load.output_torque_n_m / c.overall_ratio(),
+        c.overall_ratio()
+    );
+    let _ = writeln!(
+        s,
+        "{:<8} {:>14} {:>14} {:>10}",
+        "mesh", "force (N)", "paper (N)", "diff (%)"
+    );
+    for (i, f) in r.mesh_forces_n.iter().enumerate() {
+        let p = paper::STATIC_MESH_FORCES_N[i];
+        let _ = writeln!(
+            s,
+            "{:<8} {:>14.2} {:>14.1} {:>10.3}",
+            g.assembly.meshes[i].name,
+            f,
+            p,
+            100.0 * (f - p) / p
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\n{:<13} {:>18} {:>6} {:>18} {:>11}",
+        "shaft", "max defl. (um)", "node", "paper (um)", "paper node"
+    );
+    for (i, sh) in r.shafts.iter().enumerate() {
+        let (_, pd, pn) = paper::STATIC_MAXIMA[i.min(2)];
+        let _ = writeln!(
+            s,
+            "{:<13} {:>18.4} {:>6} {:>18.2} {:>11}",
+            sh.name,
+            sh.max_deflection_m * 1e6,
+            sh.node,
+            pd * 1e6,
+            pn
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\n{:<16} {:>5} {:>12} {:>12} {:>12}",
+        "bearing", "node", "F_v (N)", "F_w (N)", "radial (N)"
+    );
+    for b in &r.bearings {
+        let _ = writeln!(
+            s,
+            "{:<16} {:>5} {:>12.3} {:>12.3} {:>12.3}",
+            b.name, b.node, b.force_n[0], b.force_n[1], b.radial_n
+        );
+    }
+    for t in &r.torsion_reactions {
+        let _ = writeln!(
+            s,
+            "torsional reaction at node {}: {:.4} N m",
+            t.node, t.torque_n_m
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\nforce balance (bearing reactions + mesh forces, worst shaft): {:.3e} N ({:.3e} of the largest mesh force)",
+        r.equilibrium_residual_n, r.equilibrium_residual_relative
+    );
+    let _ = writeln!(
+        s,
+        "paper Table 5 (\"mean radial loads\", N): {:?} -- they do not balance the mesh forces (MODEL.md 7), shown only",
+        paper::TABLE5_BEARING_LOADS_N
+    );
+    s
+}
+
+/// The modes as a table, with the paper's Table 4 (or Table 6 rigid) beside.
+pub fn modes_table(g: &Gearbox, r: &ModalResult) -> String {
+    let mut s = header(g);
+    let c = &g.config;
+    let (ptab, pname): (&[f64], &str) = if c.shaft.rigid {
+        (&paper::TABLE6_RIGID_HZ, "Table 6 rigid")
+    } else {
+        (&paper::TABLE4_FREQUENCIES_HZ, "Table 4")
+    };
+    let _ = writeln!(
+        s,
+        "# {} DOF, {} rigid-body mode(s); paper column: {}",
+        r.dof, r.rigid_body_modes, pname
+    );
+    let _ = writeln!(
+        s,
+        "{:>5} {:>13} {:>11} {:>9} {:<14} {:<13} {:>10} {:>10} {:>10} {:>8}",
+        "order",
+        "freq (Hz)",
+        "paper (Hz)",
+        "diff (%)",
+        "kind",
+        "shaft",
+        "mesh E",
+        "bearing E",
+        "torsion KE",
+        "zeta"
+    );
+    for m in &r.modes {
+        let (p, d) = match ptab.get(m.order - 1) {
+            Some(&p) => (
+                format!("{p:.0}"),
+                format!("{:.1}", 100.0 * (m.frequency_hz - p) / p),
+            ),
+            None => ("-".into(), "-".into()),
+        };
+        let _ = writeln!(
+            s,
+            "{:>5} {:>13.2} {:>11} {:>9} {:<14} {:<13} {:>10.4} {:>10.4} {:>10.4} {:>8.4}",
+            m.order,
+            m.frequency_hz,
+            p,
+            d,
+            format!("{:?} ({})", m.kind, m.kind.paper_code()),
+            m.shaft,
+            m.mesh_energy_share,
+            m.bearing_energy_share,
+            m.torsional_kinetic_share,
+            m.damping_ratio
+        );
+    }
+    s
+}
+
+/// Mode shapes per node as CSV: one row per (mode, node), columns per DOF kind.
+pub fn mode_shapes_csv(g: &Gearbox, r: &ModalResult) -> String {
+    let d = &g.assembly.dofs;
+    let kinds = d.kinds();
+    let unit = |k: &DofKind| match k {
+        DofKind::V => "v_m",
+        DofKind::W => "w_m",
+        DofKind::PhiV => "phi_v_rad",
+        DofKind::PhiW => "phi_w_rad",
+        DofKind::Theta => "theta_rad",
+    };
+    let mut s = String::from("mode,frequency_hz,node,shaft,x_m");
+    for k in kinds {
+        s.push(',');
+        s.push_str(unit(k));
+    }
+    s.push('\n');
+    for m in &r.modes {
+        for node in 0..d.nodes() {
+            let at = g.system.locate(node);
+            let _ = write!(
+                s,
+                "{},{:.6},{},{},{:.6}",
+                m.order,
+                m.frequency_hz,
+                node + 1,
+                g.system.shafts[at.shaft].name,
+                g.system.axial_position_m(at)
+            );
+            for k in kinds {
+                let _ = write!(s, ",{:.9e}", m.shape_full[d.full(node, *k).unwrap()]);
+            }
+            s.push('\n');
+        }
+    }
+    s
+}
+
+/// STE curves as CSV.
+pub fn ste_csv(curves: &[SteCurve]) -> String {
+    let mut s = String::from("stage,position,input_angle_rad,stiffness_n_per_m,ste_m,force_n\n");
+    for c in curves {
+        for i in 0..c.position.len() {
+            let _ = writeln!(
+                s,
+                "{},{:.6},{:.9e},{:.6e},{:.9e},{:.6}",
+                c.stage,
+                c.position[i],
+                c.input_angle_rad[i],
+                c.stiffness_n_per_m[i],
+                c.ste_m[i],
+                c.force_n[i]
+            );
+        }
+    }
+    s
+}
+
+/// STE summary table.
+pub fn ste_table(curves: &[SteCurve]) -> String {
+    let mut s = format!(
+        "{:<8} {:>12} {:>16} {:>16} {:>16}\n",
+        "stage", "samples", "mean STE (um)", "p-p STE (um)", "k range (N/m)"
+    );
+    for c in curves {
+        let (lo, hi) = c
+            .stiffness_n_per_m
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+        let _ = writeln!(
+            s,
+            "{:<8} {:>12} {:>16.5} {:>16.5} {:>8.3e}-{:.3e}",
+            c.stage,
+            c.position.len(),
+            c.mean_m * 1e6,
+            c.peak_to_peak_m * 1e6,
+            lo,
+            hi
+        );
+    }
+    s
+}
