@@ -3,16 +3,16 @@
 use super::system::Formulation;
 
 /// The kinds of nodal DOF. Translations v, w (m) in the transverse plane; section rotations
-/// phi_v = dv/dx, phi_w = dw/dx (rad, Timoshenko only); torsion theta (rad).
+/// phi_v, phi_w signed like dv/dx, dw/dx (rad, Timoshenko only); torsion theta (rad).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum DofKind {
     /// Transverse translation v (m).
     V,
     /// Transverse translation w (m).
     W,
-    /// Section rotation in the v-plane, dv/dx (rad).
+    /// Section rotation in the v-plane, signed like dv/dx (rad).
     PhiV,
-    /// Section rotation in the w-plane, dw/dx (rad).
+    /// Section rotation in the w-plane, signed like dw/dx (rad).
     PhiW,
     /// Torsional rotation theta (rad).
     Theta,

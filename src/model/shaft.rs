@@ -88,7 +88,7 @@ pub fn shear_parameter(s: &Section, l: f64) -> f64 {
 }
 
 /// Timoshenko bending stiffness in one plane, DOF order [v_1, phi_1, v_2, phi_2] with
-/// phi = dv/dx the section rotation (Przemieniecki 1968; Friswell et al. 2010, eq. 5.37).
+/// phi the section rotation (dv/dx minus the shear angle; equal to dv/dx without shear) (Przemieniecki 1968; Friswell et al. 2010, eq. 5.37).
 pub fn timoshenko_bending_stiffness(s: &Section, l: f64) -> [[f64; 4]; 4] {
     let phi = shear_parameter(s, l);
     let c = s.bending_rigidity() / ((1.0 + phi) * l.powi(3));
@@ -158,7 +158,8 @@ pub fn timoshenko_bending_mass(s: &Section, l: f64) -> [[f64; 4]; 4] {
 }
 
 /// Local DOF order of the Timoshenko element: per node [v, w, phi_v, phi_w, theta], with
-/// phi_v = dv/dx and phi_w = dw/dx (the same sign convention in both planes).
+/// phi_v, phi_w the section rotations in the v- and w-planes, both signed like dv/dx and
+/// dw/dx (the same convention in both planes).
 pub const TIMOSHENKO_NODE_DOFS: usize = 5;
 
 /// Maps the in-plane index [v1, phi1, v2, phi2] to the 10-DOF element index for plane

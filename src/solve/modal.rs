@@ -2,7 +2,7 @@
 //!
 //! Solved as a standard symmetric problem through the Cholesky factor of M (M = L L^T,
 //! A = L^-1 K L^-T, phi = L^-T y), so the shapes come out M-orthonormal. Rigid-body modes
-//! (eigenvalue below 1e-10 of the largest) are counted separately. Every elastic mode gets
+//! (see [`RIGID_BODY_TOLERANCE`]) are counted separately. Every elastic mode gets
 //! its kind from energy shares: kinetic energy in torsion > 1/2 -> torsional; otherwise
 //! bearing strain energy > shaft strain energy -> translational (shafts moving on their
 //! bearings), else lateral (shaft bending/shear).
@@ -77,39 +77,108 @@ pub struct ModalResult {
     pub modes: Vec<Mode>,
 }
 
+/// Generalised symmetric eigenproblem K x = lambda M x, K symmetric positive semi-definite,
+/// M symmetric positive definite: eigenvalues ascending (rad^2/s^2) and M-orthonormal
+/// eigenvectors as columns.
+///
+/// Solved in shift-invert form, M x = mu (K + sigma M) x with lambda = 1/mu - sigma, through
+/// the Cholesky factor of K + sigma M, after a symmetric scaling by diag(M)^-1/2. An
+/// eigenvalue's absolute error is then about eps (lambda + sigma)^2 / sigma instead of
+/// eps lambda_max: with sigma the geometric mean of (2 pi 10 Hz)^2 and the largest diagonal
+/// ratio K_ii/M_ii, the low modes are accurate to about 1e-12 even for the Timoshenko
+/// element, whose section-rotation DOFs reach the MHz range. Rigid-body modes come out
+/// near zero (|lambda| ~ eps sigma).
+pub fn generalized_eigen(k: &Mat<f64>, m: &Mat<f64>) -> Result<Eigen> {
+    let n = k.nrows();
+    let scale: Vec<f64> = (0..n)
+        .map(|i| {
+            let d = m[(i, i)];
+            if d > 0.0 {
+                1.0 / d.sqrt()
+            } else {
+                1.0
+            }
+        })
+        .collect();
+    let ms = Mat::from_fn(n, n, |i, j| scale[i] * m[(i, j)] * scale[j]);
+    let lambda_max_est = (0..n).map(|i| k[(i, i)] / m[(i, i)]).fold(0.0f64, f64::max);
+    let sigma = (lambda_max_est.max(1.0) * (2.0 * std::f64::consts::PI * 10.0).powi(2)).sqrt();
+    let ksig = Mat::from_fn(n, n, |i, j| {
+        scale[i] * k[(i, j)] * scale[j] + sigma * ms[(i, j)]
+    });
+    let llt = ksig.llt(Side::Lower).map_err(|e| {
+        Error::Numerical(format!(
+            "K + sigma M is not positive definite ({e:?}): mass or stiffness is invalid"
+        ))
+    })?;
+    let l = llt.L();
+    // B = L^-1 M L^-T
+    let mut x = ms;
+    l.solve_lower_triangular_in_place(x.as_mut());
+    let mut b = x.transpose().to_owned();
+    l.solve_lower_triangular_in_place(b.as_mut());
+    let b = Mat::from_fn(n, n, |i, j| 0.5 * (b[(i, j)] + b[(j, i)]));
+    let evd = b
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|e| Error::Numerical(format!("eigen decomposition failed ({e:?})")))?;
+    let mu = evd.S().column_vector();
+    // x = S L^-T y / sqrt(mu): y^T y = 1 gives x^T (K + sigma M) x = 1/mu and x^T M x = 1
+    let mut y = evd.U().to_owned();
+    l.transpose().solve_upper_triangular_in_place(y.as_mut());
+    // mu ascending -> lambda descending: reverse
+    let mut lambda = Vec::with_capacity(n);
+    let mut phi = Mat::<f64>::zeros(n, n);
+    for (jj, j) in (0..n).rev().enumerate() {
+        let mu_j = mu[j];
+        if !(mu_j > 0.0) {
+            return Err(Error::Numerical(format!(
+                "shift-invert eigenvalue {mu_j} is not positive"
+            )));
+        }
+        lambda.push(1.0 / mu_j - sigma);
+        let norm = 1.0 / mu_j.sqrt();
+        for i in 0..n {
+            phi[(i, jj)] = scale[i] * y[(i, j)] * norm;
+        }
+    }
+    Ok(Eigen {
+        lambda,
+        vectors: phi,
+        shift: sigma,
+    })
+}
+
+/// Eigenpairs of [`generalized_eigen`].
+#[derive(Debug, Clone)]
+pub struct Eigen {
+    /// Eigenvalues omega^2 ascending (rad^2/s^2).
+    pub lambda: Vec<f64>,
+    /// M-orthonormal eigenvectors, one column per eigenvalue.
+    pub vectors: Mat<f64>,
+    /// The shift sigma used (rad^2/s^2); eigenvalue errors scale with eps sigma near zero.
+    pub shift: f64,
+}
+
+/// Eigenvalues below this fraction of the shift sigma of [`generalized_eigen`] are rigid-body
+/// modes (sigma ~ 2e9 rad^2/s^2 for the paper model: below about 0.2 Hz; the numerical
+/// error of a true rigid mode is about 1e-16 sigma).
+pub const RIGID_BODY_TOLERANCE: f64 = 1e-9;
+
 /// Computes every mode of the assembled system.
 pub fn solve(sys: &System, asm: &Assembly) -> Result<ModalResult> {
     let n = asm.n();
-    let llt = asm
-        .m
-        .llt(Side::Lower)
-        .map_err(|e| Error::Numerical(format!("mass matrix is not positive definite ({e:?})")))?;
-    let l = llt.L();
-    // A = L^-1 K L^-T: solve L X = K, then L Y = X^T (A symmetric).
-    let mut x = asm.k.clone();
-    l.solve_lower_triangular_in_place(x.as_mut());
-    let mut a = x.transpose().to_owned();
-    l.solve_lower_triangular_in_place(a.as_mut());
-    let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
-    let evd = a
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| Error::Numerical(format!("eigen decomposition failed ({e:?})")))?;
-    let lam = evd.S().column_vector();
-    let mut y = evd.U().to_owned();
-    // phi = L^-T y
-    l.transpose().solve_upper_triangular_in_place(y.as_mut());
-    let lmax = (0..n).map(|i| lam[i].abs()).fold(0.0, f64::max);
-    let tol = 1e-10 * lmax;
-    let rigid = (0..n).filter(|&i| lam[i] < tol).count();
+    let eig = generalized_eigen(&asm.k, &asm.m)?;
+    let (lam, y) = (&eig.lambda, &eig.vectors);
+    let tol = RIGID_BODY_TOLERANCE * eig.shift;
+    let rigid = lam.iter().filter(|&&l| l < tol).count();
     let mut modes = Vec::with_capacity(n - rigid);
-    for i in 0..n {
-        if lam[i] < tol {
+    for (i, &l) in lam.iter().enumerate() {
+        if l < tol {
             continue;
         }
-        let omega = lam[i].sqrt();
         let phi: Vec<f64> = (0..n).map(|r| y[(r, i)]).collect();
         let shape_full = asm.dofs.expand(&phi);
-        modes.push(describe(sys, asm, modes.len() + 1, omega, shape_full));
+        modes.push(describe(sys, asm, modes.len() + 1, l.sqrt(), shape_full));
     }
     Ok(ModalResult {
         dof: n,
