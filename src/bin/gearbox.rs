@@ -52,7 +52,7 @@ enum Command {
         /// Number of elastic modes to print (all with --count 0).
         #[arg(long, default_value_t = 20)]
         count: usize,
-        /// Write the mode shapes per node to this CSV file.
+        /// Write the shapes of the printed modes per node to this CSV file.
         #[arg(long, value_name = "FILE")]
         shapes: Option<PathBuf>,
     },
@@ -103,11 +103,11 @@ fn run(cli: Cli) -> Result<()> {
         } => {
             let g = Gearbox::new(&load(&model)?)?;
             let mut r = g.modes()?;
-            if let Some(p) = shapes {
-                report::write_atomic(&p, &report::mode_shapes_csv(&g, &r))?;
-            }
             if count > 0 {
                 r.modes.truncate(count);
+            }
+            if let Some(p) = shapes {
+                report::write_atomic(&p, &report::mode_shapes_csv(&g, &r))?;
             }
             if model.json {
                 println!(

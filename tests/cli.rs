@@ -1,0 +1,111 @@
+//! The `gearbox` command line: JSON documents, tables, errors and exit codes.
+
+use std::process::Command;
+
+fn gearbox(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_gearbox"))
+        .args(args)
+        .output()
+        .expect("run gearbox");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn modes_json_document() {
+    let (code, out, _) = gearbox(&["modes", "--json", "--count", "12"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["dof"], 95);
+    assert_eq!(v["rigid_body_modes"], 0);
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 12);
+    for key in [
+        "order",
+        "frequency_hz",
+        "kind",
+        "shaft",
+        "mesh_energy_share",
+    ] {
+        assert!(modes[0].get(key).is_some(), "modes[0].{key}");
+    }
+    assert_eq!(modes[0]["order"], 1);
+    assert_eq!(modes[0]["kind"], "torsional");
+}
+
+#[test]
+fn static_json_document() {
+    let (code, out, _) = gearbox(&["static", "--json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let f = v["mesh_forces_n"].as_array().unwrap();
+    assert!((f[0].as_f64().unwrap() - 457.2).abs() < 0.05);
+    assert!((f[1].as_f64().unwrap() - 1418.9).abs() < 0.05);
+    let shafts = v["shafts"].as_array().unwrap();
+    assert_eq!(shafts.len(), 3);
+    assert_eq!(shafts[1]["name"], "intermediate");
+    assert_eq!(shafts[1]["node"], 20);
+    assert!(shafts[0]["max_deflection_m"].as_f64().unwrap() > 0.0);
+    let b = v["bearings"].as_array().unwrap();
+    assert_eq!(b.len(), 6);
+    assert_eq!(b[5]["node"], 32);
+    assert_eq!(b[0]["force_n"].as_array().unwrap().len(), 2);
+    assert!(v["equilibrium_residual_n"].as_f64().unwrap() < 1e-6);
+}
+
+#[test]
+fn tables_and_config_print() {
+    let (code, out, _) = gearbox(&["static"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("force balance") && out.contains("stage2"));
+    let (code, out, _) = gearbox(&[
+        "modes",
+        "--count",
+        "3",
+        "--set",
+        "shaft.formulation=timoshenko",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("timoshenko element") && out.contains("159 DOF"));
+    let (code, out, _) = gearbox(&["config"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("phase_angle_deg = 180.0  # two-stage phase angle beta (deg)"));
+    let (code, out, _) = gearbox(&["ste"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("stage1"));
+}
+
+#[test]
+fn bad_input_gives_one_clear_message_and_exit_code_2() {
+    let (code, out, err) = gearbox(&["static", "--set", "shaft.input.length_m=-1"]);
+    assert_eq!(code, 2);
+    assert!(out.is_empty());
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("shaft.input.length_m = -1: must be finite and > 0"),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"));
+    let (code, _, err) = gearbox(&["modes", "--config", "/nonexistent/x.toml"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("/nonexistent/x.toml"), "{err}");
+}
+
+#[test]
+fn mode_shapes_file_is_written() {
+    let dir = std::env::temp_dir().join(format!("gearbox-cli-{}", std::process::id()));
+    let path = dir.join("shapes.csv");
+    let (code, _, _) = gearbox(&["modes", "--count", "2", "--shapes", path.to_str().unwrap()]);
+    assert_eq!(code, 0);
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(text.starts_with("mode,frequency_hz,node,shaft,x_m,v_m,w_m,theta_rad"));
+    assert_eq!(
+        text.lines().count(),
+        1 + 2 * 32,
+        "every printed mode x every node"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}
