@@ -192,3 +192,13 @@ fn rayleigh_from_ratios_hits_both_points() {
         assert!((a / (2.0 * w) + b * w / 2.0 - z).abs() < 1e-12);
     }
 }
+
+#[test]
+fn readme_configuration_reference_is_the_printed_default() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let printed = Config::default().to_documented_toml();
+    assert!(
+        readme.contains(printed.trim()),
+        "README's configuration reference differs from `gearbox config`: regenerate it"
+    );
+}
