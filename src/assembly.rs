@@ -214,6 +214,36 @@ impl Assembly {
         })
     }
 
+    /// Reduced gyroscopic matrix G for shaft spin speeds `spin_rad_s` (one per shaft, rad/s):
+    /// Timoshenko shaft elements and gear discs (G[phi_v, phi_w] = J_p Omega); the gyroscopic
+    /// force is -G q'. Zero for the paper element, which has no section rotations.
+    pub fn gyroscopic(&self, sys: &System, spin_rad_s: &[f64]) -> Mat<f64> {
+        let nf = self.dofs.n_full();
+        let mut g = Mat::<f64>::zeros(nf, nf);
+        if sys.formulation == Formulation::Timoshenko {
+            for (si, s) in sys.shafts.iter().enumerate() {
+                let l = s.element_length();
+                let ge = shaft::timoshenko_gyroscopic(&s.section, l).map(|r| r.map(|x| x * spin_rad_s[si]));
+                let off = sys.node_offset(si);
+                for e in 0..s.elements {
+                    let idx: [usize; 10] = std::array::from_fn(|k| (off + e + k / 5) * 5 + k % 5);
+                    add_block(&mut g, &idx, &ge);
+                }
+            }
+            for gear in &sys.gears {
+                let n = sys.global_node(gear.at);
+                let (a, b) = (
+                    self.dofs.full(n, DofKind::PhiV).unwrap(),
+                    self.dofs.full(n, DofKind::PhiW).unwrap(),
+                );
+                let jw = gear.body.polar_inertia_kg_m2 * spin_rad_s[gear.at.shaft];
+                g[(a, b)] += jw;
+                g[(b, a)] -= jw;
+            }
+        }
+        reduce(&self.dofs, &g)
+    }
+
     /// Number of DOFs of the reduced system.
     pub fn n(&self) -> usize {
         self.dofs.n()

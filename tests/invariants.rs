@@ -181,3 +181,25 @@ fn stiffness_factor_scales_torsional_first_mode_as_square_root() {
     let r = f_at(4.0) / f_at(1.0);
     assert!((r - 2.0).abs() < 0.04, "ratio {r}");
 }
+
+#[test]
+fn gyroscopic_matrix_is_skew_and_scales_with_spin() {
+    let mut c = Config::default();
+    c.shaft.formulation = Formulation::Timoshenko;
+    let g = Gearbox::new(&c).unwrap();
+    let spin = [52.36, -20.94, 6.07];
+    let gm = g.assembly.gyroscopic(&g.system, &spin);
+    let g2 = g.assembly.gyroscopic(&g.system, &spin.map(|w| 2.0 * w));
+    let mut max: f64 = 0.0;
+    for i in 0..gm.nrows() {
+        for j in 0..gm.ncols() {
+            assert!((gm[(i, j)] + gm[(j, i)]).abs() < 1e-18, "skew-symmetric");
+            assert!((g2[(i, j)] - 2.0 * gm[(i, j)]).abs() < 1e-15);
+            max = max.max(gm[(i, j)].abs());
+        }
+    }
+    assert!(max > 0.0);
+    let paper = Gearbox::paper();
+    let gp = paper.assembly.gyroscopic(&paper.system, &spin);
+    assert!((0..gp.nrows()).all(|i| (0..gp.ncols()).all(|j| gp[(i, j)] == 0.0)), "paper element: none");
+}
