@@ -223,7 +223,8 @@ impl Assembly {
         if sys.formulation == Formulation::Timoshenko {
             for (si, s) in sys.shafts.iter().enumerate() {
                 let l = s.element_length();
-                let ge = shaft::timoshenko_gyroscopic(&s.section, l).map(|r| r.map(|x| x * spin_rad_s[si]));
+                let ge = shaft::timoshenko_gyroscopic(&s.section, l)
+                    .map(|r| r.map(|x| x * spin_rad_s[si]));
                 let off = sys.node_offset(si);
                 for e in 0..s.elements {
                     let idx: [usize; 10] = std::array::from_fn(|k| (off + e + k / 5) * 5 + k % 5);

@@ -18,5 +18,6 @@ pub mod fmi;
 pub mod gearbox;
 pub mod model;
 pub mod paper;
+pub mod plot;
 pub mod report;
 pub mod solve;

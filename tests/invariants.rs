@@ -201,5 +201,8 @@ fn gyroscopic_matrix_is_skew_and_scales_with_spin() {
     assert!(max > 0.0);
     let paper = Gearbox::paper();
     let gp = paper.assembly.gyroscopic(&paper.system, &spin);
-    assert!((0..gp.nrows()).all(|i| (0..gp.ncols()).all(|j| gp[(i, j)] == 0.0)), "paper element: none");
+    assert!(
+        (0..gp.nrows()).all(|i| (0..gp.ncols()).all(|j| gp[(i, j)] == 0.0)),
+        "paper element: none"
+    );
 }
