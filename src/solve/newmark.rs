@@ -1,1 +1,0 @@
-//! Newmark time integration (placeholder, filled by the dynamics work).
