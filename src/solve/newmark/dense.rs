@@ -11,7 +11,8 @@ use super::{static_solution, NewmarkError, NewmarkParams, SparseVec};
 /// Reference Newmark integrator (Bathe, "Finite Element Procedures", Table 9.3), same
 /// equations and API shape as [`super::NewmarkStepper`], but each step forms
 /// `K(t) = K0 + sum d_i u_i u_i^T` and `K(t) + M/(beta dt^2) + gamma/(beta dt) C` densely and
-/// solves with a fresh partial-pivoting LU (faer). Allocates every step.
+/// solves with a fresh partial-pivoting LU (faer). Allocates every step. Either formulation
+/// (see [`Self::set_total_form`]).
 #[derive(Debug, Clone)]
 pub struct DenseNewmark {
     n: usize,
@@ -24,6 +25,7 @@ pub struct DenseNewmark {
     q: Mat<f64>,
     v: Mat<f64>,
     a: Mat<f64>,
+    total_form: bool,
     epoch_time: f64,
     epoch_step: u64,
     steps: u64,
@@ -56,11 +58,20 @@ impl DenseNewmark {
             q: Mat::zeros(n, 1),
             v: Mat::zeros(n, 1),
             a: Mat::zeros(n, 1),
+            total_form: false,
             epoch_time: 0.0,
             epoch_step: 0,
             steps: 0,
             factorisations: 0,
         })
+    }
+
+    /// Chooses the formulation: `false` (default) the incremental form of the stepper, solving
+    /// for dq = q_{n+1} - q_n; `true` Bathe's Table 9.3 verbatim, solving for q_{n+1} from the
+    /// total effective load (algebraically identical, more round-off: the M q_n/(beta dt^2)
+    /// term dominates the right-hand side).
+    pub fn set_total_form(&mut self, total: bool) {
+        self.total_form = total;
     }
 
     /// Initial state; a0 solves `M a0 = F0 - C v0 - K(t0) q0` (dense LU).
@@ -120,16 +131,33 @@ impl DenseNewmark {
         let time = self.time_at(step);
         let stiff = assemble_stiffness(self.k0.as_ref(), &self.springs, d);
         let eff = &stiff + &self.m * faer::Scale(k.a0) + &self.c * faer::Scale(k.a1);
-        let wm =
-            &self.q * faer::Scale(k.a0) + &self.v * faer::Scale(k.a2) + &self.a * faer::Scale(k.a3);
-        let wc =
-            &self.q * faer::Scale(k.a1) + &self.v * faer::Scale(k.a4) + &self.a * faer::Scale(k.a5);
-        let rhs = col(f) + &self.m * &wm + &self.c * &wc;
-        let q_new = eff.partial_piv_lu().solve(&rhs);
+        let (q_new, a_new) = if self.total_form {
+            // Bathe Table 9.3 verbatim: (K + a0 M + a1 C) q_{n+1}
+            // = F + M (a0 q + a2 v + a3 a) + C (a1 q + a4 v + a5 a).
+            let wm = &self.q * faer::Scale(k.a0)
+                + &self.v * faer::Scale(k.a2)
+                + &self.a * faer::Scale(k.a3);
+            let wc = &self.q * faer::Scale(k.a1)
+                + &self.v * faer::Scale(k.a4)
+                + &self.a * faer::Scale(k.a5);
+            let rhs = col(f) + &self.m * &wm + &self.c * &wc;
+            let q_new = eff.partial_piv_lu().solve(&rhs);
+            let a_new = (&q_new - &self.q) * faer::Scale(k.a0)
+                - &self.v * faer::Scale(k.a2)
+                - &self.a * faer::Scale(k.a3);
+            (q_new, a_new)
+        } else {
+            // Incremental form, as the stepper: (K + a0 M + a1 C) dq
+            // = F - K q_n + M (a2 v + a3 a) + C (a4 v + a5 a).
+            let wm = &self.v * faer::Scale(k.a2) + &self.a * faer::Scale(k.a3);
+            let wc = &self.v * faer::Scale(k.a4) + &self.a * faer::Scale(k.a5);
+            let rhs = col(f) - &stiff * &self.q + &self.m * &wm + &self.c * &wc;
+            let dq = eff.partial_piv_lu().solve(&rhs);
+            let a_new =
+                &dq * faer::Scale(k.a0) - &self.v * faer::Scale(k.a2) - &self.a * faer::Scale(k.a3);
+            (&self.q + &dq, a_new)
+        };
         self.factorisations += 1;
-        let a_new = (&q_new - &self.q) * faer::Scale(k.a0)
-            - &self.v * faer::Scale(k.a2)
-            - &self.a * faer::Scale(k.a3);
         let v_new = &self.v + &self.a * faer::Scale(k.a6) + &a_new * faer::Scale(k.a7);
         for (x, what) in [
             (&q_new, "displacement q"),

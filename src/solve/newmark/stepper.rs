@@ -11,18 +11,22 @@ use super::{static_solution, NewmarkError, NewmarkParams, SparseVec};
 /// `K(t) = K0 + sum_i d_i(t) u_i u_i^T` (u_i sparse, r of them), in the displacement form of
 /// Bathe, "Finite Element Procedures", Table 9.3 (Newmark 1959).
 ///
-/// Each step solves `(A + U D U^T) q_{n+1} = R` with the constant
+/// Each step solves `(A + U D U^T) dq = R` for the increment `dq = q_{n+1} - q_n`, with
+/// `R = F_{n+1} - K(t_{n+1}) q_n + M (a2 v_n + a3 a_n) + C (a4 v_n + a5 a_n)` (Table 9.3 minus
+/// `(A + U D U^T) q_n`: algebraically identical, but the large term `M q_n/(beta dt^2)` never
+/// enters the right-hand side, so round-off scales with the increment, not with q), and the
+/// constant
 /// `A = K0 + M/(beta dt^2) + gamma/(beta dt) C` factorised once (Cholesky, faer), and the
 /// Sherman-Morrison-Woodbury identity (Woodbury 1950; Golub & Van Loan, "Matrix Computations",
 /// Sec. 2.1.4): with `y = A^{-1} R`, `Z = A^{-1} U` (n x r) and `S = U^T Z` (r x r), both
 /// precomputed,
 ///
 /// ```text
-/// (I + D S) c = D U^T y,    q_{n+1} = y - Z c,
+/// (I + D S) c = D U^T y,    dq = y - Z c,
 /// ```
 ///
-/// which needs no inverse of D, so d_i = 0 (and negative d_i) are fine. Cost per step: two
-/// dense mat-vecs (M, C), two triangular solves, n r for Z c, r^3/3 for the small LU.
+/// which needs no inverse of D, so d_i = 0 (and negative d_i) are fine. Cost per step: three
+/// dense mat-vecs (K0, M, C), two triangular solves, n r for Z c, r^3/3 for the small LU.
 ///
 /// Units: whatever consistent set M, C, K, F use (SI inside the crate: kg, N s/m, N/m, N; time s).
 /// DOF order: that of the matrices. Allocation: none in [`Self::step`] and [`Self::step_with`]
@@ -227,6 +231,7 @@ impl NewmarkStepper {
     /// steps of the new size from here. On error nothing changes.
     pub fn set_dt(&mut self, dt: f64) -> Result<(), NewmarkError> {
         validate_dt(dt)?;
+        let now = self.time();
         let old = (self.params, self.coef);
         self.params.dt = dt;
         self.coef = self.params.coefficients();
@@ -234,7 +239,7 @@ impl NewmarkStepper {
             (self.params, self.coef) = old;
             return Err(e);
         }
-        self.epoch_time = self.time();
+        self.epoch_time = now;
         self.epoch_step = self.steps;
         Ok(())
     }
@@ -252,14 +257,21 @@ impl NewmarkStepper {
         let time = self.time_at(step);
         let k = self.coef;
 
-        // Effective load R = F + M (a0 q + a2 v + a3 a) + C (a1 q + a4 v + a5 a).
+        // Incremental effective load (Bathe Table 9.3 minus A q_n):
+        // R = F - K(t_{n+1}) q_n + M (a2 v + a3 a) + C (a4 v + a5 a).
         for i in 0..n {
-            let (q, v, a) = (self.q[i], self.v[i], self.a[i]);
-            self.w_m[i] = k.a0 * q + k.a2 * v + k.a3 * a;
-            self.w_c[i] = k.a1 * q + k.a4 * v + k.a5 * a;
+            let (v, a) = (self.v[i], self.a[i]);
+            self.w_m[i] = k.a2 * v + k.a3 * a;
+            self.w_c[i] = k.a4 * v + k.a5 * a;
         }
         let y = &mut self.y;
         y.copy_from_slice(f);
+        gemv_add(y, self.k0.as_ref(), &self.q, -1.0);
+        for (u, &di) in self.springs.iter().zip(d) {
+            if di != 0.0 {
+                u.axpy(-di * u.dot(&self.q), y);
+            }
+        }
         gemv_add(y, self.m.as_ref(), &self.w_m, 1.0);
         if self.damped {
             gemv_add(y, self.c.as_ref(), &self.w_c, 1.0);
@@ -268,17 +280,20 @@ impl NewmarkStepper {
         // y = A^{-1} R.
         llt_solve_in_place(self.l_a.as_ref(), y);
 
-        // Woodbury: (I + D S) c = D U^T y, q_{n+1} = y - Z c.
+        // Woodbury: (I + D S) c = D U^T y, dq = y - Z c.
         if d.iter().any(|&di| di != 0.0) {
+            let mut scale = 1.0_f64;
             for i in 0..r {
                 let di = d[i];
                 self.cv[i] = di * self.springs[i].dot(y);
                 for j in 0..r {
-                    self.g[i * r + j] = di * self.s[i * r + j];
+                    let x = di * self.s[i * r + j];
+                    scale = scale.max(x.abs());
+                    self.g[i * r + j] = x;
                 }
                 self.g[i * r + i] += 1.0;
             }
-            if let Err((row, pivot)) = lu_solve_in_place(&mut self.g, &mut self.cv, r) {
+            if let Err((row, pivot)) = lu_solve_in_place(&mut self.g, &mut self.cv, r, scale) {
                 return Err(NewmarkError::SingularCorrection {
                     step,
                     time,
@@ -289,11 +304,14 @@ impl NewmarkStepper {
             gemv_add(y, self.z.as_ref(), &self.cv, -1.0);
         }
 
-        // a_{n+1} = a0 (q_{n+1} - q_n) - a2 v_n - a3 a_n;  v_{n+1} = v_n + a6 a_n + a7 a_{n+1}.
+        // q_{n+1} = q_n + dq;  a_{n+1} = a0 dq - a2 v_n - a3 a_n;
+        // v_{n+1} = v_n + a6 a_n + a7 a_{n+1}.
         for i in 0..n {
-            let a_new = k.a0 * (y[i] - self.q[i]) - k.a2 * self.v[i] - k.a3 * self.a[i];
+            let dq = y[i];
+            let a_new = k.a0 * dq - k.a2 * self.v[i] - k.a3 * self.a[i];
             self.a_new[i] = a_new;
             self.v_new[i] = self.v[i] + k.a6 * self.a[i] + k.a7 * a_new;
+            y[i] = self.q[i] + dq;
         }
         for (x, what) in [
             (&self.y, "displacement q"),
@@ -394,10 +412,15 @@ impl NewmarkStepper {
 }
 
 /// Solves G x = b in place (G row-major r x r, overwritten; b becomes x) by Gaussian
-/// elimination with partial pivoting. A pivot with |p| <= r eps max|G| counts as singular and
-/// returns `Err((row, pivot))`. No allocation.
-fn lu_solve_in_place(g: &mut [f64], b: &mut [f64], r: usize) -> Result<(), (usize, f64)> {
-    let scale = g.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+/// elimination with partial pivoting. `scale` is the magnitude of the terms that formed G
+/// (for G = I + D S: max(1, max|d_i S_ij|)); a pivot with |p| <= r eps scale is zero to
+/// working precision and returns `Err((row, pivot))`. No allocation.
+fn lu_solve_in_place(
+    g: &mut [f64],
+    b: &mut [f64],
+    r: usize,
+    scale: f64,
+) -> Result<(), (usize, f64)> {
     let tol = r as f64 * f64::EPSILON * scale;
     for k in 0..r {
         let mut p = k;
@@ -455,12 +478,12 @@ mod tests {
             b[i] = (0..3).map(|j| g0[i * 3 + j] * x_true[j]).sum();
         }
         let mut g = g0;
-        lu_solve_in_place(&mut g, &mut b, 3).unwrap();
+        lu_solve_in_place(&mut g, &mut b, 3, 4.0).unwrap();
         for i in 0..3 {
             assert!((b[i] - x_true[i]).abs() < 1e-14, "{b:?}");
         }
         let mut g = [1.0, 2.0, 2.0, 4.0];
         let mut b = [1.0, 1.0];
-        assert!(lu_solve_in_place(&mut g, &mut b, 2).is_err());
+        assert!(lu_solve_in_place(&mut g, &mut b, 2, 4.0).is_err());
     }
 }
