@@ -553,8 +553,8 @@ fn static_start_is_an_equilibrium() {
     for _ in 0..200 {
         s.step(&d, &f).unwrap();
     }
-    for i in 0..n {
-        assert!((s.q()[i] - q0[i]).abs() < 1e-10 * qscale, "q drifted");
+    for (qi, q0i) in s.q().iter().zip(&q0) {
+        assert!((qi - q0i).abs() < 1e-10 * qscale, "q drifted");
     }
     assert_eq!(s.time(), 0.5 + 200.0 * 1e-4);
 }

@@ -118,7 +118,7 @@ impl SparseVec {
 }
 
 /// Deflections u_i^T q of every spring into `out` (generic helper for mesh and bearing forces:
-/// force_i = k_i(t) * out[i]). Allocation-free.
+/// `force_i = k_i(t) * out[i]`). Allocation-free.
 ///
 /// # Panics
 /// If `out.len() != springs.len()` or a spring's dimension differs from `q.len()`.

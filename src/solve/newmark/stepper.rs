@@ -249,6 +249,8 @@ impl NewmarkStepper {
     ///
     /// Allocation-free. On error (wrong lengths, non-finite result, singular r x r system) the
     /// state and the step counter are unchanged.
+    // Index loops mirror the formulas (several arrays per index).
+    #[allow(clippy::needless_range_loop)]
     pub fn step(&mut self, d: &[f64], f: &[f64]) -> Result<(), NewmarkError> {
         let (n, r) = (self.n, self.springs.len());
         check_len("d(t)", d, r)?;
@@ -430,7 +432,7 @@ fn lu_solve_in_place(
             }
         }
         let pivot = g[p * r + k];
-        if !(pivot.abs() > tol) {
+        if pivot.is_nan() || pivot.abs() <= tol {
             return Err((k, pivot));
         }
         if p != k {

@@ -148,7 +148,7 @@ pub fn static_solution(
     };
     for j in 0..n {
         let ratio = l[(j, j)] * l[(j, j)] / k[(j, j)];
-        if !(ratio >= SINGULAR_PIVOT_TOL) {
+        if ratio.is_nan() || ratio < SINGULAR_PIVOT_TOL {
             return Err(NewmarkError::SingularStiffness {
                 time: t0,
                 index: j,
