@@ -214,13 +214,13 @@ impl SpurPairGeometry {
         if !(p.root_fillet_coeff.is_finite()
             && p.root_fillet_coeff >= 0.0
             && p.root_fillet_coeff * (1.0 - alpha.sin())
-                <= p.dedendum_coeff - p.addendum_coeff + 1e-9)
+                <= p.dedendum_coeff - p.addendum_coeff + 1e-3)
         {
             return Err(ExcitationError::invalid(
                 g("root_fillet_coeff"),
                 p.root_fillet_coeff,
                 format!(
-                    "must be in [0, (h_f* - h_a*)/(1 - sin alpha) = {:.4}] (fillet within the clearance)",
+                    "must be in [0, (h_f* - h_a*)/(1 - sin alpha) = {:.4}] (fillet within the clearance, 1e-3 tolerance)",
                     (p.dedendum_coeff - p.addendum_coeff) / (1.0 - alpha.sin())
                 ),
             ));

@@ -305,9 +305,6 @@ impl TableStiffness {
                 "the table must span a positive range of s".into(),
             ));
         }
-        if s0 == 0.0 && sl == 1.0 && points[0].1 != points[n - 1].1 {
-            // Legal: a jump at the period boundary. Nothing to do.
-        }
         let s: Vec<f64> = points.iter().map(|p| p.0).collect();
         let k: Vec<f64> = points.iter().map(|p| p.1).collect();
         // Exact integral of the periodic piecewise-linear function over one period.

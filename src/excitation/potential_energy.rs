@@ -382,8 +382,8 @@ impl PotentialEnergyStiffness {
             let k = model.pair_compliance(i as f64 * du).stiffness();
             model.pair.push(k);
         }
-        // Mean over one cycle = integral of the single-pair curve over the path (every pair
-        // crosses the whole path once per... each position u is visited by exactly one pair).
+        // Mean over one cycle = integral of the single-pair curve over the path: over one
+        // cycle the pairs j = 0, 1, .. cover u = s + j in [0, eps) exactly once.
         let mut integral = 0.0;
         for i in 0..n {
             integral += 0.5 * (model.pair[i] + model.pair[i + 1]) * du;
