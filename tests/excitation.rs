@@ -387,21 +387,21 @@ fn rectangular_mean_and_double_share() {
 #[test]
 fn rectangular_and_constant_validation() {
     let msg = err_text(RectangularStiffness::from_mean_ratio(0.9, 2e8, 1.8));
-    assert_eq!(msg, "mesh.contact_ratio = 0.9: must be >= 1");
+    assert_eq!(msg, "contact_ratio = 0.9: must be >= 1");
     let e = RectangularStiffness::from_values(0.9, 1e8, 2e8).unwrap_err();
     assert_eq!(
         e.in_context("mesh.stage1").to_string(),
-        "mesh.stage1.mesh.contact_ratio = 0.9: must be >= 1"
+        "mesh.stage1.contact_ratio = 0.9: must be >= 1"
     );
     let msg = err_text(RectangularStiffness::from_values(1.6, 2e8, 1e8));
     assert!(
-        msg.starts_with("mesh.k_double_n_per_m = 100000000: must be >= k_single"),
+        msg.starts_with("k_double_n_per_m = 100000000: must be >= k_single"),
         "{msg}"
     );
     let msg = err_text(RectangularStiffness::from_mean_ratio(1.6, 2e8, 0.5));
-    assert_eq!(msg, "mesh.max_over_min = 0.5: must be finite and >= 1");
+    assert_eq!(msg, "max_over_min = 0.5: must be finite and >= 1");
     let msg = err_text(ConstantStiffness::new(0.0));
-    assert_eq!(msg, "mesh.k_n_per_m = 0: must be finite and > 0");
+    assert_eq!(msg, "k_n_per_m = 0: must be finite and > 0");
     assert_eq!(ConstantStiffness::new(2e8).unwrap().stiffness_at(0.7), 2e8);
 }
 
@@ -537,7 +537,7 @@ fn mesh_damping_closed_form() {
     let c = mesh_damping(0.05, 2e8, rp, jp, rg, jg).unwrap();
     assert!((c - 0.1 * (2e8 * me).sqrt()).abs() < 1e-9);
     let msg = err_text(mesh_damping(-0.1, 2e8, rp, jp, rg, jg));
-    assert_eq!(msg, "mesh.damping_ratio = -0.1: must be finite and >= 0");
+    assert_eq!(msg, "damping_ratio = -0.1: must be finite and >= 0");
 }
 
 /// e(s) = sum_k A_k sin(2 pi k s + phi_k); de/ds checked against a central difference.

@@ -152,7 +152,7 @@ impl IsoMeshStiffness {
         let eps = self.contact_ratio;
         if !(eps > 1.0) {
             return Err(ExcitationError::invalid(
-                "mesh.contact_ratio",
+                "contact_ratio",
                 eps,
                 "must be > 1 for the ISO rectangular wave",
             ));

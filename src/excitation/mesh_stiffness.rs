@@ -11,6 +11,10 @@
 //!
 //! Evaluation ([`MeshStiffnessModel::stiffness_at`]) never allocates; the potential-energy model
 //! precomputes its single-pair curve at construction.
+//!
+//! Parameter names in the errors of this module are relative (`contact_ratio`, `k_single_n_per_m`):
+//! the caller adds where they came from with [`super::ExcitationError::in_context`], e.g.
+//! `mesh.stage1.contact_ratio = 0.9: must be >= 1`.
 
 use std::path::Path;
 
@@ -59,7 +63,7 @@ pub struct ConstantStiffness {
 impl ConstantStiffness {
     /// `k_n_per_m` must be finite and > 0 (N/m).
     pub fn new(k_n_per_m: f64) -> Result<Self> {
-        require_positive("mesh.k_n_per_m", k_n_per_m)?;
+        require_positive("k_n_per_m", k_n_per_m)?;
         Ok(ConstantStiffness { k: k_n_per_m })
     }
 }
@@ -93,14 +97,14 @@ pub struct RectangularStiffness {
 fn check_contact_ratio(eps: f64) -> Result<()> {
     if !(eps.is_finite() && eps >= 1.0) {
         return Err(ExcitationError::invalid(
-            "mesh.contact_ratio",
+            "contact_ratio",
             eps,
             "must be >= 1",
         ));
     }
     if eps >= 2.0 {
         return Err(ExcitationError::invalid(
-            "mesh.contact_ratio",
+            "contact_ratio",
             eps,
             "must be < 2 for the rectangular model (one or two pairs in contact)",
         ));
@@ -113,11 +117,11 @@ impl RectangularStiffness {
     /// stiffnesses (N/m, 0 < k_single <= k_double).
     pub fn from_values(contact_ratio: f64, k_single: f64, k_double: f64) -> Result<Self> {
         check_contact_ratio(contact_ratio)?;
-        require_positive("mesh.k_single_n_per_m", k_single)?;
-        require_positive("mesh.k_double_n_per_m", k_double)?;
+        require_positive("k_single_n_per_m", k_single)?;
+        require_positive("k_double_n_per_m", k_double)?;
         if k_double < k_single {
             return Err(ExcitationError::invalid(
-                "mesh.k_double_n_per_m",
+                "k_double_n_per_m",
                 k_double,
                 format!("must be >= k_single_n_per_m = {k_single}"),
             ));
@@ -134,10 +138,10 @@ impl RectangularStiffness {
     /// k_single = mean / ((2 - eps) + ratio (eps - 1)), k_double = ratio k_single.
     pub fn from_mean_ratio(contact_ratio: f64, mean: f64, max_over_min: f64) -> Result<Self> {
         check_contact_ratio(contact_ratio)?;
-        require_positive("mesh.k_mean_n_per_m", mean)?;
+        require_positive("k_mean_n_per_m", mean)?;
         if !(max_over_min.is_finite() && max_over_min >= 1.0) {
             return Err(ExcitationError::invalid(
-                "mesh.max_over_min",
+                "max_over_min",
                 max_over_min,
                 "must be finite and >= 1",
             ));
@@ -241,10 +245,11 @@ pub struct TableStiffness {
 }
 
 impl TableStiffness {
-    /// From points (s (-), k (N/m)); errors name the 1-based point index.
+    /// From points (s (-), k (N/m)); errors read "table points, line <i>: ..." with i the
+    /// 1-based point index.
     pub fn from_points(points: &[(f64, f64)]) -> Result<Self> {
         Self::build(points, |i| ExcitationError::Table {
-            source_name: "mesh.table".into(),
+            source_name: "table points".into(),
             line: i + 1,
             message: String::new(),
         })
@@ -263,7 +268,7 @@ impl TableStiffness {
         };
         if points.len() < 2 {
             return Err(ExcitationError::invalid(
-                "mesh.table.points",
+                "table.points",
                 points.len(),
                 "must hold at least 2 points",
             ));
@@ -552,12 +557,12 @@ pub fn mesh_damping(
     base_radius_gear_m: f64,
     inertia_gear_kg_m2: f64,
 ) -> Result<f64> {
-    require_non_negative("mesh.damping_ratio", zeta)?;
-    require_positive("mesh.k_mean_n_per_m", k_mean_n_per_m)?;
-    require_positive("mesh.base_radius_pinion_m", base_radius_pinion_m)?;
-    require_positive("mesh.inertia_pinion_kg_m2", inertia_pinion_kg_m2)?;
-    require_positive("mesh.base_radius_gear_m", base_radius_gear_m)?;
-    require_positive("mesh.inertia_gear_kg_m2", inertia_gear_kg_m2)?;
+    require_non_negative("damping_ratio", zeta)?;
+    require_positive("k_mean_n_per_m", k_mean_n_per_m)?;
+    require_positive("base_radius_pinion_m", base_radius_pinion_m)?;
+    require_positive("inertia_pinion_kg_m2", inertia_pinion_kg_m2)?;
+    require_positive("base_radius_gear_m", base_radius_gear_m)?;
+    require_positive("inertia_gear_kg_m2", inertia_gear_kg_m2)?;
     let me = 1.0
         / (base_radius_pinion_m.powi(2) / inertia_pinion_kg_m2
             + base_radius_gear_m.powi(2) / inertia_gear_kg_m2);
