@@ -168,7 +168,7 @@ fn mesh_position_from_pinion_angle() {
     assert!((mesh_position(3.0 * TAU / 36.0 + 0.1 * TAU / 36.0, 36, 0.5) - 0.6).abs() < 1e-12);
     assert!((mesh_position(-0.25 * TAU / 36.0, 36, 0.0) - 0.75).abs() < 1e-12);
     let s = mesh_position(TAU / 29.0, 29, 0.0);
-    assert!((0.0..1.0).contains(&s) && (s < 1e-12 || s > 1.0 - 1e-12));
+    assert!((0.0..1.0).contains(&s) && !(1e-12..=1.0 - 1e-12).contains(&s));
 }
 
 // ---------------------------------------------------------------- ISO 6336-1

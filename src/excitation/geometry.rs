@@ -200,7 +200,7 @@ impl SpurPairGeometry {
         }
         require_positive(&g("addendum_coeff"), p.addendum_coeff)?;
         require_positive(&g("dedendum_coeff"), p.dedendum_coeff)?;
-        if !(p.dedendum_coeff > p.addendum_coeff) {
+        if p.dedendum_coeff <= p.addendum_coeff {
             return Err(ExcitationError::invalid(
                 g("dedendum_coeff"),
                 p.dedendum_coeff,
@@ -326,7 +326,7 @@ impl SpurPairGeometry {
         let line = a * alpha_w.sin(); // T1 T2
         let path = tan_len(&pinion) + tan_len(&gear) - line;
         let eps = path / base_pitch;
-        if !(eps >= 1.0) {
+        if eps.is_nan() || eps < 1.0 {
             return Err(ExcitationError::invalid(
                 "geometry.contact_ratio",
                 format!("{eps:.4}"),

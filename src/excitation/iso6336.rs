@@ -102,7 +102,7 @@ impl IsoMeshStiffness {
             + c[6] * x2 / zn2
             + c[7] * x1 * x1
             + c[8] * x2 * x2;
-        if !(q > 0.0) {
+        if q.is_nan() || q <= 0.0 {
             return Err(ExcitationError::invalid(
                 "iso.q_prime",
                 q,
@@ -150,7 +150,7 @@ impl IsoMeshStiffness {
     /// k_double = (c_gamma b - c' b (2 - eps)) / (eps - 1). Needs 1 < eps < 2.
     pub fn to_rectangular(&self) -> Result<RectangularStiffness> {
         let eps = self.contact_ratio;
-        if !(eps > 1.0) {
+        if eps.is_nan() || eps <= 1.0 {
             return Err(ExcitationError::invalid(
                 "contact_ratio",
                 eps,

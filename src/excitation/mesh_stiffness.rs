@@ -371,7 +371,7 @@ impl TableStiffness {
                             ))
                         }
                     };
-                    if cols[1].to_ascii_lowercase() != "k_n_per_m" {
+                    if !cols[1].eq_ignore_ascii_case("k_n_per_m") {
                         return Err(tab(
                             line_no,
                             format!("header column 2 is '{}': must be 'k_n_per_m'", cols[1]),
