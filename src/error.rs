@@ -44,3 +44,18 @@ impl Error {
 
 /// Result with the library's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
+
+impl From<crate::excitation::ExcitationError> for Error {
+    fn from(e: crate::excitation::ExcitationError) -> Self {
+        use crate::excitation::ExcitationError as E;
+        match e {
+            E::Invalid { param, value, rule } => Error::InvalidParameter {
+                key: param,
+                value,
+                rule,
+            },
+            E::Table { .. } => Error::Config(e.to_string()),
+            E::Io { path, message } => Error::Io { path, message },
+        }
+    }
+}

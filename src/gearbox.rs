@@ -1,9 +1,11 @@
-//! The two-stage gearbox as one object: configuration -> system -> assembled matrices, and
-//! the analyses on it. This is the entry point of the CLI and of library users.
+//! The two-stage gearbox as one object: configuration -> system -> assembled matrices and
+//! excitation models, and the analyses on it. This is the entry point of the CLI, the FMU
+//! and library users.
 
 use crate::assembly::Assembly;
 use crate::config::Config;
 use crate::error::Result;
+use crate::excitation::{BearingStiffness, MeshStiffness, MeshStiffnessModel, TransmissionError};
 use crate::model::System;
 use crate::solve::{modal, statics, ste};
 
@@ -14,19 +16,31 @@ pub struct Gearbox {
     pub config: Config,
     /// The general system.
     pub system: System,
-    /// Its assembled matrices.
+    /// Its assembled matrices (mean mesh stiffness).
     pub assembly: Assembly,
+    /// Mesh stiffness model per stage (N/m over the mesh cycle).
+    pub mesh_stiffness: Vec<MeshStiffness>,
+    /// Transmission error per stage (m over the mesh cycle).
+    pub transmission_error: Vec<TransmissionError>,
+    /// Bearing stiffness law (the same for the six bearings).
+    pub bearing_stiffness: BearingStiffness,
 }
 
 impl Gearbox {
-    /// Validates `config` and assembles the model.
+    /// Validates `config`, builds the excitation models and assembles the model.
     pub fn new(config: &Config) -> Result<Gearbox> {
-        let system = config.build_system()?;
+        config.validate()?;
+        let mesh_stiffness = vec![config.mesh_stiffness(0)?, config.mesh_stiffness(1)?];
+        let system =
+            config.build_system_with_means([mesh_stiffness[0].mean(), mesh_stiffness[1].mean()])?;
         let assembly = Assembly::new(&system)?;
         Ok(Gearbox {
             config: config.clone(),
             system,
             assembly,
+            transmission_error: vec![config.transmission_error(0)?, config.transmission_error(1)?],
+            bearing_stiffness: config.bearing_stiffness()?,
+            mesh_stiffness,
         })
     }
 
@@ -56,13 +70,38 @@ impl Gearbox {
         [zp1, zp2 * zp1 / zg1]
     }
 
-    /// Static transmission error of `stage` (0 or 1) over one of its mesh cycles.
+    /// Speed of each shaft relative to the input shaft (magnitude): 1, z_p1/z_g1, 1/ratio.
+    pub fn shaft_speed_ratios(&self) -> [f64; 3] {
+        let g = &self.config.gear;
+        let r1 = g.pinion1.teeth as f64 / g.gear1.teeth as f64;
+        [1.0, r1, r1 * g.pinion2.teeth as f64 / g.gear2.teeth as f64]
+    }
+
+    /// Mesh frequencies (Hz) at input speed `rpm`: z_p1 n / 60 and z_p2 n_int / 60.
+    pub fn mesh_frequencies_hz(&self, rpm: f64) -> [f64; 2] {
+        let c = self.mesh_cycles_per_input_rev();
+        [c[0] * rpm / 60.0, c[1] * rpm / 60.0]
+    }
+
+    /// Ball-pass frequency of each shaft's bearings (Hz) at input speed `rpm`.
+    pub fn ball_pass_frequencies_hz(&self, rpm: f64) -> [f64; 3] {
+        let r = self.shaft_speed_ratios();
+        let f = self.bearing_stiffness.ball_pass_factor();
+        [
+            f * r[0] * rpm / 60.0,
+            f * r[1] * rpm / 60.0,
+            f * r[2] * rpm / 60.0,
+        ]
+    }
+
+    /// Static transmission error of `stage` (0 or 1) over one of its mesh cycles, each stage
+    /// at its configured mesh phase.
     pub fn ste(&self, stage: usize, samples: usize) -> Result<ste::SteCurve> {
-        let eps = [
-            self.config.stage_geometry(0).contact_ratio,
-            self.config.stage_geometry(1).contact_ratio,
+        let phase = [
+            self.config.mesh.stage1.phase_cycles,
+            self.config.mesh.stage2.phase_cycles,
         ];
-        let k_at = |i: usize, s: f64| self.config.stage_by_index(i).stiffness_at(eps[i], s);
+        let k_at = |i: usize, s: f64| self.mesh_stiffness[i].stiffness_at(s + phase[i]);
         ste::over_cycle(
             &self.system,
             &self.assembly,

@@ -160,7 +160,30 @@ fn validation_names_key_value_and_rule() {
         (&["damping.f2_hz=50"], &["damping.f2_hz", "50"]),
         (
             &["gear.addendum_coefficient=1.6"],
-            &["contact_ratio", "[1, 2)"],
+            &["gear.dedendum_coefficient = 1.25", "tip clearance"],
+        ),
+        (
+            &[
+                "gear.addendum_coefficient=1.5",
+                "gear.dedendum_coefficient=1.8",
+            ],
+            &["contact_ratio"],
+        ),
+        (
+            &["mesh.stage2.te_amplitudes_m=[1e-6, 2e-6]"],
+            &["mesh.stage2.te_phases_deg", "one phase per amplitude"],
+        ),
+        (&["mesh.stage1.te_amplitudes_m=[-1e-6]"], &["mesh.stage1"]),
+        (
+            &["mesh.stage1.model=\"table\""],
+            &["mesh.stage1.table_file", "needs a CSV file"],
+        ),
+        (
+            &[
+                "mesh.stage1.model=\"table\"",
+                "mesh.stage1.table_file=\"/nonexistent.csv\"",
+            ],
+            &["/nonexistent.csv"],
         ),
     ];
     for (sets, needles) in cases {
@@ -174,9 +197,9 @@ fn validation_names_key_value_and_rule() {
 #[test]
 fn contact_ratios_from_geometry() {
     let c = Config::default();
-    assert!((c.stage_geometry(0).contact_ratio - 1.7664).abs() < 1e-4);
-    assert!((c.stage_geometry(1).contact_ratio - 1.7492).abs() < 1e-4);
-    let b = c.stage_geometry(0).base_radius_m;
+    assert!((c.stage_geometry(0).unwrap().contact_ratio - 1.7664).abs() < 1e-4);
+    assert!((c.stage_geometry(1).unwrap().contact_ratio - 1.7492).abs() < 1e-4);
+    let b = c.stage_geometry(0).unwrap().base_radius_m;
     assert!((b[0] - 25.372e-3).abs() < 1e-6 && (b[1] - 63.429e-3).abs() < 1e-6);
 }
 

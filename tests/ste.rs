@@ -26,9 +26,12 @@ fn rectangular_stiffness_gives_two_level_ste_with_double_contact_share() {
     let g = Gearbox::paper();
     let samples = 1000;
     for stage in 0..2 {
-        let eps = g.config.stage_geometry(stage).contact_ratio;
+        let eps = g.config.stage_geometry(stage).unwrap().contact_ratio;
         let s = g.ste(stage, samples).unwrap();
-        let (single, double) = g.config.stage_by_index(stage).single_double(eps);
+        let (single, double) = match &g.mesh_stiffness[stage] {
+            gearbox::excitation::MeshStiffness::Rectangular(r) => (r.k_single(), r.k_double()),
+            other => panic!("default model is rectangular, got {other:?}"),
+        };
         let f = gearbox::paper::STATIC_MESH_FORCES_N[stage];
         // the largest STE (single contact) and smallest (double contact) are F/k of each
         let hi = s.ste_m.iter().cloned().fold(f64::MIN, f64::max);

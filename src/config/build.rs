@@ -3,6 +3,11 @@
 
 use super::{Config, GearConfig, MeshModel, ShaftConfig, StageConfig, TorsionBoundary};
 use crate::error::{Error, Result};
+use crate::excitation::{
+    BallBearingGeometry, BearingStiffness, ConstantStiffness, IsoMeshStiffness, IsoParams,
+    MeshStiffness, MeshStiffnessModel, PotentialEnergyParams, PotentialEnergyStiffness,
+    RectangularStiffness, SpurPairGeometry, SpurPairParams, TableStiffness, TransmissionError,
+};
 use crate::model::gear::GearBody;
 use crate::model::shaft::Section;
 use crate::model::system::Torque;
@@ -46,54 +51,6 @@ pub struct StageGeometry {
     pub contact_ratio: f64,
 }
 
-/// Contact ratio of an external spur pair at standard centre distance:
-/// eps = (sqrt(ra1^2 - rb1^2) + sqrt(ra2^2 - rb2^2) - a sin(alpha)) / (pi m cos(alpha)).
-pub fn contact_ratio(
-    z1: u32,
-    z2: u32,
-    module_m: f64,
-    alpha: f64,
-    addendum_coefficient: f64,
-) -> f64 {
-    let r1 = module_m * z1 as f64 / 2.0;
-    let r2 = module_m * z2 as f64 / 2.0;
-    let (ra1, ra2) = (
-        r1 + addendum_coefficient * module_m,
-        r2 + addendum_coefficient * module_m,
-    );
-    let (rb1, rb2) = (r1 * alpha.cos(), r2 * alpha.cos());
-    let a = r1 + r2;
-    ((ra1 * ra1 - rb1 * rb1).sqrt() + (ra2 * ra2 - rb2 * rb2).sqrt() - a * alpha.sin())
-        / (PI * module_m * alpha.cos())
-}
-
-impl StageConfig {
-    /// Mesh stiffness (N/m) at position `s` in the mesh cycle (fraction of a base pitch,
-    /// any real; periodic with period 1). Rectangular model: double contact on
-    /// [0, eps - 1), single contact on [eps - 1, 1).
-    pub fn stiffness_at(&self, contact_ratio: f64, s: f64) -> f64 {
-        match self.model {
-            MeshModel::Constant => self.stiffness_n_per_m,
-            MeshModel::Rectangular => {
-                let (single, double) = self.single_double(contact_ratio);
-                if s.rem_euclid(1.0) < contact_ratio - 1.0 {
-                    double
-                } else {
-                    single
-                }
-            }
-        }
-    }
-
-    /// Single- and double-contact stiffness (N/m) of the rectangular wave whose mean over a
-    /// cycle is `stiffness_n_per_m`: mean = k_s (2 - eps) + k_d (eps - 1), k_d = ratio k_s.
-    pub fn single_double(&self, contact_ratio: f64) -> (f64, f64) {
-        let e = contact_ratio;
-        let single = self.stiffness_n_per_m / ((2.0 - e) + self.stiffness_ratio * (e - 1.0));
-        (single, self.stiffness_ratio * single)
-    }
-}
-
 impl Config {
     /// Speed ratio of the whole train, output speed = input speed / ratio.
     pub fn overall_ratio(&self) -> f64 {
@@ -131,20 +88,161 @@ impl Config {
         self.gear.pressure_angle_deg.to_radians()
     }
 
-    /// Geometry of stage `i` (0 or 1).
-    pub fn stage_geometry(&self, i: usize) -> StageGeometry {
+    /// Gear-pair parameters of stage `i` (0 or 1) from the gear data.
+    pub fn pair_params(&self, i: usize) -> SpurPairParams {
         let (_, p, g) = STAGES[i];
-        let (zp, zg) = (self.gear_by_index(p).teeth, self.gear_by_index(g).teeth);
-        let a = self.pressure_angle_rad();
-        let m = self.gear.module_m;
-        let eps = contact_ratio(zp, zg, m, a, self.gear.addendum_coefficient);
+        let gd = &self.gear;
+        SpurPairParams {
+            z_pinion: self.gear_by_index(p).teeth,
+            z_gear: self.gear_by_index(g).teeth,
+            module_m: gd.module_m,
+            pressure_angle_rad: self.pressure_angle_rad(),
+            face_width_m: gd.face_width_m,
+            addendum_coeff: gd.addendum_coefficient,
+            dedendum_coeff: gd.dedendum_coefficient,
+            root_fillet_coeff: gd.root_fillet_coefficient,
+            shift_pinion: 0.0,
+            shift_gear: 0.0,
+            centre_distance_m: None,
+        }
+    }
+
+    /// Validated involute geometry of stage `i`; errors are prefixed with `mesh.stageN`.
+    pub fn pair_geometry(&self, i: usize) -> Result<SpurPairGeometry> {
+        let (stage, p, g) = STAGES[i];
+        SpurPairGeometry::new(self.pair_params(i)).map_err(|e| {
+            let e: Error = e.into();
+            match e {
+                // name the configuration key the geometry parameter came from
+                Error::InvalidParameter { key, value, rule } => {
+                    let leaf = key.strip_prefix("geometry.").unwrap_or(&key);
+                    let key = match leaf {
+                        "z_pinion" => format!("gear.{}.teeth", GEARS[p].0),
+                        "z_gear" => format!("gear.{}.teeth", GEARS[g].0),
+                        "module_m" | "face_width_m" => format!("gear.{leaf}"),
+                        "pressure_angle_rad" => "gear.pressure_angle_deg".into(),
+                        "addendum_coeff" => "gear.addendum_coefficient".into(),
+                        "dedendum_coeff" => "gear.dedendum_coefficient".into(),
+                        "root_fillet_coeff" => "gear.root_fillet_coefficient".into(),
+                        other => format!("mesh.{stage}.{other}"),
+                    };
+                    Error::InvalidParameter { key, value, rule }
+                }
+                other => other,
+            }
+        })
+    }
+
+    /// Summary geometry of stage `i` (0 or 1).
+    pub fn stage_geometry(&self, i: usize) -> Result<StageGeometry> {
+        let geo = self.pair_geometry(i)?;
+        let eps = geo.contact_ratio();
         let configured = self.stage_by_index(i).contact_ratio;
-        StageGeometry {
-            teeth: [zp, zg],
-            base_radius_m: [m * zp as f64 * a.cos() / 2.0, m * zg as f64 * a.cos() / 2.0],
+        let (_, p, g) = STAGES[i];
+        Ok(StageGeometry {
+            teeth: [self.gear_by_index(p).teeth, self.gear_by_index(g).teeth],
+            base_radius_m: [
+                geo.base_radius(crate::excitation::Member::Pinion),
+                geo.base_radius(crate::excitation::Member::Gear),
+            ],
             contact_ratio_geometric: eps,
             contact_ratio: if configured > 0.0 { configured } else { eps },
+        })
+    }
+
+    /// The mesh stiffness model of stage `i` (N/m over the mesh cycle).
+    pub fn mesh_stiffness(&self, i: usize) -> Result<MeshStiffness> {
+        let st = self.stage_by_index(i);
+        let ctx = format!("mesh.{}", STAGES[i].0);
+        let wrap = |e: crate::excitation::ExcitationError| -> Error { e.in_context(&ctx).into() };
+        let eps = self.stage_geometry(i)?.contact_ratio;
+        Ok(match st.model {
+            MeshModel::Constant => {
+                MeshStiffness::Constant(ConstantStiffness::new(st.stiffness_n_per_m).map_err(wrap)?)
+            }
+            MeshModel::Rectangular => MeshStiffness::Rectangular(
+                RectangularStiffness::from_mean_ratio(
+                    eps,
+                    st.stiffness_n_per_m,
+                    st.stiffness_ratio,
+                )
+                .map_err(wrap)?,
+            ),
+            MeshModel::Iso6336 => {
+                let iso = IsoMeshStiffness::new(&self.pair_geometry(i)?, &IsoParams::default())
+                    .map_err(wrap)?;
+                MeshStiffness::Rectangular(iso.to_rectangular().map_err(wrap)?)
+            }
+            MeshModel::PotentialEnergy => {
+                let p = PotentialEnergyParams {
+                    youngs_modulus_pa: self.gear.youngs_modulus_pa,
+                    poisson_ratio: self.gear.poisson_ratio,
+                    bore_radius_pinion_m: self.shaft_by_index(GEARS[STAGES[i].1].1).radius_m,
+                    bore_radius_gear_m: self.shaft_by_index(GEARS[STAGES[i].2].1).radius_m,
+                    ..PotentialEnergyParams::default()
+                };
+                MeshStiffness::PotentialEnergy(Box::new(
+                    PotentialEnergyStiffness::new(&self.pair_geometry(i)?, &p).map_err(wrap)?,
+                ))
+            }
+            MeshModel::Table => {
+                if st.table_file.is_empty() {
+                    return Err(Error::invalid(
+                        format!("{ctx}.table_file"),
+                        "\"\"",
+                        "model \"table\" needs a CSV file",
+                    ));
+                }
+                let z = self.gear_by_index(STAGES[i].1).teeth;
+                MeshStiffness::Table(
+                    TableStiffness::from_csv_file(std::path::Path::new(&st.table_file), Some(z))
+                        .map_err(wrap)?,
+                )
+            }
+        })
+    }
+
+    /// Transmission error of stage `i` (m over the mesh cycle).
+    pub fn transmission_error(&self, i: usize) -> Result<TransmissionError> {
+        let st = self.stage_by_index(i);
+        let ctx = format!("mesh.{}", STAGES[i].0);
+        if st.te_amplitudes_m.len() != st.te_phases_deg.len() {
+            return Err(Error::invalid(
+                format!("{ctx}.te_phases_deg"),
+                format!("{:?}", st.te_phases_deg),
+                format!(
+                    "needs one phase per amplitude ({} amplitudes)",
+                    st.te_amplitudes_m.len()
+                ),
+            ));
         }
+        let phases: Vec<f64> = st.te_phases_deg.iter().map(|d| d.to_radians()).collect();
+        TransmissionError::new(&st.te_amplitudes_m, &phases).map_err(|e| e.in_context(&ctx).into())
+    }
+
+    /// Ball-pass factor f_b / f_shaft of the bearings (outer race, zero contact angle).
+    pub fn ball_pass_factor(&self) -> Result<f64> {
+        let b = &self.bearing;
+        BallBearingGeometry {
+            balls: b.balls,
+            ball_diameter_m: b.ball_diameter_m,
+            pitch_diameter_m: b.pitch_diameter_m,
+            contact_angle_rad: 0.0,
+        }
+        .outer_race_ball_pass_factor()
+        .map_err(|e| e.in_context("bearing").into())
+    }
+
+    /// Time-varying bearing stiffness k_b(phi) = k_bs + k_a sin(factor phi + phase).
+    pub fn bearing_stiffness(&self) -> Result<BearingStiffness> {
+        let b = &self.bearing;
+        BearingStiffness::new(
+            b.stiffness_n_per_m,
+            b.fluctuation_n_per_m,
+            self.ball_pass_factor()?,
+            b.phase_deg.to_radians(),
+        )
+        .map_err(|e| e.in_context("bearing").into())
     }
 
     /// Line-of-action direction of stage `i` (rad): alpha for stage 1 and
@@ -292,14 +390,7 @@ impl Config {
                     "must be finite and >= 1",
                 ));
             }
-            let geo = self.stage_geometry(i);
-            if st.contact_ratio != 0.0 && !(st.contact_ratio >= 1.0 && st.contact_ratio < 2.0) {
-                return Err(Error::invalid(
-                    format!("mesh.{name}.contact_ratio"),
-                    st.contact_ratio,
-                    "must be 0 (from geometry) or in [1, 2)",
-                ));
-            }
+            let geo = self.stage_geometry(i)?;
             if !(geo.contact_ratio >= 1.0 && geo.contact_ratio < 2.0) {
                 return Err(Error::invalid(
                     format!("mesh.{name}.contact_ratio"),
@@ -307,6 +398,14 @@ impl Config {
                     "contact ratio must be in [1, 2) for a spur pair with one or two tooth pairs in contact",
                 ));
             }
+            if !st.phase_cycles.is_finite() {
+                return Err(Error::invalid(
+                    format!("mesh.{name}.phase_cycles"),
+                    st.phase_cycles,
+                    "must be finite",
+                ));
+            }
+            self.transmission_error(i)?;
         }
         let b = &self.bearing;
         positive("bearing.stiffness_n_per_m", b.stiffness_n_per_m)?;
@@ -382,9 +481,20 @@ impl Config {
         Ok(())
     }
 
-    /// Validates and builds the general system.
+    /// Validates and builds the general system (building the mesh stiffness models for their
+    /// means).
     pub fn build_system(&self) -> Result<System> {
         self.validate()?;
+        let means = [
+            self.mesh_stiffness(0)?.mean(),
+            self.mesh_stiffness(1)?.mean(),
+        ];
+        self.build_system_with_means(means)
+    }
+
+    /// Builds the general system with the given mean mesh stiffnesses (N/m), validated
+    /// configuration assumed.
+    pub fn build_system_with_means(&self, means: [f64; 2]) -> Result<System> {
         let s = &self.shaft;
         let factor = s.stiffness_factor * if s.rigid { s.rigid_factor } else { 1.0 };
         let shafts: Vec<ShaftSpec> = SHAFTS
@@ -408,8 +518,8 @@ impl Config {
             })
             .collect();
         let base = [
-            self.stage_geometry(0).base_radius_m,
-            self.stage_geometry(1).base_radius_m,
+            self.stage_geometry(0)?.base_radius_m,
+            self.stage_geometry(1)?.base_radius_m,
         ];
         let gears: Vec<GearSpec> = GEARS
             .iter()
@@ -502,7 +612,7 @@ impl Config {
         // The driving torque on each pinion has the sign of its shaft's rotation sense.
         for (i, m) in sys.meshes.iter_mut().enumerate() {
             m.direction_rad = self.mesh_direction_rad(i);
-            m.stiffness_n_per_m = self.stage_by_index(i).stiffness_n_per_m;
+            m.stiffness_n_per_m = means[i];
             m.flank_sign = -sense[GEARS[m.pinion].1];
         }
         let t_out = self.load.output_torque_n_m;

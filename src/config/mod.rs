@@ -31,6 +31,8 @@ pub struct Config {
     pub boundary: BoundaryConfig,
     /// Operating point.
     pub load: LoadConfig,
+    /// Time integration.
+    pub simulation: SimulationConfig,
 }
 
 /// Shaft material and modelling options (Table 1).
@@ -120,6 +122,14 @@ pub struct GearsConfig {
     pub face_width_m: f64,
     /// Addendum coefficient h_a* (addendum = h_a* m).
     pub addendum_coefficient: f64,
+    /// Dedendum coefficient h_f* (dedendum = h_f* m).
+    pub dedendum_coefficient: f64,
+    /// Root fillet radius coefficient rho_f* of the basic rack (fillet = rho_f* m).
+    pub root_fillet_coefficient: f64,
+    /// Young's modulus of the gears (Pa), potential-energy mesh stiffness.
+    pub youngs_modulus_pa: f64,
+    /// Poisson's ratio of the gears (-), potential-energy mesh stiffness.
+    pub poisson_ratio: f64,
     /// First-stage pinion (input shaft).
     pub pinion1: GearConfig,
     /// First-stage gear (intermediate shaft).
@@ -160,6 +170,10 @@ impl Default for GearsConfig {
             pressure_angle_deg: 20.0,
             face_width_m: 0.012,
             addendum_coefficient: 1.0,
+            dedendum_coefficient: 1.25,
+            root_fillet_coefficient: 0.38,
+            youngs_modulus_pa: 2.1e11,
+            poisson_ratio: 0.3,
             pinion1: g(36, 0.16, 2e-4, 7),
             gear1: g(90, 1.3, 3.04e-3, 3),
             pinion2: g(29, 0.09, 1e-4, 7),
@@ -170,13 +184,21 @@ impl Default for GearsConfig {
 
 /// Mesh stiffness model of a stage.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "snake_case")]
 pub enum MeshModel {
     /// Constant stiffness equal to `stiffness_n_per_m`.
     Constant,
     /// Rectangular wave: double contact for the fraction eps - 1 of each mesh cycle, with
     /// mean `stiffness_n_per_m` and double/single ratio `stiffness_ratio`.
     Rectangular,
+    /// ISO 6336-1 method B: rectangular wave with single-pair stiffness c' b and mean
+    /// c_gamma_alpha b from the gear data.
+    Iso6336,
+    /// Potential-energy method (bending, shear, axial, Hertz, Sainsot fillet foundation)
+    /// from the gear geometry.
+    PotentialEnergy,
+    /// Table read from the CSV file `table_file` (s or pinion angle -> N/m).
+    Table,
 }
 
 /// Gear meshes.
@@ -185,6 +207,8 @@ pub enum MeshModel {
 pub struct MeshesConfig {
     /// Two-stage phase angle beta (deg), 54..=306: alpha_2 = beta - 90 deg + alpha.
     pub phase_angle_deg: f64,
+    /// Tooth separation: the mesh force is zero while the deflection opens (dynamics).
+    pub separation: bool,
     /// First stage.
     pub stage1: StageConfig,
     /// Second stage.
@@ -203,6 +227,16 @@ pub struct StageConfig {
     pub stiffness_ratio: f64,
     /// Contact ratio; 0 = from the gear geometry.
     pub contact_ratio: f64,
+    /// CSV file of the table model (columns `s,k_n_per_m` or `pinion_angle_rad,k_n_per_m`).
+    pub table_file: String,
+    /// Mesh phase: position in the mesh cycle at zero pinion angle (fraction of a cycle).
+    pub phase_cycles: f64,
+    /// Mesh damping ratio zeta of the pair's torsional mesh mode (-); 0 = none.
+    pub damping_ratio: f64,
+    /// Transmission error amplitudes of the mesh harmonics 1, 2, ... (m).
+    pub te_amplitudes_m: Vec<f64>,
+    /// Transmission error phases of those harmonics (deg).
+    pub te_phases_deg: Vec<f64>,
 }
 
 impl Default for StageConfig {
@@ -212,6 +246,11 @@ impl Default for StageConfig {
             stiffness_n_per_m: 2.4e8,
             stiffness_ratio: 1.8,
             contact_ratio: 0.0,
+            table_file: String::new(),
+            phase_cycles: 0.0,
+            damping_ratio: 0.0,
+            te_amplitudes_m: vec![2e-6],
+            te_phases_deg: vec![0.0],
         }
     }
 }
@@ -220,6 +259,7 @@ impl Default for MeshesConfig {
     fn default() -> Self {
         MeshesConfig {
             phase_angle_deg: 180.0,
+            separation: false,
             stage1: StageConfig::default(),
             stage2: StageConfig::default(),
         }
@@ -354,6 +394,49 @@ impl Default for LoadConfig {
         LoadConfig {
             output_torque_n_m: 100.0,
             input_speed_rpm: 500.0,
+        }
+    }
+}
+
+/// How the gearbox is driven in a time simulation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Drive {
+    /// Input speed prescribed (nominal rotation at `load.input_speed_rpm`), the boundary's
+    /// static torques acting: the paper's case.
+    Speed,
+    /// Input torque and load torque applied, the rigid rotation integrated (needs
+    /// `boundary.torsion` = "free" or "inertias").
+    Torque,
+}
+
+/// Time integration (Newmark) and the simulated window.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimulationConfig {
+    /// "speed" or "torque".
+    pub drive: Drive,
+    /// Newmark time step (s).
+    pub time_step_s: f64,
+    /// Simulated duration (s).
+    pub duration_s: f64,
+    /// Initial transient excluded from the statistics (s).
+    pub discard_s: f64,
+    /// Newmark beta (-), 0 < beta <= 0.5.
+    pub newmark_beta: f64,
+    /// Newmark gamma (-), >= 0.5.
+    pub newmark_gamma: f64,
+}
+
+impl Default for SimulationConfig {
+    fn default() -> Self {
+        SimulationConfig {
+            drive: Drive::Speed,
+            time_step_s: 1e-5,
+            duration_s: 1.2,
+            discard_s: 0.2,
+            newmark_beta: 0.25,
+            newmark_gamma: 0.5,
         }
     }
 }
