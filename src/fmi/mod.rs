@@ -1,1 +1,351 @@
-//! FMI 2.0 Co-Simulation layer (placeholder).
+//! Generic FMI 2.0 Co-Simulation layer: turns a [`CoSimModel`] into the 34 C functions of an
+//! FMU binary.
+//!
+//! ```text
+//! importer ──C ABI──> export_fmi2!(Model)   #[no_mangle] extern "C" fn fmi2DoStep ...
+//!                        │  (generated, one line each)
+//!                        v
+//!                     ffi.rs                pointers -> slices/strings, catch_unwind (all unsafe here)
+//!                        v
+//!                     instance.rs           state machine (machine.rs), argument rules,
+//!                        │                  status escalation, time, FMU states (state.rs),
+//!                        │                  logging (logger.rs)
+//!                        v
+//!                     CoSimModel            the model: variable table (variables.rs),
+//!                                           get/set by value reference, do_step, save/restore
+//! ```
+//!
+//! Usage, in the crate that builds the FMU's shared library:
+//!
+//! ```ignore
+//! gearbox::export_fmi2!(MyModel);
+//! ```
+//!
+//! Behaviour that importers rely on (see `docs/FMI.md`):
+//! - `fmi2Instantiate` returns NULL (logging why, when there is a logger) for a NULL/empty
+//!   instance name, a wrong GUID, a model-exchange request, NULL callbacks or logger. It copies
+//!   all strings, accepts a NULL resource location and any `file:` URI form; it never calls the
+//!   memory callbacks.
+//! - A call the state table forbids, or with bad arguments, returns fmi2Error with a log line
+//!   such as `fmi2DoStep: illegal call sequence (state: Instantiated)` and changes nothing; a
+//!   failed computation returns fmi2Error and puts the instance in state Error; see
+//!   [`machine::Failure`].
+//! - A panic never crosses the C boundary: it is logged and the instance enters Error (Fatal
+//!   when it happens in `fmi2Reset` / `fmi2SetFMUstate`).
+//! - No globals, no thread-locals: instances are independent and may move between threads.
+//! - `fmi2DoStep` checks the communication point with a tolerance and never accumulates time;
+//!   it never returns fmi2Discard or fmi2Pending.
+//! - FMU states hold the state-machine state, time, experiment, all variable values and the
+//!   model's bytes; serialised states carry magic, version, size, GUID and a checksum.
+//! - Directional derivatives and input/output derivatives are not supported (fmi2Error).
+
+pub mod cosim;
+pub mod ffi;
+pub mod instance;
+pub mod logger;
+pub mod machine;
+pub mod resources;
+pub mod state;
+pub mod types;
+pub mod variables;
+pub mod xml;
+
+pub use cosim::{CoSimModel, Experiment, ModelError, Phase};
+pub use logger::{LogCategory, LOG_CATEGORIES};
+pub use variables::{Causality, Initial, Start, ValueRef, VarType, Variability, VariableSpec};
+
+/// Exports the 34 FMI 2.0 common and co-simulation functions for a [`CoSimModel`].
+///
+/// - `export_fmi2!(Model);` defines `#[no_mangle] pub unsafe extern "C" fn fmi2GetTypesPlatform`
+///   ... `fmi2GetStringStatus` at the call site: the symbols of the FMU's shared library.
+///   Use it once per linked binary (the C names are global).
+/// - `export_fmi2!(Model, mod name);` defines the same functions, unmangled names but without
+///   `#[no_mangle]`, inside `pub mod name`: for calling a second model in-process (tests) in a
+///   binary that already exports the C symbols.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        $crate::__export_fmi2_items!($model; #[unsafe(no_mangle)]);
+    };
+    ($model:ty, mod $name:ident) => {
+        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        pub mod $name {
+            use super::*;
+            $crate::__export_fmi2_items!($model;);
+        }
+    };
+}
+
+/// Implementation detail of [`export_fmi2!`].
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __export_fmi2_items {
+    ($model:ty; $($attr:tt)*) => {
+        // SAFETY (all functions below): the arguments come from the importer, bound by the FMI
+        // 2.0 calling contract; the generic functions in `gearbox::fmi::ffi` check NULL
+        // pointers, counts and the state machine before using anything.
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const ::std::os::raw::c_char {
+            $crate::fmi::ffi::get_types_platform()
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2GetVersion() -> *const ::std::os::raw::c_char {
+            $crate::fmi::ffi::get_version()
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2SetDebugLogging(
+            c: $crate::fmi::types::fmi2Component,
+            logging_on: $crate::fmi::types::fmi2Boolean,
+            n_categories: usize,
+            categories: *const $crate::fmi::types::fmi2String,
+        ) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: see above.
+            unsafe { $crate::fmi::ffi::set_debug_logging::<$model>(c, logging_on, n_categories, categories) }
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2Instantiate(
+            instance_name: $crate::fmi::types::fmi2String,
+            fmu_type: $crate::fmi::types::fmi2Type,
+            guid: $crate::fmi::types::fmi2String,
+            resource_location: $crate::fmi::types::fmi2String,
+            functions: *const $crate::fmi::types::fmi2CallbackFunctions,
+            visible: $crate::fmi::types::fmi2Boolean,
+            logging_on: $crate::fmi::types::fmi2Boolean,
+        ) -> $crate::fmi::types::fmi2Component {
+            if !cfg!(test) {
+                $crate::fmi::ffi::silence_panic_output();
+            }
+            // SAFETY: see above.
+            unsafe {
+                $crate::fmi::ffi::instantiate::<$model>(
+                    instance_name, fmu_type, guid, resource_location, functions, visible, logging_on,
+                )
+            }
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2FreeInstance(c: $crate::fmi::types::fmi2Component) {
+            // SAFETY: see above.
+            unsafe { $crate::fmi::ffi::free_instance::<$model>(c) }
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2SetupExperiment(
+            c: $crate::fmi::types::fmi2Component,
+            tolerance_defined: $crate::fmi::types::fmi2Boolean,
+            tolerance: f64,
+            start_time: f64,
+            stop_time_defined: $crate::fmi::types::fmi2Boolean,
+            stop_time: f64,
+        ) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: see above.
+            unsafe {
+                $crate::fmi::ffi::setup_experiment::<$model>(
+                    c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time,
+                )
+            }
+        }
+
+        $crate::__export_fmi2_items!(@simple $model; $($attr)*;
+            fmi2EnterInitializationMode => enter_initialization_mode,
+            fmi2ExitInitializationMode => exit_initialization_mode,
+            fmi2Terminate => terminate,
+            fmi2Reset => reset,
+            fmi2CancelStep => cancel_step,
+        );
+
+        $crate::__export_fmi2_items!(@array $model; $($attr)*;
+            fmi2GetReal => get_real(*mut f64),
+            fmi2GetInteger => get_integer(*mut $crate::fmi::types::fmi2Integer),
+            fmi2GetBoolean => get_boolean(*mut $crate::fmi::types::fmi2Boolean),
+            fmi2GetString => get_string(*mut $crate::fmi::types::fmi2String),
+            fmi2SetReal => set_real(*const f64),
+            fmi2SetInteger => set_integer(*const $crate::fmi::types::fmi2Integer),
+            fmi2SetBoolean => set_boolean(*const $crate::fmi::types::fmi2Boolean),
+            fmi2SetString => set_string(*const $crate::fmi::types::fmi2String),
+        );
+
+        $crate::__export_fmi2_items!(@status $model; $($attr)*;
+            fmi2GetStatus => get_status($crate::fmi::types::fmi2Status),
+            fmi2GetRealStatus => get_real_status(f64),
+            fmi2GetIntegerStatus => get_integer_status($crate::fmi::types::fmi2Integer),
+            fmi2GetBooleanStatus => get_boolean_status($crate::fmi::types::fmi2Boolean),
+            fmi2GetStringStatus => get_string_status($crate::fmi::types::fmi2String),
+        );
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2GetFMUstate(
+            c: $crate::fmi::types::fmi2Component,
+            state: *mut $crate::fmi::types::fmi2FMUstate,
+        ) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: see above.
+            unsafe { $crate::fmi::ffi::get_fmu_state::<$model>(c, state) }
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2SetFMUstate(
+            c: $crate::fmi::types::fmi2Component,
+            state: $crate::fmi::types::fmi2FMUstate,
+        ) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: see above.
+            unsafe { $crate::fmi::ffi::set_fmu_state::<$model>(c, state) }
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2FreeFMUstate(
+            c: $crate::fmi::types::fmi2Component,
+            state: *mut $crate::fmi::types::fmi2FMUstate,
+        ) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: see above.
+            unsafe { $crate::fmi::ffi::free_fmu_state::<$model>(c, state) }
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+            c: $crate::fmi::types::fmi2Component,
+            state: $crate::fmi::types::fmi2FMUstate,
+            size: *mut usize,
+        ) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: see above.
+            unsafe { $crate::fmi::ffi::serialized_fmu_state_size::<$model>(c, state, size) }
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2SerializeFMUstate(
+            c: $crate::fmi::types::fmi2Component,
+            state: $crate::fmi::types::fmi2FMUstate,
+            serialized_state: *mut $crate::fmi::types::fmi2Byte,
+            size: usize,
+        ) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: see above.
+            unsafe { $crate::fmi::ffi::serialize_fmu_state::<$model>(c, state, serialized_state, size) }
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+            c: $crate::fmi::types::fmi2Component,
+            serialized_state: *const $crate::fmi::types::fmi2Byte,
+            size: usize,
+            state: *mut $crate::fmi::types::fmi2FMUstate,
+        ) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: see above.
+            unsafe { $crate::fmi::ffi::deserialize_fmu_state::<$model>(c, serialized_state, size, state) }
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+            c: $crate::fmi::types::fmi2Component,
+            _unknown_refs: *const $crate::fmi::types::fmi2ValueReference,
+            _n_unknown: usize,
+            _known_refs: *const $crate::fmi::types::fmi2ValueReference,
+            _n_known: usize,
+            _dv_known: *const f64,
+            _dv_unknown: *mut f64,
+        ) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: see above.
+            unsafe { $crate::fmi::ffi::get_directional_derivative::<$model>(c) }
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+            c: $crate::fmi::types::fmi2Component,
+            _vr: *const $crate::fmi::types::fmi2ValueReference,
+            _nvr: usize,
+            _order: *const $crate::fmi::types::fmi2Integer,
+            _value: *const f64,
+        ) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: see above.
+            unsafe { $crate::fmi::ffi::set_real_input_derivatives::<$model>(c) }
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+            c: $crate::fmi::types::fmi2Component,
+            _vr: *const $crate::fmi::types::fmi2ValueReference,
+            _nvr: usize,
+            _order: *const $crate::fmi::types::fmi2Integer,
+            _value: *mut f64,
+        ) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: see above.
+            unsafe { $crate::fmi::ffi::get_real_output_derivatives::<$model>(c) }
+        }
+
+        $($attr)*
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub unsafe extern "C" fn fmi2DoStep(
+            c: $crate::fmi::types::fmi2Component,
+            current_communication_point: f64,
+            communication_step_size: f64,
+            no_set_fmu_state_prior_to_current_point: $crate::fmi::types::fmi2Boolean,
+        ) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: see above.
+            unsafe {
+                $crate::fmi::ffi::do_step::<$model>(
+                    c, current_communication_point, communication_step_size,
+                    no_set_fmu_state_prior_to_current_point,
+                )
+            }
+        }
+    };
+
+    (@simple $model:ty; $($attr:tt)*; $($cname:ident => $fname:ident,)*) => {
+        $(
+            $($attr)*
+            #[allow(non_snake_case, clippy::missing_safety_doc)]
+            pub unsafe extern "C" fn $cname(c: $crate::fmi::types::fmi2Component) -> $crate::fmi::types::fmi2Status {
+                // SAFETY: see above.
+                unsafe { $crate::fmi::ffi::$fname::<$model>(c) }
+            }
+        )*
+    };
+
+    (@array $model:ty; $($attr:tt)*; $($cname:ident => $fname:ident($vt:ty),)*) => {
+        $(
+            $($attr)*
+            #[allow(non_snake_case, clippy::missing_safety_doc)]
+            pub unsafe extern "C" fn $cname(
+                c: $crate::fmi::types::fmi2Component,
+                vr: *const $crate::fmi::types::fmi2ValueReference,
+                nvr: usize,
+                value: $vt,
+            ) -> $crate::fmi::types::fmi2Status {
+                // SAFETY: see above.
+                unsafe { $crate::fmi::ffi::$fname::<$model>(c, vr, nvr, value) }
+            }
+        )*
+    };
+
+    (@status $model:ty; $($attr:tt)*; $($cname:ident => $fname:ident($vt:ty),)*) => {
+        $(
+            $($attr)*
+            #[allow(non_snake_case, clippy::missing_safety_doc)]
+            pub unsafe extern "C" fn $cname(
+                c: $crate::fmi::types::fmi2Component,
+                kind: $crate::fmi::types::fmi2StatusKind,
+                value: *mut $vt,
+            ) -> $crate::fmi::types::fmi2Status {
+                // SAFETY: see above.
+                unsafe { $crate::fmi::ffi::$fname::<$model>(c, kind, value) }
+            }
+        )*
+    };
+}
