@@ -872,7 +872,7 @@ mod tests {
                     .last()
                     .unwrap()
                     .2
-                    .contains("not a Integer variable")
+                    .contains("not of type Integer")
         );
     }
 

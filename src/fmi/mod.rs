@@ -65,14 +65,27 @@ pub use variables::{Causality, Initial, Start, ValueRef, VarType, Variability, V
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
-        $crate::__export_fmi2_items!($model; #[unsafe(no_mangle)]);
+        $crate::__export_fmi2_items!($model; mangle);
     };
     ($model:ty, mod $name:ident) => {
         #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
         pub mod $name {
             use super::*;
-            $crate::__export_fmi2_items!($model;);
+            $crate::__export_fmi2_items!($model; plain);
         }
+    };
+}
+
+/// Implementation detail of [`export_fmi2!`]: the item, with `#[no_mangle]` for `mangle`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_fn {
+    (mangle; $item:item) => {
+        #[unsafe(no_mangle)]
+        $item
+    };
+    (plain; $item:item) => {
+        $item
     };
 }
 
@@ -80,24 +93,66 @@ macro_rules! export_fmi2 {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __export_fmi2_items {
-    ($model:ty; $($attr:tt)*) => {
+    (@simple $model:ty; $mode:ident; $($cname:ident => $fname:ident,)*) => {
+        $(
+            $crate::__fmi2_fn! { $mode;
+            #[allow(non_snake_case, clippy::missing_safety_doc)]
+            pub unsafe extern "C" fn $cname(c: $crate::fmi::types::fmi2Component) -> $crate::fmi::types::fmi2Status {
+                // SAFETY: see above.
+                unsafe { $crate::fmi::ffi::$fname::<$model>(c) }
+            } }
+        )*
+    };
+
+    (@array $model:ty; $mode:ident; $($cname:ident => $fname:ident($vt:ty),)*) => {
+        $(
+            $crate::__fmi2_fn! { $mode;
+            #[allow(non_snake_case, clippy::missing_safety_doc)]
+            pub unsafe extern "C" fn $cname(
+                c: $crate::fmi::types::fmi2Component,
+                vr: *const $crate::fmi::types::fmi2ValueReference,
+                nvr: usize,
+                value: $vt,
+            ) -> $crate::fmi::types::fmi2Status {
+                // SAFETY: see above.
+                unsafe { $crate::fmi::ffi::$fname::<$model>(c, vr, nvr, value) }
+            } }
+        )*
+    };
+
+    (@status $model:ty; $mode:ident; $($cname:ident => $fname:ident($vt:ty),)*) => {
+        $(
+            $crate::__fmi2_fn! { $mode;
+            #[allow(non_snake_case, clippy::missing_safety_doc)]
+            pub unsafe extern "C" fn $cname(
+                c: $crate::fmi::types::fmi2Component,
+                kind: $crate::fmi::types::fmi2StatusKind,
+                value: *mut $vt,
+            ) -> $crate::fmi::types::fmi2Status {
+                // SAFETY: see above.
+                unsafe { $crate::fmi::ffi::$fname::<$model>(c, kind, value) }
+            } }
+        )*
+    };
+
+    ($model:ty; $mode:ident) => {
         // SAFETY (all functions below): the arguments come from the importer, bound by the FMI
         // 2.0 calling contract; the generic functions in `gearbox::fmi::ffi` check NULL
         // pointers, counts and the state machine before using anything.
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const ::std::os::raw::c_char {
             $crate::fmi::ffi::get_types_platform()
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2GetVersion() -> *const ::std::os::raw::c_char {
             $crate::fmi::ffi::get_version()
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2SetDebugLogging(
             c: $crate::fmi::types::fmi2Component,
@@ -107,9 +162,9 @@ macro_rules! __export_fmi2_items {
         ) -> $crate::fmi::types::fmi2Status {
             // SAFETY: see above.
             unsafe { $crate::fmi::ffi::set_debug_logging::<$model>(c, logging_on, n_categories, categories) }
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2Instantiate(
             instance_name: $crate::fmi::types::fmi2String,
@@ -129,16 +184,16 @@ macro_rules! __export_fmi2_items {
                     instance_name, fmu_type, guid, resource_location, functions, visible, logging_on,
                 )
             }
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2FreeInstance(c: $crate::fmi::types::fmi2Component) {
             // SAFETY: see above.
             unsafe { $crate::fmi::ffi::free_instance::<$model>(c) }
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2SetupExperiment(
             c: $crate::fmi::types::fmi2Component,
@@ -154,9 +209,9 @@ macro_rules! __export_fmi2_items {
                     c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time,
                 )
             }
-        }
+        } }
 
-        $crate::__export_fmi2_items!(@simple $model; $($attr)*;
+        $crate::__export_fmi2_items!(@simple $model; $mode;
             fmi2EnterInitializationMode => enter_initialization_mode,
             fmi2ExitInitializationMode => exit_initialization_mode,
             fmi2Terminate => terminate,
@@ -164,7 +219,7 @@ macro_rules! __export_fmi2_items {
             fmi2CancelStep => cancel_step,
         );
 
-        $crate::__export_fmi2_items!(@array $model; $($attr)*;
+        $crate::__export_fmi2_items!(@array $model; $mode;
             fmi2GetReal => get_real(*mut f64),
             fmi2GetInteger => get_integer(*mut $crate::fmi::types::fmi2Integer),
             fmi2GetBoolean => get_boolean(*mut $crate::fmi::types::fmi2Boolean),
@@ -175,7 +230,7 @@ macro_rules! __export_fmi2_items {
             fmi2SetString => set_string(*const $crate::fmi::types::fmi2String),
         );
 
-        $crate::__export_fmi2_items!(@status $model; $($attr)*;
+        $crate::__export_fmi2_items!(@status $model; $mode;
             fmi2GetStatus => get_status($crate::fmi::types::fmi2Status),
             fmi2GetRealStatus => get_real_status(f64),
             fmi2GetIntegerStatus => get_integer_status($crate::fmi::types::fmi2Integer),
@@ -183,7 +238,7 @@ macro_rules! __export_fmi2_items {
             fmi2GetStringStatus => get_string_status($crate::fmi::types::fmi2String),
         );
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2GetFMUstate(
             c: $crate::fmi::types::fmi2Component,
@@ -191,9 +246,9 @@ macro_rules! __export_fmi2_items {
         ) -> $crate::fmi::types::fmi2Status {
             // SAFETY: see above.
             unsafe { $crate::fmi::ffi::get_fmu_state::<$model>(c, state) }
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2SetFMUstate(
             c: $crate::fmi::types::fmi2Component,
@@ -201,9 +256,9 @@ macro_rules! __export_fmi2_items {
         ) -> $crate::fmi::types::fmi2Status {
             // SAFETY: see above.
             unsafe { $crate::fmi::ffi::set_fmu_state::<$model>(c, state) }
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2FreeFMUstate(
             c: $crate::fmi::types::fmi2Component,
@@ -211,9 +266,9 @@ macro_rules! __export_fmi2_items {
         ) -> $crate::fmi::types::fmi2Status {
             // SAFETY: see above.
             unsafe { $crate::fmi::ffi::free_fmu_state::<$model>(c, state) }
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
             c: $crate::fmi::types::fmi2Component,
@@ -222,9 +277,9 @@ macro_rules! __export_fmi2_items {
         ) -> $crate::fmi::types::fmi2Status {
             // SAFETY: see above.
             unsafe { $crate::fmi::ffi::serialized_fmu_state_size::<$model>(c, state, size) }
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2SerializeFMUstate(
             c: $crate::fmi::types::fmi2Component,
@@ -234,9 +289,9 @@ macro_rules! __export_fmi2_items {
         ) -> $crate::fmi::types::fmi2Status {
             // SAFETY: see above.
             unsafe { $crate::fmi::ffi::serialize_fmu_state::<$model>(c, state, serialized_state, size) }
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             c: $crate::fmi::types::fmi2Component,
@@ -246,9 +301,9 @@ macro_rules! __export_fmi2_items {
         ) -> $crate::fmi::types::fmi2Status {
             // SAFETY: see above.
             unsafe { $crate::fmi::ffi::deserialize_fmu_state::<$model>(c, serialized_state, size, state) }
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
             c: $crate::fmi::types::fmi2Component,
@@ -261,9 +316,9 @@ macro_rules! __export_fmi2_items {
         ) -> $crate::fmi::types::fmi2Status {
             // SAFETY: see above.
             unsafe { $crate::fmi::ffi::get_directional_derivative::<$model>(c) }
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
             c: $crate::fmi::types::fmi2Component,
@@ -274,9 +329,9 @@ macro_rules! __export_fmi2_items {
         ) -> $crate::fmi::types::fmi2Status {
             // SAFETY: see above.
             unsafe { $crate::fmi::ffi::set_real_input_derivatives::<$model>(c) }
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
             c: $crate::fmi::types::fmi2Component,
@@ -287,9 +342,9 @@ macro_rules! __export_fmi2_items {
         ) -> $crate::fmi::types::fmi2Status {
             // SAFETY: see above.
             unsafe { $crate::fmi::ffi::get_real_output_derivatives::<$model>(c) }
-        }
+        } }
 
-        $($attr)*
+        $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2DoStep(
             c: $crate::fmi::types::fmi2Component,
@@ -304,48 +359,6 @@ macro_rules! __export_fmi2_items {
                     no_set_fmu_state_prior_to_current_point,
                 )
             }
-        }
-    };
-
-    (@simple $model:ty; $($attr:tt)*; $($cname:ident => $fname:ident,)*) => {
-        $(
-            $($attr)*
-            #[allow(non_snake_case, clippy::missing_safety_doc)]
-            pub unsafe extern "C" fn $cname(c: $crate::fmi::types::fmi2Component) -> $crate::fmi::types::fmi2Status {
-                // SAFETY: see above.
-                unsafe { $crate::fmi::ffi::$fname::<$model>(c) }
-            }
-        )*
-    };
-
-    (@array $model:ty; $($attr:tt)*; $($cname:ident => $fname:ident($vt:ty),)*) => {
-        $(
-            $($attr)*
-            #[allow(non_snake_case, clippy::missing_safety_doc)]
-            pub unsafe extern "C" fn $cname(
-                c: $crate::fmi::types::fmi2Component,
-                vr: *const $crate::fmi::types::fmi2ValueReference,
-                nvr: usize,
-                value: $vt,
-            ) -> $crate::fmi::types::fmi2Status {
-                // SAFETY: see above.
-                unsafe { $crate::fmi::ffi::$fname::<$model>(c, vr, nvr, value) }
-            }
-        )*
-    };
-
-    (@status $model:ty; $($attr:tt)*; $($cname:ident => $fname:ident($vt:ty),)*) => {
-        $(
-            $($attr)*
-            #[allow(non_snake_case, clippy::missing_safety_doc)]
-            pub unsafe extern "C" fn $cname(
-                c: $crate::fmi::types::fmi2Component,
-                kind: $crate::fmi::types::fmi2StatusKind,
-                value: *mut $vt,
-            ) -> $crate::fmi::types::fmi2Status {
-                // SAFETY: see above.
-                unsafe { $crate::fmi::ffi::$fname::<$model>(c, kind, value) }
-            }
-        )*
+        } }
     };
 }

@@ -608,7 +608,7 @@ impl VariableIndex {
             ))
         } else {
             Err(format!(
-                "value reference {vr} is not a {} variable (it is {})",
+                "value reference {vr} is not of type {} (it is {})",
                 ty.name(),
                 others.join(", ")
             ))
