@@ -1254,3 +1254,68 @@ fn logging_follows_logging_on_and_set_debug_logging() {
         );
     }
 }
+
+// The non-`#[no_mangle]` form of the macro, for a binary that already exports the C names.
+gearbox::export_fmi2!(Oscillator, mod plain_exports);
+
+#[test]
+fn module_form_of_the_macro_works_alongside() {
+    let s = unsafe { CStr::from_ptr(plain_exports::fmi2GetVersion()) };
+    assert_eq!(s.to_str().unwrap(), "2.0");
+    let log = Log::default();
+    let cb = callbacks(&log);
+    let guid = CString::new(GUID).unwrap();
+    let c = unsafe {
+        plain_exports::fmi2Instantiate(
+            c"p".as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    };
+    assert!(!c.is_null());
+    assert_eq!(
+        unsafe { plain_exports::fmi2EnterInitializationMode(c) },
+        Status::OK
+    );
+    unsafe { plain_exports::fmi2FreeInstance(c) };
+}
+
+#[test]
+fn model_description_fragments_are_well_formed() {
+    use gearbox::fmi::xml;
+    let body = format!(
+        "<fmiModelDescription>{}{}</fmiModelDescription>",
+        xml::log_categories(&gearbox::fmi::LOG_CATEGORIES),
+        xml::model_variables_and_structure(Oscillator::variables())
+    );
+    let mut reader = quick_xml::Reader::from_str(&body);
+    let mut scalars = 0;
+    loop {
+        match reader.read_event().expect("well-formed XML") {
+            quick_xml::events::Event::Start(e) if e.name().as_ref() == "ScalarVariable" => {
+                scalars += 1
+            }
+            quick_xml::events::Event::Eof => break,
+            _ => {}
+        }
+    }
+    assert_eq!(scalars, VARIABLES.len());
+    let outputs = body
+        .split("<Outputs>")
+        .nth(1)
+        .unwrap()
+        .split("</Outputs>")
+        .next()
+        .unwrap();
+    // output.position, output.velocity, output.steps, resources: indices 6, 7, 9, 12.
+    let idx: Vec<&str> = outputs
+        .split("index=\"")
+        .skip(1)
+        .map(|s| s.split('"').next().unwrap())
+        .collect();
+    assert_eq!(idx, ["6", "7", "9", "12"]);
+}

@@ -1,1 +1,221 @@
-//! modelDescription.xml fragments (to do).
+//! The parts of `modelDescription.xml` that follow from the variable table and the logger:
+//! `<LogCategories>`, `<ModelVariables>` and `<ModelStructure>` (FMI 2.0.5 sections 2.2.4,
+//! 2.2.7, 2.2.8). The surrounding `<fmiModelDescription>`, `<CoSimulation>`,
+//! `<UnitDefinitions>`, `<TypeDefinitions>` and `<DefaultExperiment>` belong to the packaging.
+
+use std::io;
+
+use quick_xml::Writer;
+
+use super::logger::LogCategory;
+use super::variables::{Causality, Initial, Start, VarType, VariableSpec};
+
+type W = Writer<Vec<u8>>;
+
+/// `xs:double` text that reads back to the same f64 (Rust's shortest round-trip form).
+fn real_text(x: f64) -> String {
+    format!("{x:?}")
+}
+
+/// `<LogCategories>` with one `<Category>` per entry.
+pub fn log_categories(categories: &[LogCategory]) -> String {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    let written: io::Result<()> = (|| {
+        w.create_element("LogCategories").write_inner_content(|w| {
+            for c in categories {
+                w.create_element("Category")
+                    .with_attribute(("name", c.name))
+                    .with_attribute(("description", c.description))
+                    .write_empty()?;
+            }
+            Ok(())
+        })?;
+        Ok(())
+    })();
+    written.expect("writing to a Vec cannot fail");
+    String::from_utf8(w.into_inner()).expect("UTF-8 in, UTF-8 out")
+}
+
+fn scalar_variable(w: &mut W, v: &VariableSpec) -> io::Result<()> {
+    let mut e = w
+        .create_element("ScalarVariable")
+        .with_attribute(("name", v.name))
+        .with_attribute(("valueReference", v.vr.to_string().as_str()));
+    if !v.description.is_empty() {
+        e = e.with_attribute(("description", v.description));
+    }
+    e = e
+        .with_attribute(("causality", v.causality.name()))
+        .with_attribute(("variability", v.variability.name()));
+    if let Some(i) = v.initial {
+        e = e.with_attribute(("initial", i.name()));
+    }
+    e.write_inner_content(|w| {
+        let mut t = w.create_element(v.var_type.name());
+        for (key, value) in [
+            ("declaredType", v.declared_type),
+            ("unit", v.unit),
+            ("displayUnit", v.display_unit),
+        ] {
+            if let Some(value) = value {
+                t = t.with_attribute((key, value));
+            }
+        }
+        let number = |x: f64| {
+            if v.var_type == VarType::Integer {
+                format!("{}", x as i64)
+            } else {
+                real_text(x)
+            }
+        };
+        if let Some(lo) = v.min {
+            t = t.with_attribute(("min", number(lo).as_str()));
+        }
+        if let Some(hi) = v.max {
+            t = t.with_attribute(("max", number(hi).as_str()));
+        }
+        let start = v.start.map(|s| match s {
+            Start::Real(x) => real_text(x),
+            Start::Integer(i) => i.to_string(),
+            Start::Boolean(b) => b.to_string(),
+            Start::String(s) => s.to_string(),
+        });
+        if let Some(start) = start {
+            t = t.with_attribute(("start", start.as_str()));
+        }
+        t.write_empty()?;
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// Whether the variable belongs in `<InitialUnknowns>` (co-simulation): outputs with
+/// initial approx/calculated, and calculated parameters.
+fn is_initial_unknown(v: &VariableSpec) -> bool {
+    match v.causality {
+        Causality::Output => matches!(
+            v.effective_initial(),
+            Some(Initial::Approx | Initial::Calculated)
+        ),
+        Causality::CalculatedParameter => true,
+        _ => false,
+    }
+}
+
+/// `<ModelVariables>` (table order, so the 1-based `index` is the table position + 1) followed
+/// by `<ModelStructure>` with `<Outputs>` and `<InitialUnknowns>` (no dependency lists, which
+/// means "depends on everything").
+pub fn model_variables_and_structure(vars: &[VariableSpec]) -> String {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    let unknowns = |w: &mut W, tag: &str, keep: &dyn Fn(&VariableSpec) -> bool| -> io::Result<()> {
+        let indices: Vec<usize> = vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| keep(v))
+            .map(|(i, _)| i + 1)
+            .collect();
+        if indices.is_empty() {
+            return Ok(());
+        }
+        w.create_element(tag).write_inner_content(|w| {
+            for i in indices {
+                w.create_element("Unknown")
+                    .with_attribute(("index", i.to_string().as_str()))
+                    .write_empty()?;
+            }
+            Ok(())
+        })?;
+        Ok(())
+    };
+    let written: io::Result<()> = (|| {
+        w.create_element("ModelVariables")
+            .write_inner_content(|w| {
+                for (i, v) in vars.iter().enumerate() {
+                    w.write_event(quick_xml::events::Event::Comment(
+                        quick_xml::events::BytesText::new(&format!(" index {} ", i + 1)),
+                    ))?;
+                    scalar_variable(w, v)?;
+                }
+                Ok(())
+            })?;
+        w.create_element("ModelStructure")
+            .write_inner_content(|w| {
+                unknowns(w, "Outputs", &|v| v.causality == Causality::Output)?;
+                unknowns(w, "InitialUnknowns", &is_initial_unknown)?;
+                Ok(())
+            })?;
+        Ok(())
+    })();
+    written.expect("writing to a Vec cannot fail");
+    String::from_utf8(w.into_inner()).expect("UTF-8 in, UTF-8 out")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::logger::LOG_CATEGORIES;
+    use super::*;
+
+    static VARS: [VariableSpec; 4] = [
+        VariableSpec::real(0, "input.speed", "Input speed <rad/s>")
+            .input()
+            .start_real(0.1)
+            .unit("rad/s")
+            .display_unit("rpm"),
+        VariableSpec::real(1, "k", "Stiffness")
+            .parameter()
+            .start_real(1e-9)
+            .min(0.0),
+        VariableSpec::real(2, "out.force", "").output().unit("N"),
+        VariableSpec::integer(0, "out.count", "")
+            .output()
+            .initial(Initial::Exact)
+            .start_integer(3)
+            .max(10.0),
+    ];
+
+    #[test]
+    fn variables_and_structure() {
+        let xml = model_variables_and_structure(&VARS);
+        assert!(xml.contains(
+            r#"<ScalarVariable name="input.speed" valueReference="0" description="Input speed &lt;rad/s&gt;" causality="input" variability="continuous">"#
+        ), "{xml}");
+        assert!(
+            xml.contains(r#"<Real unit="rad/s" displayUnit="rpm" start="0.1"/>"#),
+            "{xml}"
+        );
+        assert!(xml.contains(r#"<Real min="0.0" start="1e-9"/>"#), "{xml}");
+        assert!(
+            xml.contains(r#"initial="exact""#) && xml.contains(r#"<Integer max="10" start="3"/>"#),
+            "{xml}"
+        );
+        let outputs = xml
+            .split("<Outputs>")
+            .nth(1)
+            .unwrap()
+            .split("</Outputs>")
+            .next()
+            .unwrap();
+        assert_eq!(outputs.matches("<Unknown").count(), 2);
+        assert!(outputs.contains(r#"index="3""#) && outputs.contains(r#"index="4""#));
+        let initial = xml
+            .split("<InitialUnknowns>")
+            .nth(1)
+            .unwrap()
+            .split("</InitialUnknowns>")
+            .next()
+            .unwrap();
+        assert_eq!(
+            initial.matches("<Unknown").count(),
+            1,
+            "only the calculated output: {initial}"
+        );
+        assert!(initial.contains(r#"index="3""#));
+    }
+
+    #[test]
+    fn categories() {
+        let xml = log_categories(&LOG_CATEGORIES);
+        assert_eq!(xml.matches("<Category ").count(), LOG_CATEGORIES.len());
+        assert!(xml.contains(r#"name="logStatusError""#));
+    }
+}
