@@ -205,7 +205,10 @@ impl CoSimModel for Oscillator {
 
     fn set_integer(&mut self, vr: ValueRef, value: i32, _phase: Phase) -> Result<(), ModelError> {
         match vr {
-            vr::FAULT => Ok(self.fault = value),
+            vr::FAULT => {
+                self.fault = value;
+                Ok(())
+            }
             _ => Err(ModelError::unknown_vr(VarType::Integer, vr)),
         }
     }
@@ -219,7 +222,10 @@ impl CoSimModel for Oscillator {
 
     fn set_boolean(&mut self, vr: ValueRef, value: bool, _phase: Phase) -> Result<(), ModelError> {
         match vr {
-            vr::FORCE_ENABLED => Ok(self.force_enabled = value),
+            vr::FORCE_ENABLED => {
+                self.force_enabled = value;
+                Ok(())
+            }
             _ => Err(ModelError::unknown_vr(VarType::Boolean, vr)),
         }
     }
@@ -239,7 +245,10 @@ impl CoSimModel for Oscillator {
                 value,
                 "at most 16 bytes",
             )),
-            vr::LABEL => Ok(self.label = value.to_string()),
+            vr::LABEL => {
+                self.label = value.to_string();
+                Ok(())
+            }
             _ => Err(ModelError::unknown_vr(VarType::String, vr)),
         }
     }
@@ -1318,4 +1327,50 @@ fn model_description_fragments_are_well_formed() {
         .map(|s| s.split('"').next().unwrap())
         .collect();
     assert_eq!(idx, ["6", "7", "9", "12"]);
+}
+
+#[test]
+fn states_from_every_takeable_phase_restore_into_a_fresh_instance() {
+    // Taken in Instantiated (with a changed parameter), InitializationMode and Terminated.
+    let a = Fmu::new();
+    assert_eq!(a.set_real(vr::STIFFNESS, 400.0), Status::OK);
+    let s_inst = a.get_state();
+    assert_eq!(a.enter(), Status::OK);
+    let s_init = a.get_state();
+    assert_eq!(a.exit(), Status::OK);
+    let run = a.run(0.0, 0.01, 10);
+    assert_eq!(unsafe { fmi2Terminate(a.c) }, Status::OK);
+    let s_term = a.get_state();
+
+    let b = Fmu::new();
+    assert_eq!(unsafe { fmi2SetFMUstate(b.c, s_inst) }, Status::OK);
+    assert_eq!(b.enter(), Status::OK, "back in Instantiated");
+    assert_eq!(b.real(vr::STIFFNESS), 400.0);
+    assert_eq!(unsafe { fmi2SetFMUstate(b.c, s_init) }, Status::OK);
+    assert_eq!(b.exit(), Status::OK, "back in InitializationMode");
+    assert_eq!(b.run(0.0, 0.01, 10), run);
+    assert_eq!(unsafe { fmi2SetFMUstate(b.c, s_term) }, Status::OK);
+    expect_error(b.step(0.1, 0.01), &b, "(state: Terminated)");
+    // Time travels with the state: after restoring s_init and initialising, t = 0 again.
+    assert_eq!(unsafe { fmi2SetFMUstate(b.c, s_init) }, Status::OK);
+    assert_eq!(b.exit(), Status::OK);
+    expect_error(b.step(0.1, 0.01), &b, "does not match the FMU time 0 s");
+    for s in [s_inst, s_init, s_term] {
+        a.free_state(s);
+    }
+}
+
+#[test]
+fn a_state_of_another_fmu_is_refused() {
+    // Same layout, other GUID: build one by hand with the layer's encoder.
+    use gearbox::fmi::state::Snapshot;
+    let a = Fmu::new();
+    let s = a.get_state();
+    let bytes = a.serialize(s);
+    a.free_state(s);
+    let snap = Snapshot::decode(&bytes, GUID).unwrap();
+    let foreign = snap.encode("{another-model}");
+    let (st, s) = a.deserialize(&foreign);
+    expect_error(st, &a, "belongs to GUID \"{another-model}\"");
+    assert!(s.is_null());
 }

@@ -692,8 +692,14 @@ mod tests {
         fn set_real(&mut self, vr: ValueRef, x: f64, _: Phase) -> Result<(), ModelError> {
             match vr {
                 0 if x == 7.0 => Err(ModelError::invalid_value("gain", x, "7 is unlucky")),
-                0 => Ok(self.gain = x),
-                1 => Ok(self.u = x),
+                0 => {
+                    self.gain = x;
+                    Ok(())
+                }
+                1 => {
+                    self.u = x;
+                    Ok(())
+                }
                 _ => Err(ModelError::unknown_vr(VarType::Real, vr)),
             }
         }

@@ -405,7 +405,7 @@ impl VariableSpec {
             return Err(format!("{who}: min/max apply to Real and Integer only"));
         }
         if let (Some(lo), Some(hi)) = (self.min, self.max) {
-            if !(lo <= hi) {
+            if lo.is_nan() || hi.is_nan() || lo > hi {
                 return Err(format!(
                     "{who}: requires min <= max, got min = {lo}, max = {hi}"
                 ));
