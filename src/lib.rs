@@ -12,6 +12,7 @@
 
 pub mod assembly;
 pub mod config;
+pub mod dynamics;
 pub mod error;
 pub mod excitation;
 pub mod fmi;

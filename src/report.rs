@@ -264,3 +264,164 @@ pub fn ste_table(curves: &[SteCurve]) -> String {
     }
     s
 }
+
+/// A progress bar on stderr (hidden when `show` is false or stderr is not a terminal).
+pub fn progress_bar(show: bool, what: &str) -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    if !show || !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(100);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {pos}% ({eta} left)")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_message(what.to_string());
+    bar
+}
+
+/// The dynamic run as tables.
+pub fn simulation_table(g: &Gearbox, r: &crate::dynamics::RunResult) -> String {
+    let mut s = header(g);
+    let c = &g.config;
+    let fm = g.mesh_frequencies_hz(c.load.input_speed_rpm);
+    let _ = writeln!(
+        s,
+        "# {} drive, {} rpm, output torque {} N m; dt {} s, {} steps, {} factorisation(s); statistics over {:.3}-{:.3} s",
+        match c.simulation.drive {
+            crate::config::Drive::Speed => "speed",
+            crate::config::Drive::Torque => "torque",
+        },
+        c.load.input_speed_rpm,
+        c.load.output_torque_n_m,
+        r.time_step_s,
+        r.steps,
+        r.factorisations,
+        r.discard_s,
+        r.duration_s
+    );
+    let _ = writeln!(
+        s,
+        "# mesh frequencies {:.2} / {:.2} Hz; mesh models {:?} / {:?}\n",
+        fm[0], fm[1], c.mesh.stage1.model, c.mesh.stage2.model
+    );
+    let _ = writeln!(
+        s,
+        "{:<8} {:>12} {:>12} {:>12} {:>12} {:>12} {:>8} {:>14} {:>14}",
+        "stage",
+        "max (N)",
+        "min (N)",
+        "mean (N)",
+        "rms (N)",
+        "static (N)",
+        "DLF",
+        "DTE p-p (um)",
+        "contact loss"
+    );
+    for st in &r.stages {
+        let m = &st.mesh_force_n;
+        let _ = writeln!(
+            s,
+            "{:<8} {:>12.2} {:>12.2} {:>12.2} {:>12.2} {:>12.2} {:>8.3} {:>14.4} {:>14}",
+            st.name,
+            m.max,
+            m.min,
+            m.mean,
+            m.rms,
+            st.static_force_n,
+            st.dynamic_load_factor,
+            (st.transmission_error_m.max - st.transmission_error_m.min) * 1e6,
+            if st.contact_loss.occurred {
+                format!(
+                    "{:.2}% from {:.4} s",
+                    100.0 * st.contact_loss.fraction,
+                    st.contact_loss.first_time_s.unwrap_or(0.0)
+                )
+            } else {
+                "none".into()
+            }
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\n{:<16} {:>5} {:>13} {:>13} {:>13} {:>13} {:>15}",
+        "bearing",
+        "node",
+        "mean F_v (N)",
+        "mean F_w (N)",
+        "radial max (N)",
+        "radial rms (N)",
+        "accel rms (m/s2)"
+    );
+    for b in &r.bearings {
+        let _ = writeln!(
+            s,
+            "{:<16} {:>5} {:>13.2} {:>13.2} {:>13.2} {:>13.2} {:>15.4}",
+            b.name,
+            b.node,
+            b.force_n[0].mean,
+            b.force_n[1].mean,
+            b.radial_force_n.max,
+            b.radial_force_n.rms,
+            b.acceleration_m_s2[0].rms.hypot(b.acceleration_m_s2[1].rms)
+        );
+    }
+    s
+}
+
+/// SVG plots of a run: mesh force histories and spectra.
+pub fn simulation_plots(g: &Gearbox, r: &crate::dynamics::RunResult, dir: &Path) -> Result<()> {
+    use crate::plot::{Chart, Marker};
+    use crate::solve::spectrum;
+    let h = &r.histories;
+    let rpm = g.config.load.input_speed_rpm;
+    let fm = g.mesh_frequencies_hz(rpm);
+    let window = |t: &[f64], x: &[f64]| -> Vec<(f64, f64)> {
+        // the last 5 stage-2 mesh periods
+        let t_end = *t.last().unwrap_or(&0.0);
+        let t0 = t_end - 5.0 / fm[1].max(1e-9);
+        t.iter()
+            .zip(x)
+            .filter(|(tt, _)| **tt >= t0)
+            .map(|(a, b)| (*a, *b))
+            .collect()
+    };
+    for i in 0..2 {
+        Chart::new(
+            &format!("stage {} dynamic mesh force, {rpm} rpm", i + 1),
+            "time (s)",
+            "mesh force (N)",
+        )
+        .with("mesh force", window(&h.time_s, &h.mesh_force_n[i]))
+        .write(&dir.join(format!("stage{}_mesh_force.svg", i + 1)))?;
+        let sp = spectrum::amplitude_spectrum(&h.mesh_force_n[i], h.dt());
+        let fmax = 6.0 * fm[0];
+        let mut chart = Chart::new(
+            &format!("stage {} mesh force spectrum, {rpm} rpm", i + 1),
+            "frequency (Hz)",
+            "amplitude (N)",
+        )
+        .with(
+            "amplitude",
+            sp.frequency_hz
+                .iter()
+                .zip(&sp.amplitude)
+                .filter(|(f, _)| **f <= fmax)
+                .map(|(a, b)| (*a, *b))
+                .collect(),
+        );
+        for k in 1..=5 {
+            for (j, f) in fm.iter().enumerate() {
+                if k as f64 * f <= fmax {
+                    chart.markers.push(Marker {
+                        label: format!("{k}f_m{}", j + 1),
+                        x: k as f64 * f,
+                    });
+                }
+            }
+        }
+        chart.write(&dir.join(format!("stage{}_mesh_force_spectrum.svg", i + 1)))?;
+    }
+    Ok(())
+}

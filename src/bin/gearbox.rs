@@ -33,6 +33,41 @@ struct ModelArgs {
     json: bool,
 }
 
+/// Operating point and time window of a dynamic run (override the configuration).
+#[derive(Args, Clone)]
+struct RunArgs {
+    /// Input speed (rpm); overrides load.input_speed_rpm.
+    #[arg(long, value_name = "RPM")]
+    speed_rpm: Option<f64>,
+    /// Output torque (N m); overrides load.output_torque_n_m.
+    #[arg(long, value_name = "N_M")]
+    output_torque: Option<f64>,
+    /// Simulated duration (s); overrides simulation.duration_s.
+    #[arg(long, value_name = "S")]
+    duration: Option<f64>,
+    /// Discarded transient (s); overrides simulation.discard_s.
+    #[arg(long, value_name = "S")]
+    discard: Option<f64>,
+}
+
+impl RunArgs {
+    fn apply(&self, mut c: Config) -> Config {
+        if let Some(v) = self.speed_rpm {
+            c.load.input_speed_rpm = v;
+        }
+        if let Some(v) = self.output_torque {
+            c.load.output_torque_n_m = v;
+        }
+        if let Some(v) = self.duration {
+            c.simulation.duration_s = v;
+        }
+        if let Some(v) = self.discard {
+            c.simulation.discard_s = v;
+        }
+        c
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Print the complete configuration (defaults = the paper's system) with units and comments.
@@ -55,6 +90,19 @@ enum Command {
         /// Write the shapes of the printed modes per node to this CSV file.
         #[arg(long, value_name = "FILE")]
         shapes: Option<PathBuf>,
+    },
+    /// Dynamic response (Newmark): mesh and bearing loads, statistics, contact loss.
+    Simulate {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        run: RunArgs,
+        /// Write the recorded histories to this CSV file.
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// Write SVG plots (mesh forces, spectra) into this directory.
+        #[arg(long, value_name = "DIR")]
+        plot: Option<PathBuf>,
     },
     /// Static transmission error over one mesh cycle of each stage.
     Ste {
@@ -116,6 +164,38 @@ fn run(cli: Cli) -> Result<()> {
                 );
             } else {
                 print!("{}", report::modes_table(&g, &r));
+            }
+        }
+        Command::Simulate {
+            model,
+            run,
+            csv,
+            plot,
+        } => {
+            let g = Gearbox::new(&run.apply(load(&model)?))?;
+            let bar = report::progress_bar(!model.json, "simulate");
+            let tick = |f: f64| bar.set_position((f * 100.0) as u64);
+            let r = gearbox::dynamics::run(
+                &g,
+                &gearbox::dynamics::RunOptions::from_config(&g),
+                Some(&tick),
+            )?;
+            bar.finish_and_clear();
+            if let Some(p) = csv {
+                let names: Vec<String> =
+                    g.assembly.bearings.iter().map(|b| b.name.clone()).collect();
+                report::write_atomic(&p, &r.histories.to_csv(&names, 1))?;
+            }
+            if let Some(dir) = plot {
+                report::simulation_plots(&g, &r, &dir)?;
+            }
+            if model.json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&r).expect("serialisable")
+                );
+            } else {
+                print!("{}", report::simulation_table(&g, &r));
             }
         }
         Command::Ste {

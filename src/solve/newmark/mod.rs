@@ -31,5 +31,5 @@ pub use dense::DenseNewmark;
 pub use error::NewmarkError;
 pub use params::NewmarkParams;
 pub use sparse::{deflections, SparseVec};
-pub use stepper::NewmarkStepper;
+pub use stepper::{NewmarkStepper, StepperSnapshot};
 pub use system::{assemble_stiffness, static_solution};

@@ -349,6 +349,38 @@ impl NewmarkStepper {
         result
     }
 
+    /// The complete integrator state (time bookkeeping, dt, q, v, a), for save/restore.
+    pub fn snapshot(&self) -> StepperSnapshot {
+        StepperSnapshot {
+            epoch_time: self.epoch_time,
+            epoch_step: self.epoch_step,
+            steps: self.steps,
+            dt: self.params.dt,
+            q: self.q.clone(),
+            v: self.v.clone(),
+            a: self.a.clone(),
+        }
+    }
+
+    /// Restores a state taken by [`Self::snapshot`] bit for bit (refactorises when its dt
+    /// differs from the current one). On error nothing changes.
+    pub fn restore(&mut self, s: &StepperSnapshot) -> Result<(), NewmarkError> {
+        let n = self.n;
+        check_len("q", &s.q, n)?;
+        check_len("v", &s.v, n)?;
+        check_len("a", &s.a, n)?;
+        if s.dt != self.params.dt {
+            self.set_dt(s.dt)?;
+        }
+        self.q.copy_from_slice(&s.q);
+        self.v.copy_from_slice(&s.v);
+        self.a.copy_from_slice(&s.a);
+        self.epoch_time = s.epoch_time;
+        self.epoch_step = s.epoch_step;
+        self.steps = s.steps;
+        Ok(())
+    }
+
     fn time_at(&self, step: u64) -> f64 {
         self.epoch_time + (step - self.epoch_step) as f64 * self.params.dt
     }
@@ -488,4 +520,23 @@ mod tests {
         let mut b = [1.0, 1.0];
         assert!(lu_solve_in_place(&mut g, &mut b, 2, 4.0).is_err());
     }
+}
+
+/// A complete [`NewmarkStepper`] state (see [`NewmarkStepper::snapshot`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepperSnapshot {
+    /// Time of the last dt change or state setting (s).
+    pub epoch_time: f64,
+    /// Step count at that time.
+    pub epoch_step: u64,
+    /// Steps taken.
+    pub steps: u64,
+    /// Current time step (s).
+    pub dt: f64,
+    /// Displacements.
+    pub q: Vec<f64>,
+    /// Velocities.
+    pub v: Vec<f64>,
+    /// Accelerations.
+    pub a: Vec<f64>,
 }

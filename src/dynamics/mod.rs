@@ -1,0 +1,13 @@
+//! Dynamic response under multi-source time-varying excitation (seed Sections 3.2-3.3, 6.2):
+//! time-varying mesh stiffness and transmission error per stage, time-varying bearing
+//! stiffness, Newmark integration with the constant part factorised once and the varying
+//! springs as a low-rank correction.
+//!
+//! - [`simulation`]: the allocation-free time stepper of one gearbox ([`Simulation`]);
+//! - [`run`]: a whole run with recorded histories, statistics and contact-loss report.
+
+pub mod run;
+pub mod simulation;
+
+pub use run::{run, RunOptions, RunResult, SignalStats};
+pub use simulation::{Outputs, Simulation};

@@ -1,0 +1,328 @@
+//! A whole dynamic run: recorded histories after the transient, statistics per signal,
+//! dynamic load factors and the contact-loss report.
+
+use super::simulation::{Outputs, Simulation};
+use crate::error::Result;
+use crate::gearbox::Gearbox;
+use serde::Serialize;
+
+/// What to simulate and record.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunOptions {
+    /// Simulated duration (s).
+    pub duration_s: f64,
+    /// Transient excluded from histories and statistics (s).
+    pub discard_s: f64,
+    /// Record every n-th internal step (1 = all).
+    pub record_every: usize,
+}
+
+impl RunOptions {
+    /// From `config.simulation`, recording every step.
+    pub fn from_config(gb: &Gearbox) -> RunOptions {
+        RunOptions {
+            duration_s: gb.config.simulation.duration_s,
+            discard_s: gb.config.simulation.discard_s,
+            record_every: 1,
+        }
+    }
+}
+
+/// Max, min, mean and RMS of a signal over the recorded window (signal unit).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Default)]
+pub struct SignalStats {
+    /// Maximum.
+    pub max: f64,
+    /// Minimum.
+    pub min: f64,
+    /// Mean.
+    pub mean: f64,
+    /// Root mean square.
+    pub rms: f64,
+}
+
+impl SignalStats {
+    /// Statistics of `x` (zeros for an empty signal).
+    pub fn of(x: &[f64]) -> SignalStats {
+        if x.is_empty() {
+            return SignalStats::default();
+        }
+        let n = x.len() as f64;
+        SignalStats {
+            max: x.iter().cloned().fold(f64::MIN, f64::max),
+            min: x.iter().cloned().fold(f64::MAX, f64::min),
+            mean: x.iter().sum::<f64>() / n,
+            rms: (x.iter().map(|v| v * v).sum::<f64>() / n).sqrt(),
+        }
+    }
+}
+
+/// Where and how long a mesh lost contact (force below zero, or separated).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Default)]
+pub struct ContactLoss {
+    /// True if it happened in the recorded window.
+    pub occurred: bool,
+    /// Recorded samples with loss.
+    pub samples: usize,
+    /// Fraction of the recorded window (-).
+    pub fraction: f64,
+    /// First time (s), if any.
+    pub first_time_s: Option<f64>,
+    /// Most negative mesh force (N) of the linear model (0 with separation on).
+    pub min_force_n: f64,
+}
+
+/// Result of one stage.
+#[derive(Debug, Clone, Serialize)]
+pub struct StageResult {
+    /// Stage name.
+    pub name: String,
+    /// Mesh force statistics (N).
+    pub mesh_force_n: SignalStats,
+    /// Static mesh force with the mean stiffness (N).
+    pub static_force_n: f64,
+    /// Dynamic load factor: max dynamic mesh force / static mesh force (-).
+    pub dynamic_load_factor: f64,
+    /// Dynamic transmission error statistics (m).
+    pub transmission_error_m: SignalStats,
+    /// Contact-loss report.
+    pub contact_loss: ContactLoss,
+}
+
+/// Result of one bearing.
+#[derive(Debug, Clone, Serialize)]
+pub struct BearingResult {
+    /// Bearing name.
+    pub name: String,
+    /// Global 1-based node.
+    pub node: usize,
+    /// Force components on the shaft, v and w (N).
+    pub force_n: [SignalStats; 2],
+    /// Radial force magnitude (N).
+    pub radial_force_n: SignalStats,
+    /// Node acceleration components, v and w (m/s^2).
+    pub acceleration_m_s2: [SignalStats; 2],
+}
+
+/// Recorded time histories (after the discarded transient).
+#[derive(Debug, Clone, Default)]
+pub struct Histories {
+    /// Time (s).
+    pub time_s: Vec<f64>,
+    /// Mesh force per stage (N).
+    pub mesh_force_n: [Vec<f64>; 2],
+    /// Dynamic transmission error per stage (m).
+    pub transmission_error_m: [Vec<f64>; 2],
+    /// Mesh stiffness per stage (N/m).
+    pub mesh_stiffness_n_per_m: [Vec<f64>; 2],
+    /// Bearing force components [bearing][v/w] (N).
+    pub bearing_force_n: Vec<[Vec<f64>; 2]>,
+    /// Bearing node accelerations [bearing][v/w] (m/s^2).
+    pub bearing_acceleration_m_s2: Vec<[Vec<f64>; 2]>,
+    /// Shaft speeds (rad/s).
+    pub shaft_speed_rad_s: [Vec<f64>; 3],
+    /// Input torque (N m).
+    pub input_torque_n_m: Vec<f64>,
+    /// Contact-loss flag per sample.
+    pub contact_loss: Vec<bool>,
+}
+
+impl Histories {
+    fn with_capacity(n: usize) -> Histories {
+        let v = || Vec::with_capacity(n);
+        Histories {
+            time_s: v(),
+            mesh_force_n: [v(), v()],
+            transmission_error_m: [v(), v()],
+            mesh_stiffness_n_per_m: [v(), v()],
+            bearing_force_n: (0..6).map(|_| [v(), v()]).collect(),
+            bearing_acceleration_m_s2: (0..6).map(|_| [v(), v()]).collect(),
+            shaft_speed_rad_s: [v(), v(), v()],
+            input_torque_n_m: v(),
+            contact_loss: Vec::with_capacity(n),
+        }
+    }
+
+    fn push(&mut self, o: &Outputs) {
+        self.time_s.push(o.time_s);
+        for i in 0..2 {
+            self.mesh_force_n[i].push(o.mesh_force_n[i]);
+            self.transmission_error_m[i].push(o.transmission_error_m[i]);
+            self.mesh_stiffness_n_per_m[i].push(o.mesh_stiffness_n_per_m[i]);
+        }
+        for b in 0..6 {
+            for c in 0..2 {
+                self.bearing_force_n[b][c].push(o.bearing_force_n[b][c]);
+                self.bearing_acceleration_m_s2[b][c].push(o.bearing_acceleration_m_s2[b][c]);
+            }
+        }
+        for s in 0..3 {
+            self.shaft_speed_rad_s[s].push(o.shaft_speed_rad_s[s]);
+        }
+        self.input_torque_n_m.push(o.input_torque_n_m);
+        self.contact_loss.push(o.contact_loss);
+    }
+
+    /// Sampling interval of the histories (s).
+    pub fn dt(&self) -> f64 {
+        if self.time_s.len() > 1 {
+            self.time_s[1] - self.time_s[0]
+        } else {
+            0.0
+        }
+    }
+
+    /// The histories as CSV (header with units), every `every`-th sample.
+    pub fn to_csv(&self, bearing_names: &[String], every: usize) -> String {
+        use std::fmt::Write;
+        let mut s = String::from(
+            "time_s,stage1_mesh_force_n,stage2_mesh_force_n,stage1_dte_m,stage2_dte_m,stage1_stiffness_n_per_m,stage2_stiffness_n_per_m",
+        );
+        for b in bearing_names {
+            let _ = write!(
+                s,
+                ",{b}_force_v_n,{b}_force_w_n,{b}_accel_v_m_s2,{b}_accel_w_m_s2"
+            );
+        }
+        s.push_str(",input_speed_rad_s,intermediate_speed_rad_s,output_speed_rad_s,input_torque_n_m,contact_loss\n");
+        for k in (0..self.time_s.len()).step_by(every.max(1)) {
+            let _ = write!(
+                s,
+                "{:.8},{:.6},{:.6},{:.6e},{:.6e},{:.6e},{:.6e}",
+                self.time_s[k],
+                self.mesh_force_n[0][k],
+                self.mesh_force_n[1][k],
+                self.transmission_error_m[0][k],
+                self.transmission_error_m[1][k],
+                self.mesh_stiffness_n_per_m[0][k],
+                self.mesh_stiffness_n_per_m[1][k]
+            );
+            for b in 0..self.bearing_force_n.len() {
+                let _ = write!(
+                    s,
+                    ",{:.6},{:.6},{:.6e},{:.6e}",
+                    self.bearing_force_n[b][0][k],
+                    self.bearing_force_n[b][1][k],
+                    self.bearing_acceleration_m_s2[b][0][k],
+                    self.bearing_acceleration_m_s2[b][1][k]
+                );
+            }
+            let _ = writeln!(
+                s,
+                ",{:.6},{:.6},{:.6},{:.6},{}",
+                self.shaft_speed_rad_s[0][k],
+                self.shaft_speed_rad_s[1][k],
+                self.shaft_speed_rad_s[2][k],
+                self.input_torque_n_m[k],
+                self.contact_loss[k] as u8
+            );
+        }
+        s
+    }
+}
+
+/// A complete run.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunResult {
+    /// Per-stage results.
+    pub stages: Vec<StageResult>,
+    /// Per-bearing results.
+    pub bearings: Vec<BearingResult>,
+    /// Internal Newmark steps taken.
+    pub steps: u64,
+    /// Factorisations of the effective matrix.
+    pub factorisations: u64,
+    /// Internal time step (s).
+    pub time_step_s: f64,
+    /// Simulated duration (s) and discarded transient (s).
+    pub duration_s: f64,
+    /// Discarded transient (s).
+    pub discard_s: f64,
+    /// Recorded histories.
+    #[serde(skip)]
+    pub histories: Histories,
+}
+
+/// Runs `gb` for `opt.duration_s`, recording after `opt.discard_s`. `progress(fraction)` is
+/// called about a hundred times.
+pub fn run(gb: &Gearbox, opt: &RunOptions, progress: Option<&dyn Fn(f64)>) -> Result<RunResult> {
+    let mut sim = Simulation::new(gb)?;
+    let dt = sim.time_step();
+    let total = (opt.duration_s / dt).round() as u64;
+    let skip = (opt.discard_s / dt).round() as u64;
+    let every = opt.record_every.max(1) as u64;
+    let mut h = Histories::with_capacity(((total.saturating_sub(skip)) / every + 1) as usize);
+    let tick = (total / 100).max(1);
+    for k in 1..=total {
+        sim.step()?;
+        if k > skip && (k - skip) % every == 0 {
+            h.push(sim.outputs());
+        }
+        if let Some(p) = progress {
+            if k % tick == 0 {
+                p(k as f64 / total as f64);
+            }
+        }
+    }
+    let statics = gb.statics()?;
+    let stages = (0..2)
+        .map(|i| {
+            let f = &h.mesh_force_n[i];
+            let stats = SignalStats::of(f);
+            let loss_n = f.iter().zip(&h.time_s).filter(|(x, _)| **x < 0.0).count()
+                + if gb.config.mesh.separation {
+                    f.iter().filter(|x| **x == 0.0).count()
+                } else {
+                    0
+                };
+            let first = f
+                .iter()
+                .zip(&h.time_s)
+                .find(|(x, _)| **x < 0.0 || (gb.config.mesh.separation && **x == 0.0));
+            StageResult {
+                name: gb.assembly.meshes[i].name.clone(),
+                mesh_force_n: stats,
+                static_force_n: statics.mesh_forces_n[i],
+                dynamic_load_factor: stats.max / statics.mesh_forces_n[i],
+                transmission_error_m: SignalStats::of(&h.transmission_error_m[i]),
+                contact_loss: ContactLoss {
+                    occurred: loss_n > 0,
+                    samples: loss_n,
+                    fraction: loss_n as f64 / f.len().max(1) as f64,
+                    first_time_s: first.map(|(_, t)| *t),
+                    min_force_n: stats.min.min(0.0),
+                },
+            }
+        })
+        .collect();
+    let bearings = gb
+        .assembly
+        .bearings
+        .iter()
+        .enumerate()
+        .map(|(b, bd)| {
+            let [fv, fw] = &h.bearing_force_n[b];
+            let radial: Vec<f64> = fv.iter().zip(fw).map(|(a, c)| a.hypot(*c)).collect();
+            BearingResult {
+                name: bd.name.clone(),
+                node: bd.node + 1,
+                force_n: [SignalStats::of(fv), SignalStats::of(fw)],
+                radial_force_n: SignalStats::of(&radial),
+                acceleration_m_s2: [
+                    SignalStats::of(&h.bearing_acceleration_m_s2[b][0]),
+                    SignalStats::of(&h.bearing_acceleration_m_s2[b][1]),
+                ],
+            }
+        })
+        .collect();
+    Ok(RunResult {
+        stages,
+        bearings,
+        steps: sim.steps(),
+        factorisations: sim.factorisations(),
+        time_step_s: dt,
+        duration_s: opt.duration_s,
+        discard_s: opt.discard_s,
+        histories: h,
+    })
+}

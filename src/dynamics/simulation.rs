@@ -1,0 +1,633 @@
+//! One gearbox time simulation: excitation state, Newmark stepper, outputs.
+//!
+//! DOFs are those of the assembled system. In the speed drive they are deviations from the
+//! nominal rigid rotation at the prescribed input speed (the paper's formulation: mesh and
+//! bearing positions follow the nominal angles). In the torque drive the torsional DOFs are
+//! the absolute rotations (the rigid rotation is integrated) and the positions follow the
+//! computed angles; the mass-proportional Rayleigh term is projected off the rigid rotation
+//! so that damping does not brake the free rotation.
+//!
+//! Springs passed to the stepper, in order: one per mesh (u along the line of action), then
+//! v and w of every bearing. Their deviations from the mean are evaluated at t_{n+1} for
+//! every step; the transmission error enters as the force k(t) e(t) sigma u.
+
+use crate::config::{Drive, TorsionBoundary};
+use crate::error::{Error, Result};
+use crate::excitation::{BearingStiffness, MeshStiffness, MeshStiffnessModel, TransmissionError};
+use crate::gearbox::Gearbox;
+use crate::model::dof::DofKind;
+use crate::solve::newmark::{NewmarkParams, NewmarkStepper, SparseVec, StepperSnapshot};
+use crate::solve::statics;
+use faer::Mat;
+use std::f64::consts::PI;
+
+/// Everything a master or a report reads after a step (fixed size, no allocation).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Outputs {
+    /// Simulation time (s).
+    pub time_s: f64,
+    /// Dynamic mesh force per stage along the line of action, k (delta - e) + c delta' (N);
+    /// positive = contact; 0 while the teeth are separated (separation on).
+    pub mesh_force_n: [f64; 2],
+    /// Dynamic transmission error per stage: elastic deflection along the line of action
+    /// sigma u^T q (m).
+    pub transmission_error_m: [f64; 2],
+    /// Mesh stiffness per stage at the current position (N/m).
+    pub mesh_stiffness_n_per_m: [f64; 2],
+    /// Force of each bearing on its shaft [F_v, F_w] (N), bearings in the order b1..b6
+    /// (input a/b, intermediate a/b, output a/b).
+    pub bearing_force_n: [[f64; 2]; 6],
+    /// Acceleration of each bearing node [a_v, a_w] (m/s^2).
+    pub bearing_acceleration_m_s2: [[f64; 2]; 6],
+    /// Speed of each shaft (input, intermediate, output) in its own rotation sense (rad/s).
+    pub shaft_speed_rad_s: [f64; 3],
+    /// Angle of each shaft in its own rotation sense (rad).
+    pub shaft_angle_rad: [f64; 3],
+    /// Input torque (N m): the applied one (torque drive, or the static input torque of the
+    /// output-held speed drive) or the reaction needed to hold the prescribed speed
+    /// (input-held speed drive).
+    pub input_torque_n_m: f64,
+    /// True when any mesh force is negative (linear model) or the teeth are separated.
+    pub contact_loss: bool,
+}
+
+#[derive(Debug, Clone)]
+struct MeshRuntime {
+    stiffness: MeshStiffness,
+    te: TransmissionError,
+    k_mean: f64,
+    sigma: f64,
+    /// mesh damping along the line of action (N s/m), already in C
+    damping: f64,
+    cycles_per_input_rev: f64,
+    phase_cycles: f64,
+    /// shaft of the pinion (its angle drives the position in torque drive)
+    pinion_shaft: usize,
+}
+
+#[derive(Debug, Clone)]
+struct BearingRuntime {
+    shaft: usize,
+    dof: [usize; 2],
+}
+
+/// Reaction at a held torsion DOF: sparse rows of M, C and K over reduced DOFs.
+#[derive(Debug, Clone)]
+struct ReactionRow {
+    m: Vec<(usize, f64)>,
+    c: Vec<(usize, f64)>,
+    k: Vec<(usize, f64)>,
+}
+
+/// A gearbox time simulation. Build with [`Simulation::new`]; step with [`Simulation::step`]
+/// or [`Simulation::advance`]; read [`Simulation::outputs`].
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    stepper: NewmarkStepper,
+    dt: f64,
+    drive: Drive,
+    separation: bool,
+    meshes: Vec<MeshRuntime>,
+    bearing_law: BearingStiffness,
+    bearings: Vec<BearingRuntime>,
+    /// speed ratio of each shaft to the input (magnitude) and rotation sense
+    ratio: [f64; 3],
+    sense: [f64; 3],
+    /// reduced torsion DOF used for each shaft's angle and speed (gear node), if free
+    shaft_theta: [Option<usize>; 3],
+    /// reduced DOFs of the input and output end torsions (None when held)
+    input_dof: Option<usize>,
+    output_dof: Option<usize>,
+    input_reaction: Option<ReactionRow>,
+    /// nominal input angle at the start of the current step and input speed (speed drive)
+    angle_in: f64,
+    speed_in: f64,
+    input_torque: f64,
+    load_torque: f64,
+    /// contact state of each mesh for the next step (separation model)
+    in_contact: [bool; 2],
+    f_base: Vec<f64>,
+    d: Vec<f64>,
+    f: Vec<f64>,
+    out: Outputs,
+}
+
+impl Simulation {
+    /// Builds the simulation of `gb` with `gb.config.simulation` (drive, dt, Newmark) and
+    /// `gb.config.load` (speed, torque), starting at t = 0 from the static solution with the
+    /// stiffness of the initial positions (speed drive) or from the static deflection
+    /// spinning at the initial speed (torque drive).
+    pub fn new(gb: &Gearbox) -> Result<Simulation> {
+        let cfg = &gb.config;
+        let sim = &cfg.simulation;
+        let drive = sim.drive;
+        let torsion = cfg.boundary.torsion;
+        let free = matches!(torsion, TorsionBoundary::Free | TorsionBoundary::Inertias);
+        match (drive, free) {
+            (Drive::Torque, false) => {
+                return Err(Error::invalid(
+                    "simulation.drive",
+                    "torque",
+                    format!("needs boundary.torsion = \"free\" or \"inertias\", got {torsion:?}"),
+                ))
+            }
+            (Drive::Speed, true) => {
+                return Err(Error::invalid(
+                    "simulation.drive",
+                    "speed",
+                    format!("needs a torsionally held end (boundary.torsion = \"output_held\", \"input_held\" or \"both_held\"), got {torsion:?}"),
+                ))
+            }
+            _ => {}
+        }
+        let params = NewmarkParams::new(sim.newmark_beta, sim.newmark_gamma, sim.time_step_s)
+            .map_err(|e| Error::invalid("simulation", "newmark", e.to_string()))?;
+        let asm = &gb.assembly;
+        let sys = &gb.system;
+        let n = asm.n();
+        let d = &asm.dofs;
+        let ratio = gb.shaft_speed_ratios();
+        let sv = sys.rotation_sense();
+        let sense = [sv[0], sv[1], sv[2]];
+        let cycles = gb.mesh_cycles_per_input_rev();
+        // springs: meshes, then bearings (v, w)
+        let mut springs = Vec::new();
+        let mut meshes = Vec::new();
+        let mut c = asm.c.clone();
+        for (i, md) in asm.meshes.iter().enumerate() {
+            let u = SparseVec::new(n, &asm.mesh_vector_reduced(i))
+                .map_err(|e| Error::Numerical(format!("mesh {}: {e}", md.name)))?;
+            let st = cfg.stage_by_index(i);
+            let ms = &sys.meshes[i];
+            let (p, g) = (&sys.gears[ms.pinion], &sys.gears[ms.gear]);
+            let damping = crate::excitation::mesh_damping(
+                st.damping_ratio,
+                md.k_mean,
+                p.base_radius_m,
+                p.body.polar_inertia_kg_m2,
+                g.base_radius_m,
+                g.body.polar_inertia_kg_m2,
+            )
+            .map_err(|e| Error::from(e.in_context(&format!("mesh.{}", md.name))))?;
+            if damping > 0.0 {
+                for (a, ua) in u.iter() {
+                    for (b, ub) in u.iter() {
+                        c[(a, b)] += damping * ua * ub;
+                    }
+                }
+            }
+            meshes.push(MeshRuntime {
+                stiffness: gb.mesh_stiffness[i].clone(),
+                te: gb.transmission_error[i].clone(),
+                k_mean: md.k_mean,
+                sigma: md.sigma,
+                damping,
+                cycles_per_input_rev: cycles[i],
+                phase_cycles: st.phase_cycles,
+                pinion_shaft: p.at.shaft,
+            });
+            springs.push(u);
+        }
+        let mut bearings = Vec::new();
+        for (bi, b) in asm.bearings.iter().enumerate() {
+            let dv = d.reduced_of_full(b.full[0]).expect("bearing DOFs are free");
+            let dw = d.reduced_of_full(b.full[1]).expect("bearing DOFs are free");
+            for i in [dv, dw] {
+                springs.push(
+                    SparseVec::unit(n, i).map_err(|e| Error::Numerical(format!("bearing: {e}")))?,
+                );
+            }
+            bearings.push(BearingRuntime {
+                shaft: sys.bearings[bi].at.shaft,
+                dof: [dv, dw],
+            });
+        }
+        if drive == Drive::Torque && sys.rayleigh_alpha_per_s > 0.0 {
+            // C -= alpha M r r^T M / (r^T M r): no mass-proportional damping of the rigid rotation
+            let mut r = vec![0.0; n];
+            for node in 0..d.nodes() {
+                if let Some(i) = d.reduced(node, DofKind::Theta) {
+                    r[i] = sense[sys.locate(node).shaft] * ratio[sys.locate(node).shaft];
+                }
+            }
+            let mr = crate::solve::linear::mat_vec(&asm.m, &r);
+            let rmr: f64 = r.iter().zip(&mr).map(|(a, b)| a * b).sum();
+            let alpha = sys.rayleigh_alpha_per_s;
+            c = Mat::from_fn(n, n, |i, j| c[(i, j)] - alpha * mr[i] * mr[j] / rmr);
+        }
+        let stepper =
+            NewmarkStepper::new(asm.m.as_ref(), c.as_ref(), asm.k.as_ref(), &springs, params)
+                .map_err(|e| Error::Numerical(e.to_string()))?;
+        let theta_at =
+            |shaft: usize, node: usize| d.reduced(sys.node_offset(shaft) + node, DofKind::Theta);
+        let gear_node = |shaft: usize| {
+            sys.gears
+                .iter()
+                .find(|g| g.at.shaft == shaft)
+                .map(|g| g.at.node)
+                .unwrap_or(0)
+        };
+        let shaft_theta = [
+            theta_at(0, gear_node(0)),
+            theta_at(1, gear_node(1)),
+            theta_at(2, gear_node(2)),
+        ];
+        let input_dof = theta_at(0, 0);
+        let output_dof = theta_at(2, sys.shafts[2].elements);
+        let input_reaction = if input_dof.is_none() {
+            let h = d.full(0, DofKind::Theta).unwrap();
+            let row = |m: &Mat<f64>| -> Vec<(usize, f64)> {
+                (0..n)
+                    .map(|j| (j, m[(h, d.full_of_reduced(j))]))
+                    .filter(|&(_, v)| v != 0.0)
+                    .collect()
+            };
+            let (a, b) = (sys.rayleigh_alpha_per_s, sys.rayleigh_beta_s);
+            let cf = Mat::from_fn(d.n_full(), d.n_full(), |i, j| {
+                a * asm.m_full[(i, j)] + b * asm.k_full[(i, j)]
+            });
+            Some(ReactionRow {
+                m: row(&asm.m_full),
+                c: row(&cf),
+                k: row(&asm.k_full),
+            })
+        } else {
+            None
+        };
+        let t_out = cfg.load.output_torque_n_m;
+        let mut this = Simulation {
+            stepper,
+            dt: sim.time_step_s,
+            drive,
+            separation: cfg.mesh.separation,
+            meshes,
+            bearing_law: gb.bearing_stiffness,
+            bearings,
+            ratio,
+            sense,
+            shaft_theta,
+            input_dof,
+            output_dof,
+            input_reaction,
+            angle_in: 0.0,
+            speed_in: cfg.load.input_speed_rpm * 2.0 * PI / 60.0,
+            input_torque: t_out / cfg.overall_ratio(),
+            load_torque: t_out,
+            in_contact: [true; 2],
+            f_base: vec![0.0; n],
+            d: vec![0.0; springs.len()],
+            f: vec![0.0; n],
+            out: Outputs::default(),
+        };
+        this.start(gb)?;
+        Ok(this)
+    }
+
+    fn start(&mut self, gb: &Gearbox) -> Result<()> {
+        let n = self.stepper.n();
+        self.update_base_load();
+        let angles = self.nominal_angles(0.0);
+        self.load_at(angles, 0.0);
+        match self.drive {
+            Drive::Speed => {
+                self.stepper
+                    .set_static(0.0, &self.d, &self.f)
+                    .map_err(|e| Error::Numerical(format!("static start: {e}")))?;
+            }
+            Drive::Torque => {
+                // static deflection under the balanced torques (rotation gauge at the output end),
+                // then the rigid rotation at the initial speed
+                let k: Vec<f64> = self
+                    .meshes
+                    .iter()
+                    .map(|m| m.stiffness.stiffness_at(self.position(m, angles)))
+                    .collect();
+                let st = statics::solve_with_mesh_stiffness(&gb.system, &gb.assembly, &k)?;
+                let dm = &gb.assembly.dofs;
+                let q0: Vec<f64> = (0..n).map(|i| st.q_full[dm.full_of_reduced(i)]).collect();
+                let mut v0 = vec![0.0; n];
+                for (node, _) in (0..dm.nodes()).zip(0..) {
+                    if let Some(i) = dm.reduced(node, DofKind::Theta) {
+                        let s = gb.system.locate(node).shaft;
+                        v0[i] = self.sense[s] * self.ratio[s] * self.speed_in;
+                    }
+                }
+                self.stepper
+                    .set_state(0.0, &q0, &v0, &self.d, &self.f)
+                    .map_err(|e| Error::Numerical(format!("initial state: {e}")))?;
+            }
+        }
+        self.update_contact();
+        self.compute_outputs();
+        Ok(())
+    }
+
+    /// Constant part of the load: input torque at the input end (if free), load torque
+    /// against the output's rotation at the output end (if free).
+    fn update_base_load(&mut self) {
+        self.f_base.fill(0.0);
+        if let Some(i) = self.input_dof {
+            self.f_base[i] += self.input_torque;
+        }
+        if let Some(o) = self.output_dof {
+            self.f_base[o] -= self.sense[2] * self.load_torque;
+        }
+    }
+
+    /// Input angles of each shaft (own sense, rad) at time t in the speed drive, or from the
+    /// current state predicted to t in the torque drive.
+    fn nominal_angles(&self, t: f64) -> [f64; 3] {
+        match self.drive {
+            Drive::Speed => {
+                let a = self.angle_in + self.speed_in * (t - self.stepper.time());
+                [a * self.ratio[0], a * self.ratio[1], a * self.ratio[2]]
+            }
+            Drive::Torque => {
+                let (q, v) = (self.stepper.q(), self.stepper.v());
+                let dt = t - self.stepper.time();
+                std::array::from_fn(|s| match self.shaft_theta[s] {
+                    Some(i) => self.sense[s] * (q[i] + v[i] * dt),
+                    None => 0.0,
+                })
+            }
+        }
+    }
+
+    fn position(&self, m: &MeshRuntime, angles: [f64; 3]) -> f64 {
+        // mesh cycles per pinion-shaft revolution = cycles per input rev / shaft ratio
+        m.cycles_per_input_rev / self.ratio[m.pinion_shaft] * angles[m.pinion_shaft] / (2.0 * PI)
+            + m.phase_cycles
+    }
+
+    /// Fills the spring deviations and the load vector for the given angles.
+    fn load_at(&mut self, angles: [f64; 3], _t: f64) {
+        self.f.copy_from_slice(&self.f_base);
+        let nm = self.meshes.len();
+        for i in 0..nm {
+            let m = &self.meshes[i];
+            let s = self.position(m, angles);
+            let k = m.stiffness.stiffness_at(s);
+            if self.separation && !self.in_contact[i] {
+                self.d[i] = -m.k_mean;
+            } else {
+                self.d[i] = k - m.k_mean;
+                let e = m.te.value_at(s);
+                if e != 0.0 {
+                    self.stepper.springs()[i].axpy(k * e * m.sigma, &mut self.f);
+                }
+            }
+        }
+        for (b, br) in self.bearings.iter().enumerate() {
+            let dk = self.bearing_law.stiffness_at(angles[br.shaft]) - self.bearing_law.mean();
+            self.d[nm + 2 * b] = dk;
+            self.d[nm + 2 * b + 1] = dk;
+        }
+    }
+
+    /// Takes one step of the internal time step.
+    pub fn step(&mut self) -> Result<()> {
+        self.step_of(self.dt)
+    }
+
+    fn step_of(&mut self, h: f64) -> Result<()> {
+        let t_next = self.stepper.time() + h;
+        let angles = self.nominal_angles(t_next);
+        self.load_at(angles, t_next);
+        let (d, f) = (std::mem::take(&mut self.d), std::mem::take(&mut self.f));
+        let r = self.stepper.step(&d, &f);
+        self.d = d;
+        self.f = f;
+        r.map_err(|e| Error::Numerical(e.to_string()))?;
+        if self.drive == Drive::Speed {
+            self.angle_in += self.speed_in * h;
+        }
+        self.update_contact();
+        self.compute_outputs();
+        if !self.out.mesh_force_n.iter().all(|x| x.is_finite()) {
+            return Err(Error::Numerical(format!(
+                "mesh force not finite at t = {} s",
+                self.stepper.time()
+            )));
+        }
+        Ok(())
+    }
+
+    /// Integrates exactly `h` seconds: whole internal steps, then one shortened step for the
+    /// remainder (two refactorisations of the effective matrix when h is not a multiple).
+    pub fn advance(&mut self, h: f64) -> Result<()> {
+        if !(h.is_finite() && h >= 0.0) {
+            return Err(Error::invalid("step size", h, "must be finite and >= 0"));
+        }
+        let whole = (h / self.dt * (1.0 + 1e-12)).floor();
+        let rest = h - whole * self.dt;
+        for _ in 0..whole as u64 {
+            self.step_of(self.dt)?;
+        }
+        if rest > 1e-9 * self.dt {
+            self.stepper
+                .set_dt(rest)
+                .map_err(|e| Error::Numerical(e.to_string()))?;
+            let r = self.step_of(rest);
+            self.stepper
+                .set_dt(self.dt)
+                .map_err(|e| Error::Numerical(e.to_string()))?;
+            r?;
+        }
+        Ok(())
+    }
+
+    fn update_contact(&mut self) {
+        if !self.separation {
+            return;
+        }
+        let q = self.stepper.q();
+        let angles = self.nominal_angles(self.stepper.time());
+        for i in 0..self.meshes.len() {
+            let m = &self.meshes[i];
+            let delta = m.sigma * self.stepper.springs()[i].dot(q)
+                - m.te.value_at(self.position(m, angles));
+            self.in_contact[i] = delta > 0.0;
+        }
+    }
+
+    fn compute_outputs(&mut self) {
+        let (q, v, a) = (self.stepper.q(), self.stepper.v(), self.stepper.a());
+        let t = self.stepper.time();
+        let angles = self.nominal_angles(t);
+        let mut o = Outputs {
+            time_s: t,
+            ..Outputs::default()
+        };
+        let mut loss = false;
+        for (i, m) in self.meshes.iter().enumerate().take(2) {
+            let u = &self.stepper.springs()[i];
+            let s = self.position(m, angles);
+            let k = m.stiffness.stiffness_at(s);
+            let defl = m.sigma * u.dot(q);
+            let rate = m.sigma * u.dot(v);
+            let force = if self.separation && !self.in_contact[i] {
+                loss = true;
+                0.0
+            } else {
+                k * (defl - m.te.value_at(s)) + m.damping * rate
+            };
+            loss |= force < 0.0;
+            o.mesh_force_n[i] = force;
+            o.transmission_error_m[i] = defl;
+            o.mesh_stiffness_n_per_m[i] = k;
+        }
+        for (b, br) in self.bearings.iter().enumerate().take(6) {
+            let k = self.bearing_law.stiffness_at(angles[br.shaft]);
+            o.bearing_force_n[b] = [-k * q[br.dof[0]], -k * q[br.dof[1]]];
+            o.bearing_acceleration_m_s2[b] = [a[br.dof[0]], a[br.dof[1]]];
+        }
+        for s in 0..3 {
+            let (dev_angle, dev_speed) = match self.shaft_theta[s] {
+                Some(i) => (self.sense[s] * q[i], self.sense[s] * v[i]),
+                None => (0.0, 0.0),
+            };
+            match self.drive {
+                Drive::Speed => {
+                    o.shaft_angle_rad[s] = angles[s] + dev_angle;
+                    o.shaft_speed_rad_s[s] = self.ratio[s] * self.speed_in + dev_speed;
+                }
+                Drive::Torque => {
+                    o.shaft_angle_rad[s] = dev_angle;
+                    o.shaft_speed_rad_s[s] = dev_speed;
+                }
+            }
+        }
+        o.input_torque_n_m = match &self.input_reaction {
+            Some(r) => {
+                let dot = |row: &[(usize, f64)], x: &[f64]| {
+                    row.iter().map(|&(j, c)| c * x[j]).sum::<f64>()
+                };
+                dot(&r.m, a) + dot(&r.c, v) + dot(&r.k, q)
+            }
+            None => self.input_torque,
+        };
+        o.contact_loss = loss;
+        self.out = o;
+    }
+
+    /// Sets the nominal input speed (rad/s), speed drive; held until changed.
+    pub fn set_input_speed(&mut self, rad_s: f64) {
+        self.speed_in = rad_s;
+        self.compute_outputs();
+    }
+
+    /// Sets the input torque (N m) at the input end, where it is torsionally free.
+    pub fn set_input_torque(&mut self, n_m: f64) {
+        self.input_torque = n_m;
+        self.update_base_load();
+        self.compute_outputs();
+    }
+
+    /// Sets the output load torque (N m), acting against the output rotation where the
+    /// output end is torsionally free.
+    pub fn set_load_torque(&mut self, n_m: f64) {
+        self.load_torque = n_m;
+        self.update_base_load();
+    }
+
+    /// Current time (s).
+    pub fn time(&self) -> f64 {
+        self.stepper.time()
+    }
+
+    /// Internal steps taken since the start.
+    pub fn steps(&self) -> u64 {
+        self.stepper.steps()
+    }
+
+    /// Factorisations of the effective matrix so far.
+    pub fn factorisations(&self) -> u64 {
+        self.stepper.factorisations()
+    }
+
+    /// Outputs at the current time.
+    pub fn outputs(&self) -> &Outputs {
+        &self.out
+    }
+
+    /// Internal time step (s).
+    pub fn time_step(&self) -> f64 {
+        self.dt
+    }
+
+    /// Displacements of the reduced DOFs (m, rad).
+    pub fn q(&self) -> &[f64] {
+        self.stepper.q()
+    }
+
+    /// The complete dynamic state as bytes (little-endian f64/u64; versioned).
+    pub fn save_state(&self) -> Vec<u8> {
+        let s = self.stepper.snapshot();
+        let mut b = Vec::with_capacity(16 + 8 * (12 + 3 * s.q.len()));
+        b.extend_from_slice(b"GBSIM001");
+        b.extend_from_slice(&(s.q.len() as u64).to_le_bytes());
+        for x in [
+            s.epoch_time,
+            s.dt,
+            self.angle_in,
+            self.speed_in,
+            self.input_torque,
+            self.load_torque,
+        ] {
+            b.extend_from_slice(&x.to_le_bytes());
+        }
+        for x in [
+            s.epoch_step,
+            s.steps,
+            self.in_contact[0] as u64,
+            self.in_contact[1] as u64,
+        ] {
+            b.extend_from_slice(&x.to_le_bytes());
+        }
+        for v in [&s.q, &s.v, &s.a] {
+            for x in v.iter() {
+                b.extend_from_slice(&x.to_le_bytes());
+            }
+        }
+        b
+    }
+
+    /// Restores a state from [`Self::save_state`] of a simulation of the same model.
+    pub fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
+        let n = self.stepper.n();
+        let bad = |why: &str| Error::Numerical(format!("simulation state rejected: {why}"));
+        if bytes.len() < 16 || &bytes[..8] != b"GBSIM001" {
+            return Err(bad("unknown format or version"));
+        }
+        let word = |k: usize| -> [u8; 8] { bytes[8 + 8 * k..16 + 8 * k].try_into().unwrap() };
+        if u64::from_le_bytes(word(0)) as usize != n {
+            return Err(bad("DOF count differs from this model"));
+        }
+        if bytes.len() != 8 + 8 * (11 + 3 * n) {
+            return Err(bad("wrong size"));
+        }
+        let f = |k: usize| f64::from_le_bytes(word(k));
+        let u = |k: usize| u64::from_le_bytes(word(k));
+        let vec_at = |k: usize| -> Vec<f64> { (0..n).map(|i| f(k + i)).collect() };
+        let snap = StepperSnapshot {
+            epoch_time: f(1),
+            dt: f(2),
+            epoch_step: u(7),
+            steps: u(8),
+            q: vec_at(11),
+            v: vec_at(11 + n),
+            a: vec_at(11 + 2 * n),
+        };
+        self.stepper
+            .restore(&snap)
+            .map_err(|e| bad(&e.to_string()))?;
+        self.angle_in = f(3);
+        self.speed_in = f(4);
+        self.input_torque = f(5);
+        self.load_torque = f(6);
+        self.in_contact = [u(9) != 0, u(10) != 0];
+        self.update_base_load();
+        self.compute_outputs();
+        Ok(())
+    }
+}
