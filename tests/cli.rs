@@ -109,3 +109,37 @@ fn mode_shapes_file_is_written() {
     );
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+#[test]
+fn simulate_json_document() {
+    let (code, out, err) = gearbox(&[
+        "simulate", "--speed-rpm", "500", "--output-torque", "100", "--duration", "0.12", "--discard", "0.02", "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let stages = v["stages"].as_array().unwrap();
+    assert_eq!(stages.len(), 2);
+    for key in ["max", "min", "mean", "rms"] {
+        assert!(stages[0]["mesh_force_n"][key].is_f64(), "stages[0].mesh_force_n.{key}");
+    }
+    assert!(stages[1]["dynamic_load_factor"].as_f64().unwrap() > 1.0);
+    assert!(stages[0]["contact_loss"]["occurred"].is_boolean());
+    assert_eq!(v["bearings"].as_array().unwrap().len(), 6);
+    assert_eq!(v["steps"], 12_000);
+}
+
+#[test]
+fn simulate_writes_csv_and_plots() {
+    let dir = std::env::temp_dir().join(format!("gearbox-sim-{}", std::process::id()));
+    let csv = dir.join("h.csv");
+    let (code, _, err) = gearbox(&[
+        "simulate", "--duration", "0.05", "--discard", "0.01", "--csv", csv.to_str().unwrap(), "--plot", dir.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.starts_with("time_s,stage1_mesh_force_n,stage2_mesh_force_n"));
+    assert_eq!(text.lines().count(), 1 + 4000);
+    let svg = std::fs::read_to_string(dir.join("stage1_mesh_force_spectrum.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("f_m1"));
+    std::fs::remove_dir_all(dir).unwrap();
+}
