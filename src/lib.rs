@@ -22,3 +22,4 @@ pub mod paper;
 pub mod plot;
 pub mod report;
 pub mod solve;
+pub mod studies;

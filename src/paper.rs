@@ -31,3 +31,60 @@ pub const STATIC_MESH_FORCES_N: [f64; 2] = [457.2, 1418.9];
 /// not balance the mesh forces (MODEL.md section 7), so they are shown, never matched.
 pub const TABLE5_BEARING_LOADS_N: [[f64; 2]; 3] =
     [[112.29, 42.10], [-28.36, 189.16], [-85.91, -233.25]];
+
+/// Section 6.3: maximum dynamic mesh loads at 500 rpm, 100 N m (N), stages 1 and 2.
+pub const MAX_DYNAMIC_LOADS_N: [f64; 2] = [690.0, 2950.0];
+
+/// Section 6.3: the paper's mesh frequencies at 500 rpm (Hz); z n / 60 gives 300 / 96.67
+/// (MODEL.md section 7).
+pub const MESH_FREQUENCIES_500RPM_HZ: [f64; 2] = [286.0, 92.0];
+
+/// Section 7.3: resonance speeds of the nominal shafts (rpm).
+pub const RESONANCE_SPEEDS_RPM: [f64; 5] = [668.0, 1671.0, 2244.0, 6493.0, 8498.0];
+
+/// Section 7.3: additional torsional resonances at 4k shaft stiffness (rpm).
+pub const RESONANCE_SPEEDS_4K_EXTRA_RPM: [f64; 3] = [5252.0, 6302.0, 6350.0];
+
+/// Table 7: mode kinds of orders 4, 5, 15, 18, 19, 20 (rows) at 0.25k, 0.5k, k, 2k, 4k,
+/// 10k (columns).
+pub const TABLE7_KINDS: [[&str; 6]; 6] = [
+    ["LV", "LV", "TV", "TV", "TV", "TV"],
+    ["TV", "TV", "LV", "LV", "LV", "LV"],
+    ["TV", "TV", "RV", "RV", "RV", "RV"],
+    ["LV", "RV", "RV", "RV", "RV", "RV"],
+    ["TV", "LV", "LV", "LV", "LV", "LV"],
+    ["TV", "TV", "TV", "TV", "RV", "RV"],
+];
+
+/// Table 8 / Section 8.1: minimum intermediate shaft deformation (deg, m).
+pub const PHASE_MIN_DEFLECTION: (f64, f64) = (277.0, 7.548e-6);
+/// Table 8: maximum (deg, m).
+pub const PHASE_MAX_DEFLECTION: (f64, f64) = (57.0, 9.563e-6);
+/// Section 8.1: dynamic load fluctuation over the phase angles, stage 1 and 2 (%), upper bounds.
+pub const PHASE_LOAD_FLUCTUATION_PCT: [f64; 2] = [7.0, 2.0];
+
+/// Table 9: mode kinds of orders 4, 5, 6 (rows) at mounting positions 1-5 (type 1).
+pub const TABLE9_KINDS: [[&str; 5]; 3] = [
+    ["Bending", "Bending", "Bending", "Torsional", "Torsional"],
+    ["Torsional", "Torsional", "Torsional", "Bending", "Torsional"],
+    ["Torsional", "Torsional", "Torsional", "Torsional", "Bending"],
+];
+
+/// Section 8.2: maximum natural-frequency change of mounting type 2 (%).
+pub const MOUNTING_TYPE2_MAX_CHANGE_PCT: f64 = 23.2;
+
+/// Section 9: the test rig's operating point: input speed (rpm), load torque (N m), sampling
+/// frequency (Hz), mesh frequencies (Hz).
+pub const RIG_SPEED_RPM: f64 = 960.0;
+/// Section 9: load torque (N m).
+pub const RIG_TORQUE_N_M: f64 = 10.0;
+/// Section 9: sampling frequency (Hz).
+pub const RIG_SAMPLING_HZ: f64 = 10_000.0;
+/// Section 9: mesh frequencies at 960 rpm (Hz).
+pub const RIG_MESH_FREQUENCIES_HZ: [f64; 2] = [576.0, 186.0];
+
+/// Table 10: resonance peaks of the rig sweep 500-3000 rpm (rpm, dominant components).
+pub const TABLE10_PEAKS: [(&str, f64, &str); 2] = [
+    ("A", 1700.0, "2 f_m1"),
+    ("B", 2200.0, "f_m1, 2 f_m1, 3 f_m2"),
+];

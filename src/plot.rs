@@ -34,6 +34,9 @@ pub struct Chart {
     pub series: Vec<Series>,
     /// Vertical markers.
     pub markers: Vec<Marker>,
+    /// Horizontal markers (label drawn at the right end): natural frequencies in a Campbell
+    /// diagram.
+    pub h_markers: Vec<Marker>,
     /// Chart size in px.
     pub size: (u32, u32),
 }
@@ -47,6 +50,7 @@ impl Chart {
             y_label: y_label.into(),
             series: Vec::new(),
             markers: Vec::new(),
+            h_markers: Vec::new(),
             size: (900, 480),
         }
     }
@@ -117,6 +121,21 @@ impl Chart {
                         m.label.clone(),
                         (m.x, y1),
                         ("sans-serif", 11),
+                    )))
+                    .map_err(|e| err(e.to_string()))?;
+            }
+            for m in &self.h_markers {
+                chart
+                    .draw_series(LineSeries::new(
+                        [(x0, m.x), (x1, m.x)],
+                        RGBColor(180, 180, 180),
+                    ))
+                    .map_err(|e| err(e.to_string()))?;
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        m.label.clone(),
+                        (x0, m.x),
+                        ("sans-serif", 10),
                     )))
                     .map_err(|e| err(e.to_string()))?;
             }

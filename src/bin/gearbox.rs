@@ -68,6 +68,64 @@ impl RunArgs {
     }
 }
 
+/// Speed range and window rule of a sweep.
+#[derive(Args, Clone)]
+struct SweepArgs {
+    /// First input speed (rpm).
+    #[arg(long, default_value_t = 500.0)]
+    from: f64,
+    /// Last input speed (rpm).
+    #[arg(long, default_value_t = 10000.0)]
+    to: f64,
+    /// Speed step (rpm).
+    #[arg(long, default_value_t = 50.0)]
+    step: f64,
+    /// Output torque (N m); overrides load.output_torque_n_m.
+    #[arg(long, value_name = "N_M")]
+    output_torque: Option<f64>,
+    /// Recorded stage-2 mesh cycles per speed.
+    #[arg(long, default_value_t = 50.0)]
+    record_cycles: f64,
+    /// Peak prominence threshold (fraction of the curve's range).
+    #[arg(long, default_value_t = 0.05)]
+    prominence: f64,
+}
+
+impl SweepArgs {
+    fn options(&self) -> gearbox::studies::sweep::SweepOptions {
+        gearbox::studies::sweep::SweepOptions {
+            from_rpm: self.from,
+            to_rpm: self.to,
+            step_rpm: self.step,
+            record_cycles: self.record_cycles,
+            prominence: self.prominence,
+            ..Default::default()
+        }
+    }
+    fn apply(&self, mut c: Config) -> Config {
+        if let Some(v) = self.output_torque {
+            c.load.output_torque_n_m = v;
+        }
+        c
+    }
+}
+
+fn out_dir(o: &Option<PathBuf>, name: &str) -> PathBuf {
+    o.clone().unwrap_or_else(|| gearbox::studies::default_out(name))
+}
+
+fn print_json<T: serde::Serialize>(v: &T) {
+    println!("{}", serde_json::to_string_pretty(v).expect("serialisable"));
+}
+
+/// Transient and record of the single-run studies from --discard / --duration (defaults
+/// 0.2 s and 1.0 s recorded).
+fn window(run: &RunArgs, default_record: f64) -> (f64, f64) {
+    let tr = run.discard.unwrap_or(0.2);
+    let rec = run.duration.map(|d| d - tr).unwrap_or(default_record);
+    (tr, rec.max(0.01))
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Print the complete configuration (defaults = the paper's system) with units and comments.
@@ -103,6 +161,105 @@ enum Command {
         /// Write SVG plots (mesh forces, spectra) into this directory.
         #[arg(long, value_name = "DIR")]
         plot: Option<PathBuf>,
+    },
+    /// Windowed amplitude spectrum of one output, largest peaks named (k f_m, f_b, sidebands).
+    Spectrum {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        run: RunArgs,
+        /// Output: mesh1, mesh2, force:<bearing>:<v|w>, accel:<bearing>:<v|w> (bearing name or 1-6).
+        #[arg(long, default_value = "mesh1")]
+        signal: String,
+        /// Number of peaks listed.
+        #[arg(long, default_value_t = 12)]
+        peaks: usize,
+        /// Upper frequency (Hz).
+        #[arg(long, default_value_t = 3000.0)]
+        f_max: f64,
+        /// SVG output directory [default: out/spectrum].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+    /// Speed sweep: max and RMS dynamic mesh force against input speed, resonance peaks
+    /// attributed to k f_m = f_i, Campbell diagram.
+    Sweep {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        sweep: SweepArgs,
+        /// SVG output directory [default: out/sweep].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+    /// Shaft stiffness study (0.25k..10k): frequencies, Table 7 kinds, deflections, bearing
+    /// load differences, resonance speeds.
+    Stiffness {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        sweep: SweepArgs,
+        /// Skip the sweeps (modes and statics only).
+        #[arg(long)]
+        no_sweep: bool,
+        /// SVG output directory [default: out/stiffness].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+    /// Rigid vs flexible shafts: Table 6 and the dynamic mesh force histories.
+    Rigid {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        run: RunArgs,
+        /// SVG output directory [default: out/rigid].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+    /// Bearing stiffness fluctuation on / off: bearing spectra lines and mesh force change.
+    BearingVariation {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        run: RunArgs,
+        /// SVG output directory [default: out/bearing-variation].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+    /// Two-stage phase angle study (Table 8).
+    Phase {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        run: RunArgs,
+        /// Statics only (no dynamic runs).
+        #[arg(long)]
+        no_dynamics: bool,
+        /// SVG output directory [default: out/phase].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+    /// Gear mounting position study, types 1 and 2 (Table 9, maximum frequency change).
+    Mounting {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Type 2: distance between the two intermediate gears (elements).
+        #[arg(long, default_value_t = 2)]
+        distance: usize,
+        /// SVG output directory [default: out/mounting].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+    /// Everything above, in one report out/paper/report.md beside the paper's numbers.
+    Paper {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Speed step of the main sweep (rpm).
+        #[arg(long, default_value_t = 50.0)]
+        step: f64,
+        /// Output directory [default: out/paper].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
     },
     /// Static transmission error over one mesh cycle of each stage.
     Ste {
@@ -196,6 +353,86 @@ fn run(cli: Cli) -> Result<()> {
                 );
             } else {
                 print!("{}", report::simulation_table(&g, &r));
+            }
+        }
+        Command::Spectrum { model, run, signal, peaks, f_max, out } => {
+            use gearbox::studies::{spectra, Signal};
+            let g = Gearbox::new(&run.apply(load(&model)?))?;
+            let sig = Signal::parse(&signal, &g)?;
+            let (tr, rec) = window(&run, 1.0);
+            let bar = report::progress_bar(!model.json, "spectrum");
+            let tick = |f: f64| bar.set_position((f * 100.0) as u64);
+            let (_, a) = spectra::run_spectrum(&g, &spectra::SpectrumOptions { signal: sig, transient_s: tr, record_s: rec, peaks, f_max_hz: f_max }, Some(&tick))?;
+            bar.finish_and_clear();
+            spectra::plots(&a, &out_dir(&out, "spectrum"))?;
+            if model.json { print_json(&a) } else { print!("{}", spectra::table(&a)) }
+        }
+        Command::Sweep { model, sweep, out } => {
+            use gearbox::studies::sweep as sw;
+            let cfg = sweep.apply(load(&model)?);
+            let bar = report::progress_bar(!model.json, "sweep");
+            let tick = |d: usize, n: usize| bar.set_position((100 * d / n.max(1)) as u64);
+            let r = sw::sweep(&cfg, &sweep.options(), Some(&tick))?;
+            bar.finish_and_clear();
+            sw::plots(&r, &out_dir(&out, "sweep"), "")?;
+            if model.json { print_json(&r) } else { print!("{}", sw::table(&r)) }
+        }
+        Command::Stiffness { model, sweep, no_sweep, out } => {
+            use gearbox::studies::stiffness as st;
+            let cfg = sweep.apply(load(&model)?);
+            let o = sweep.options();
+            let bar = report::progress_bar(!model.json, "stiffness sweeps");
+            let tick = |d: usize, n: usize| bar.set_position((100 * d / n.max(1)) as u64);
+            let r = st::study(&cfg, &st::FACTORS, if no_sweep { None } else { Some(&o) }, Some(&tick))?;
+            bar.finish_and_clear();
+            st::plots(&r, &out_dir(&out, "stiffness"))?;
+            if model.json { print_json(&r) } else { print!("{}", st::table(&r)) }
+        }
+        Command::Rigid { model, run, out } => {
+            use gearbox::studies::rigid;
+            let cfg = run.apply(load(&model)?);
+            let (tr, rec) = window(&run, 0.5);
+            let r = rigid::study(&cfg, tr, rec)?;
+            let f2 = Gearbox::new(&cfg)?.mesh_frequencies_hz(cfg.load.input_speed_rpm)[1];
+            rigid::plots(&r, &out_dir(&out, "rigid"), 5.0 / f2)?;
+            if model.json { print_json(&r) } else { print!("{}", rigid::table(&r)) }
+        }
+        Command::BearingVariation { model, run, out } => {
+            use gearbox::studies::bearing;
+            let cfg = run.apply(load(&model)?);
+            let (tr, rec) = window(&run, 2.0);
+            let r = bearing::study(&cfg, &bearing::default_signals, tr, rec, 2000.0)?;
+            bearing::plots(&r, &out_dir(&out, "bearing-variation"))?;
+            if model.json { print_json(&r) } else { print!("{}", bearing::table(&r)) }
+        }
+        Command::Phase { model, run, no_dynamics, out } => {
+            use gearbox::studies::phase;
+            let cfg = run.apply(load(&model)?);
+            let w = window(&run, 0.5);
+            let r = phase::study(&cfg, &phase::angles(), if no_dynamics { None } else { Some(w) })?;
+            phase::plots(&r, &out_dir(&out, "phase"))?;
+            if model.json { print_json(&r) } else { print!("{}", phase::table(&r)) }
+        }
+        Command::Mounting { model, distance, out } => {
+            use gearbox::studies::mounting;
+            let r = mounting::study(&load(&model)?, distance)?;
+            mounting::plots(&r, &out_dir(&out, "mounting"))?;
+            if model.json { print_json(&r) } else { print!("{}", mounting::table(&r)) }
+        }
+        Command::Paper { model, step, out } => {
+            use gearbox::studies::paper;
+            let cfg = load(&model)?;
+            let dir = out_dir(&out, "paper");
+            let mut o = paper::PaperOptions::default();
+            o.sweep.step_rpm = step;
+            let quiet = model.json;
+            let t0 = std::time::Instant::now();
+            let say = move |m: &str| if !quiet { eprintln!("[{:7.1} s] {m}", t0.elapsed().as_secs_f64()) };
+            let r = paper::report(&cfg, &dir, &o, &say)?;
+            if model.json {
+                print_json(&r)
+            } else {
+                println!("wrote {} ({:.1} s)", dir.join("report.md").display(), r.wall_time_s);
             }
         }
         Command::Ste {

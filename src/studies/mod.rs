@@ -1,0 +1,162 @@
+//! The paper's studies (seed Sections 6.3-9) on top of the model: spectra of any output,
+//! speed sweeps with resonance peaks attributed to mesh-harmonic / natural-frequency
+//! coincidences (Campbell diagram), the shaft-stiffness, rigid-shaft, bearing-fluctuation,
+//! phase-angle and gear-mounting studies, and the side-by-side paper report.
+//!
+//! - [`spectra`]: windowed amplitude spectrum of a chosen output, peaks named k f_m, f_b,
+//!   k f_m +- f_b;
+//! - [`sweep`]: runs over input speed (rayon), settled windows, peaks and their attribution;
+//! - [`stiffness`], [`rigid`], [`bearing`], [`phase`], [`mounting`]: the parameter studies;
+//! - [`paper`]: `gearbox paper`, all of it in one Markdown report.
+//!
+//! Every study returns a serialisable result, renders a text table (`table()`), and writes
+//! its SVG plots (`plots(dir)`).
+
+pub mod bearing;
+pub mod mounting;
+pub mod paper;
+pub mod phase;
+pub mod rigid;
+pub mod spectra;
+pub mod stiffness;
+pub mod sweep;
+
+use crate::config::Config;
+use crate::dynamics::run::Histories;
+use crate::error::{Error, Result};
+use crate::gearbox::Gearbox;
+use serde::Serialize;
+
+/// One recorded output of a dynamic run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Signal {
+    /// Dynamic mesh force of stage 0 or 1 (N).
+    MeshForce(usize),
+    /// Bearing force component on the shaft, bearing 0..6, component 0 = v, 1 = w (N).
+    BearingForce(usize, usize),
+    /// Bearing node acceleration component (m/s^2).
+    BearingAcceleration(usize, usize),
+}
+
+impl Signal {
+    /// Parses `mesh1`, `mesh2`, `force:<bearing>:<v|w>`, `accel:<bearing>:<v|w>`, where
+    /// `<bearing>` is a bearing name of the model (e.g. `input_a`) or its 1-based index.
+    pub fn parse(s: &str, gb: &Gearbox) -> Result<Signal> {
+        let bad = |why: &str| {
+            Error::invalid(
+                "signal",
+                s,
+                &format!("{why}; use mesh1, mesh2, force:<bearing>:<v|w> or accel:<bearing>:<v|w>"),
+            )
+        };
+        match s {
+            "mesh1" => return Ok(Signal::MeshForce(0)),
+            "mesh2" => return Ok(Signal::MeshForce(1)),
+            _ => {}
+        }
+        let parts: Vec<&str> = s.split(':').collect();
+        if parts.len() != 3 {
+            return Err(bad("unknown signal"));
+        }
+        let names: Vec<&str> = gb.assembly.bearings.iter().map(|b| b.name.as_str()).collect();
+        let b = match names.iter().position(|n| *n == parts[1]) {
+            Some(i) => i,
+            None => match parts[1].parse::<usize>() {
+                Ok(i) if (1..=names.len()).contains(&i) => i - 1,
+                _ => return Err(bad(&format!("unknown bearing (have {})", names.join(", ")))),
+            },
+        };
+        let c = match parts[2] {
+            "v" => 0,
+            "w" => 1,
+            _ => return Err(bad("component must be v or w")),
+        };
+        match parts[0] {
+            "force" => Ok(Signal::BearingForce(b, c)),
+            "accel" => Ok(Signal::BearingAcceleration(b, c)),
+            _ => Err(bad("unknown quantity")),
+        }
+    }
+
+    /// The recorded samples of this signal.
+    pub fn samples<'a>(&self, h: &'a Histories) -> &'a [f64] {
+        match *self {
+            Signal::MeshForce(i) => &h.mesh_force_n[i],
+            Signal::BearingForce(b, c) => &h.bearing_force_n[b][c],
+            Signal::BearingAcceleration(b, c) => &h.bearing_acceleration_m_s2[b][c],
+        }
+    }
+
+    /// A readable name, e.g. "stage 1 mesh force" or "input_a acceleration v".
+    pub fn label(&self, gb: &Gearbox) -> String {
+        let comp = |c: usize| if c == 0 { "v" } else { "w" };
+        match *self {
+            Signal::MeshForce(i) => format!("stage {} mesh force", i + 1),
+            Signal::BearingForce(b, c) => {
+                format!("{} (node {}) force {}", gb.assembly.bearings[b].name, gb.assembly.bearings[b].node + 1, comp(c))
+            }
+            Signal::BearingAcceleration(b, c) => format!(
+                "{} (node {}) acceleration {}",
+                gb.assembly.bearings[b].name,
+                gb.assembly.bearings[b].node + 1,
+                comp(c)
+            ),
+        }
+    }
+
+    /// Unit of the signal.
+    pub fn unit(&self) -> &'static str {
+        match self {
+            Signal::MeshForce(_) | Signal::BearingForce(..) => "N",
+            Signal::BearingAcceleration(..) => "m/s^2",
+        }
+    }
+
+    /// The shaft (0 input, 1 intermediate, 2 output) a bearing signal belongs to.
+    pub fn shaft(&self) -> Option<usize> {
+        match *self {
+            Signal::MeshForce(_) => None,
+            Signal::BearingForce(b, _) | Signal::BearingAcceleration(b, _) => Some(b / 2),
+        }
+    }
+}
+
+/// One line describing the configuration a result used (element, boundary, mesh model,
+/// stiffness factor, phase angle, damping, bearing fluctuation, load).
+pub fn config_summary(c: &Config) -> String {
+    format!(
+        "{} element, torsion {:?}, mesh {:?}/{:?} k_mean {:.3e}/{:.3e} N/m ratio {}/{}, TE {:?}/{:?} m, shaft factor {}{}, phase angle {} deg, bearing k_bs {:.3e} k_a {:.3e} N/m, Rayleigh zeta {} at {} Hz / {} at {} Hz, output torque {} N m, dt {} s",
+        c.shaft.formulation.name(),
+        c.boundary.torsion,
+        c.mesh.stage1.model,
+        c.mesh.stage2.model,
+        c.mesh.stage1.stiffness_n_per_m,
+        c.mesh.stage2.stiffness_n_per_m,
+        c.mesh.stage1.stiffness_ratio,
+        c.mesh.stage2.stiffness_ratio,
+        c.mesh.stage1.te_amplitudes_m,
+        c.mesh.stage2.te_amplitudes_m,
+        c.shaft.stiffness_factor,
+        if c.shaft.rigid { format!(" x rigid {}", c.shaft.rigid_factor) } else { String::new() },
+        c.mesh.phase_angle_deg,
+        c.bearing.stiffness_n_per_m,
+        c.bearing.fluctuation_n_per_m,
+        c.damping.zeta1,
+        c.damping.f1_hz,
+        c.damping.zeta2,
+        c.damping.f2_hz,
+        c.load.output_torque_n_m,
+        c.simulation.time_step_s
+    )
+}
+
+/// The default output directory of a study: `out/<name>`.
+pub fn default_out(name: &str) -> std::path::PathBuf {
+    std::path::Path::new("out").join(name)
+}
+
+/// Relative difference (model - paper) / paper in percent.
+pub fn diff_pct(model: f64, paper: f64) -> f64 {
+    100.0 * (model - paper) / paper
+}

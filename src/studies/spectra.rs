@@ -1,0 +1,178 @@
+//! Windowed amplitude spectrum of one output of a dynamic run, the largest peaks named by
+//! the gearbox lines: mesh harmonics k f_m1, k f_m2, ball-pass frequencies f_b of each shaft
+//! and the sidebands k f_m +- f_b (seed Sections 6.3, 7.4, 9).
+
+use super::Signal;
+use crate::dynamics::{run, RunOptions, RunResult};
+use crate::error::Result;
+use crate::gearbox::Gearbox;
+use crate::plot::{Chart, Marker};
+use crate::solve::spectrum::{self, Line, Peak, Spectrum};
+use serde::Serialize;
+use std::fmt::Write;
+use std::path::Path;
+
+/// Mesh harmonics named in spectra.
+pub const HARMONICS: usize = 6;
+
+/// The named lines of `gb` at input speed `rpm` up to `f_max_hz`: k f_m1, k f_m2
+/// (k = 1..=[`HARMONICS`]), f_b of the three shafts and their first sidebands.
+pub fn named_lines(gb: &Gearbox, rpm: f64, f_max_hz: f64) -> Vec<Line> {
+    let fm = gb.mesh_frequencies_hz(rpm);
+    let fb = gb.ball_pass_frequencies_hz(rpm);
+    spectrum::gearbox_lines(
+        &[("f_m1", fm[0]), ("f_m2", fm[1])],
+        &[("input", fb[0]), ("intermediate", fb[1]), ("output", fb[2])],
+        HARMONICS,
+        f_max_hz,
+    )
+}
+
+/// Spectrum of one signal with its named peaks.
+#[derive(Debug, Clone, Serialize)]
+pub struct SpectrumAnalysis {
+    /// Signal name.
+    pub signal: String,
+    /// Signal unit.
+    pub unit: String,
+    /// Input speed (rpm).
+    pub rpm: f64,
+    /// Mesh frequencies (Hz).
+    pub mesh_hz: [f64; 2],
+    /// Ball-pass frequencies of the input, intermediate, output shafts (Hz).
+    pub ballpass_hz: [f64; 3],
+    /// Frequency resolution (Hz).
+    pub resolution_hz: f64,
+    /// Record length (s).
+    pub record_s: f64,
+    /// Largest peaks, descending, each with the nearest named line within 1.5 bins.
+    pub peaks: Vec<Peak>,
+    /// The spectrum up to the analysis' upper frequency.
+    #[serde(skip)]
+    pub spectrum: Spectrum,
+}
+
+/// Spectrum of `signal` of a finished run, its `count` largest peaks below `f_max_hz` named.
+pub fn analyse(gb: &Gearbox, r: &RunResult, signal: Signal, count: usize, f_max_hz: f64) -> SpectrumAnalysis {
+    let h = &r.histories;
+    let x = signal.samples(h);
+    let mut sp = spectrum::amplitude_spectrum(x, h.dt());
+    let keep = sp.frequency_hz.iter().take_while(|f| **f <= f_max_hz).count();
+    sp.frequency_hz.truncate(keep);
+    sp.amplitude.truncate(keep);
+    let rpm = gb.config.load.input_speed_rpm;
+    let lines = named_lines(gb, rpm, f_max_hz);
+    let peaks = spectrum::peaks(&sp, &lines, count, 1.5 * sp.resolution_hz);
+    SpectrumAnalysis {
+        signal: signal.label(gb),
+        unit: signal.unit().into(),
+        rpm,
+        mesh_hz: gb.mesh_frequencies_hz(rpm),
+        ballpass_hz: gb.ball_pass_frequencies_hz(rpm),
+        resolution_hz: sp.resolution_hz,
+        record_s: x.len() as f64 * h.dt(),
+        peaks,
+        spectrum: sp,
+    }
+}
+
+/// Amplitude of `a` at the named line `name` (max over +-1 bin), 0 if the line is unknown.
+pub fn line_amplitude(a: &SpectrumAnalysis, lines: &[Line], name: &str) -> f64 {
+    lines
+        .iter()
+        .find(|l| l.name == name)
+        .map(|l| spectrum::amplitude_near(&a.spectrum, l.frequency_hz, 1))
+        .unwrap_or(0.0)
+}
+
+/// What `gearbox spectrum` computes.
+#[derive(Debug, Clone, Copy)]
+pub struct SpectrumOptions {
+    /// The output analysed.
+    pub signal: Signal,
+    /// Transient discarded (s).
+    pub transient_s: f64,
+    /// Recorded window (s); the resolution is its inverse.
+    pub record_s: f64,
+    /// Number of peaks listed.
+    pub peaks: usize,
+    /// Upper frequency (Hz).
+    pub f_max_hz: f64,
+}
+
+/// Runs `gb` at its configured operating point and analyses `opt.signal`.
+pub fn run_spectrum(gb: &Gearbox, opt: &SpectrumOptions, progress: Option<&dyn Fn(f64)>) -> Result<(RunResult, SpectrumAnalysis)> {
+    let r = run(
+        gb,
+        &RunOptions {
+            duration_s: opt.transient_s + opt.record_s,
+            discard_s: opt.transient_s,
+            record_every: 1,
+        },
+        progress,
+    )?;
+    let a = analyse(gb, &r, opt.signal, opt.peaks, opt.f_max_hz);
+    Ok((r, a))
+}
+
+/// The peak table.
+pub fn table(a: &SpectrumAnalysis) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "# spectrum of {} at {} rpm: f_m1 {:.2} Hz, f_m2 {:.2} Hz, f_b {:.3}/{:.3}/{:.3} Hz (input/intermediate/output); Hann window, {:.3} s record, {:.3} Hz resolution\n",
+        a.signal, a.rpm, a.mesh_hz[0], a.mesh_hz[1], a.ballpass_hz[0], a.ballpass_hz[1], a.ballpass_hz[2], a.record_s, a.resolution_hz
+    );
+    let _ = writeln!(s, "{:>4} {:>12} {:>14} {:<32}", "#", "freq (Hz)", format!("ampl ({})", a.unit), "line");
+    for (i, p) in a.peaks.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "{:>4} {:>12.2} {:>14.4e} {:<32}",
+            i + 1,
+            p.frequency_hz,
+            p.amplitude,
+            p.line.as_deref().unwrap_or("-")
+        );
+    }
+    s
+}
+
+/// Markers of the mesh harmonics (and f_b lines below `fb_below_hz`) up to `f_max`.
+pub fn mesh_markers(mesh_hz: [f64; 2], ballpass_hz: [f64; 3], f_max: f64, fb_below_hz: f64) -> Vec<Marker> {
+    let mut m = Vec::new();
+    for k in 1..=HARMONICS {
+        for (j, f) in mesh_hz.iter().enumerate() {
+            let x = k as f64 * f;
+            if x <= f_max {
+                m.push(Marker { label: format!("{k}f_m{}", j + 1), x });
+            }
+        }
+    }
+    for (j, name) in ["fb_in", "fb_int", "fb_out"].iter().enumerate() {
+        if ballpass_hz[j] <= fb_below_hz.min(f_max) {
+            m.push(Marker { label: name.to_string(), x: ballpass_hz[j] });
+        }
+    }
+    m
+}
+
+/// The spectrum chart of one or more analyses of the same signal (e.g. with and without a
+/// parameter), markers at the mesh harmonics and ball-pass frequencies.
+pub fn chart(title: &str, curves: &[(&str, &SpectrumAnalysis)]) -> Chart {
+    let a0 = curves[0].1;
+    let f_max = a0.spectrum.frequency_hz.last().copied().unwrap_or(1.0);
+    let mut c = Chart::new(title, "frequency (Hz)", &format!("amplitude ({})", a0.unit));
+    for (name, a) in curves {
+        c = c.with(
+            name,
+            a.spectrum.frequency_hz.iter().copied().zip(a.spectrum.amplitude.iter().copied()).collect(),
+        );
+    }
+    c.markers = mesh_markers(a0.mesh_hz, a0.ballpass_hz, f_max, f64::MAX);
+    c
+}
+
+/// Writes `spectrum.svg` into `dir`.
+pub fn plots(a: &SpectrumAnalysis, dir: &Path) -> Result<()> {
+    chart(&format!("{} spectrum, {} rpm", a.signal, a.rpm), &[("amplitude", a)]).write(&dir.join("spectrum.svg"))
+}

@@ -1,0 +1,155 @@
+//! Shaft stiffness study (seed Section 7.2-7.3, Table 7): the shaft stiffness scaled by
+//! 0.25 ... 10 (`shaft.stiffness_factor`): natural frequencies, mode kinds of the orders in
+//! Table 7, static deflection maxima, the bearing load difference between the two ends of
+//! each shaft, and the resonance speeds of a (coarser) sweep.
+
+use super::sweep::{self, AttributedPeak, SweepOptions, SweepResult};
+use crate::config::Config;
+use crate::error::Result;
+use crate::gearbox::Gearbox;
+use crate::paper;
+use crate::plot::Chart;
+use serde::Serialize;
+use std::fmt::Write;
+use std::path::Path;
+
+/// The paper's stiffness factors.
+pub const FACTORS: [f64; 6] = [0.25, 0.5, 1.0, 2.0, 4.0, 10.0];
+
+/// One stiffness factor.
+#[derive(Debug, Clone, Serialize)]
+pub struct StiffnessCase {
+    /// Shaft stiffness factor (-).
+    pub factor: f64,
+    /// First twenty natural frequencies (Hz).
+    pub frequencies_hz: Vec<f64>,
+    /// Their kinds, RV / LV / TV.
+    pub kinds: Vec<String>,
+    /// Maximum static deflection per shaft (m) and global node.
+    pub max_deflection: Vec<(String, f64, usize)>,
+    /// Radial bearing loads at the two ends of each shaft (N).
+    pub bearing_radial_n: Vec<[f64; 2]>,
+    /// |difference| of the two end loads of each shaft (N).
+    pub bearing_difference_n: Vec<f64>,
+    /// Resonance speeds of the sweep (None without sweep).
+    pub resonances: Option<Vec<AttributedPeak>>,
+    /// The sweep itself.
+    #[serde(skip)]
+    pub sweep: Option<SweepResult>,
+}
+
+/// The study.
+#[derive(Debug, Clone, Serialize)]
+pub struct StiffnessStudy {
+    /// Configuration summary of the base model.
+    pub configuration: String,
+    /// Cases in factor order.
+    pub cases: Vec<StiffnessCase>,
+}
+
+/// Runs the study on `base` for `factors`; with `sweep_opt` each case is swept.
+pub fn study(base: &Config, factors: &[f64], sweep_opt: Option<&SweepOptions>, progress: Option<&(dyn Fn(usize, usize) + Sync)>) -> Result<StiffnessStudy> {
+    let mut cases = Vec::new();
+    for &f in factors {
+        let mut c = base.clone();
+        c.shaft.stiffness_factor = f;
+        let gb = Gearbox::new(&c)?;
+        let m = gb.modes()?;
+        let st = gb.statics()?;
+        let radial: Vec<[f64; 2]> = (0..st.bearings.len() / 2).map(|s| [st.bearings[2 * s].radial_n, st.bearings[2 * s + 1].radial_n]).collect();
+        let sw = match sweep_opt {
+            Some(o) => Some(sweep::sweep(&c, o, progress)?),
+            None => None,
+        };
+        cases.push(StiffnessCase {
+            factor: f,
+            frequencies_hz: m.modes.iter().take(20).map(|x| x.frequency_hz).collect(),
+            kinds: m.modes.iter().take(20).map(|x| x.kind.paper_code().to_string()).collect(),
+            max_deflection: st.shafts.iter().map(|s| (s.name.clone(), s.max_deflection_m, s.node)).collect(),
+            bearing_difference_n: radial.iter().map(|r| (r[0] - r[1]).abs()).collect(),
+            bearing_radial_n: radial,
+            resonances: sw.as_ref().map(|s| s.resonance_speeds()),
+            sweep: sw,
+        });
+    }
+    Ok(StiffnessStudy { configuration: super::config_summary(base), cases })
+}
+
+/// Table 7's factor columns, in [`FACTORS`] order, and its orders.
+pub const TABLE7_ORDERS: [usize; 6] = [4, 5, 15, 18, 19, 20];
+
+/// The study as tables, Table 7 side by side.
+pub fn table(s: &StiffnessStudy) -> String {
+    let mut o = String::new();
+    let _ = writeln!(o, "# shaft stiffness study; {}\n", s.configuration);
+    let _ = write!(o, "{:<6}", "order");
+    for c in &s.cases {
+        let _ = write!(o, " {:>14}", format!("{}k (Hz)", c.factor));
+    }
+    let _ = writeln!(o);
+    for i in 0..20 {
+        let _ = write!(o, "{:<6}", i + 1);
+        for c in &s.cases {
+            let _ = write!(o, " {:>10.1} {:<3}", c.frequencies_hz.get(i).copied().unwrap_or(f64::NAN), c.kinds.get(i).map(|x| x.as_str()).unwrap_or(""));
+        }
+        let _ = writeln!(o);
+    }
+    let _ = writeln!(o, "\nfirst frequency: 0.25k {:.2} Hz (paper {}), 0.5k {:.2} Hz (paper {}), increase {:.1}% (paper 41%)",
+        first(s, 0.25), paper::FIRST_FREQUENCY_AT_025K_HZ, first(s, 0.5), paper::FIRST_FREQUENCY_AT_05K_HZ,
+        100.0 * (first(s, 0.5) / first(s, 0.25) - 1.0));
+    let _ = writeln!(o, "\nTable 7 mode kinds, model / paper:");
+    let _ = write!(o, "{:<6}", "order");
+    for c in &s.cases {
+        let _ = write!(o, " {:>9}", format!("{}k", c.factor));
+    }
+    let _ = writeln!(o);
+    for (r, ord) in TABLE7_ORDERS.iter().enumerate() {
+        let _ = write!(o, "{:<6}", ord);
+        for c in &s.cases {
+            let p = FACTORS.iter().position(|f| *f == c.factor).map(|j| paper::TABLE7_KINDS[r][j]).unwrap_or("?");
+            let _ = write!(o, " {:>9}", format!("{}/{}", c.kinds.get(ord - 1).map(|x| x.as_str()).unwrap_or("?"), p));
+        }
+        let _ = writeln!(o);
+    }
+    let _ = writeln!(o, "\n{:<8} {:>14} {:>14} {:>14} {:>14} {:>14} {:>14}", "factor", "in max (um)", "int max (um)", "out max (um)", "in dF (N)", "int dF (N)", "out dF (N)");
+    for c in &s.cases {
+        let _ = writeln!(o, "{:<8} {:>14.4} {:>14.4} {:>14.4} {:>14.2} {:>14.2} {:>14.2}", c.factor,
+            c.max_deflection[0].1 * 1e6, c.max_deflection[1].1 * 1e6, c.max_deflection[2].1 * 1e6,
+            c.bearing_difference_n[0], c.bearing_difference_n[1], c.bearing_difference_n[2]);
+    }
+    if s.cases.iter().any(|c| c.resonances.is_some()) {
+        let _ = writeln!(o, "\nresonance speeds (rpm) of the sweeps:");
+        for c in &s.cases {
+            if let Some(r) = &c.resonances {
+                let _ = writeln!(o, "{:<6} {}", format!("{}k", c.factor), r.iter().map(|p| format!("{:.0} [{}]", p.peak.rpm, p.label())).collect::<Vec<_>>().join(", "));
+            }
+        }
+    }
+    o
+}
+
+fn first(s: &StiffnessStudy, f: f64) -> f64 {
+    s.cases.iter().find(|c| c.factor == f).and_then(|c| c.frequencies_hz.first().copied()).unwrap_or(f64::NAN)
+}
+
+/// Writes `stiffness_frequencies.svg` (first ten frequencies against the factor),
+/// `stiffness_deflection.svg`, and each case's sweep curves into `dir`.
+pub fn plots(s: &StiffnessStudy, dir: &Path) -> Result<()> {
+    let mut c = Chart::new("natural frequencies against shaft stiffness factor", "shaft stiffness factor (-)", "frequency (Hz)");
+    for i in 0..10 {
+        c = c.with(&format!("f{}", i + 1), s.cases.iter().map(|k| (k.factor, k.frequencies_hz.get(i).copied().unwrap_or(f64::NAN))).collect());
+    }
+    c.write(&dir.join("stiffness_frequencies.svg"))?;
+    let mut d = Chart::new("maximum static deflection against shaft stiffness factor", "shaft stiffness factor (-)", "deflection (um)");
+    for j in 0..3 {
+        let name = s.cases.first().map(|k| k.max_deflection[j].0.clone()).unwrap_or_default();
+        d = d.with(&name, s.cases.iter().map(|k| (k.factor, k.max_deflection[j].1 * 1e6)).collect());
+    }
+    d.write(&dir.join("stiffness_deflection.svg"))?;
+    for k in &s.cases {
+        if let Some(sw) = &k.sweep {
+            sweep::plots(sw, dir, &format!("stiffness_{}k_", k.factor))?;
+        }
+    }
+    Ok(())
+}

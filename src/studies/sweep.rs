@@ -1,0 +1,502 @@
+//! Speed sweep (seed Sections 7.3, 9): one dynamic run per input speed with a settled
+//! window, the maximum and RMS dynamic mesh force per stage (and the bearing accelerations)
+//! against speed, resonance peaks (local maxima above a prominence threshold) attributed to
+//! the coincidence of a mesh harmonic k f_m (k = 1..=4, both stages) with a natural frequency,
+//! and the interference (Campbell) diagram.
+//!
+//! Window per speed n (rpm), from the model's lowest elastic mode (f_1, Rayleigh ratio zeta_1,
+//! decay time tau_1 = 1 / (zeta_1 2 pi f_1)) and the stage-2 mesh frequency f_m2(n):
+//! transient = max(`transient_decay_times` tau_1, `transient_cycles` / f_m2), record =
+//! `record_cycles` / f_m2. Time step: dt = min(simulation.time_step_s, 1 / (`steps_per_period`
+//! f_top)) with f_top = min(4 f_m1, `f_cap_hz`): the highest mesh harmonic that can meet a
+//! mode considered, resolved by `steps_per_period` steps. dt is never made larger than the
+//! configured step.
+
+use crate::config::Config;
+use crate::dynamics::{run, RunOptions};
+use crate::error::Result;
+use crate::gearbox::Gearbox;
+use crate::plot::{Chart, Marker};
+use crate::solve::modal::ModeKind;
+use rayon::prelude::*;
+use serde::Serialize;
+use std::fmt::Write;
+use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// Mesh harmonics considered in the attribution (k = 1..=K_MAX).
+pub const K_MAX: usize = 4;
+
+/// Sweep settings. Speeds in rpm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SweepOptions {
+    /// First input speed (rpm).
+    pub from_rpm: f64,
+    /// Last input speed (rpm), included.
+    pub to_rpm: f64,
+    /// Speed step (rpm).
+    pub step_rpm: f64,
+    /// Transient >= this many decay times of the lowest mode (-). Default 1.5: the maxima
+    /// change by < 3% between 1.3 and 6.4 decay times (checked at 700, 2200, 6500 rpm).
+    pub transient_decay_times: f64,
+    /// Transient >= this many stage-2 mesh cycles (-). Default 20.
+    pub transient_cycles: f64,
+    /// Recorded stage-2 mesh cycles (-). Default 50.
+    pub record_cycles: f64,
+    /// Time steps per period of the highest relevant mesh harmonic (-). Default 30.
+    pub steps_per_period: f64,
+    /// Highest natural frequency considered (Hz): attribution and dt. Default 10 kHz.
+    pub f_cap_hz: f64,
+    /// Peak prominence threshold as a fraction of the curve's range (-). Default 0.05.
+    pub prominence: f64,
+    /// Relative mismatch |k f_m - f_i| / f_i accepted in the attribution (-). Default 0.06.
+    pub tolerance: f64,
+}
+
+impl Default for SweepOptions {
+    fn default() -> Self {
+        SweepOptions {
+            from_rpm: 500.0,
+            to_rpm: 10000.0,
+            step_rpm: 50.0,
+            transient_decay_times: 1.5,
+            transient_cycles: 20.0,
+            record_cycles: 50.0,
+            steps_per_period: 30.0,
+            f_cap_hz: 10_000.0,
+            prominence: 0.05,
+            tolerance: 0.06,
+        }
+    }
+}
+
+impl SweepOptions {
+    /// The speeds of the sweep.
+    pub fn speeds(&self) -> Vec<f64> {
+        let n = ((self.to_rpm - self.from_rpm) / self.step_rpm + 1e-9).floor().max(0.0) as usize;
+        (0..=n).map(|i| self.from_rpm + i as f64 * self.step_rpm).collect()
+    }
+}
+
+/// The simulated window and step at one speed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Window {
+    /// Time step (s).
+    pub dt_s: f64,
+    /// Discarded transient (s).
+    pub transient_s: f64,
+    /// Recorded window (s).
+    pub record_s: f64,
+}
+
+/// The window rule of the module documentation for `gb` at `rpm`.
+pub fn window(gb: &Gearbox, first_mode: (f64, f64), rpm: f64, opt: &SweepOptions) -> Window {
+    let fm = gb.mesh_frequencies_hz(rpm);
+    let (f1, z1) = first_mode;
+    let tau1 = 1.0 / (z1.max(1e-4) * 2.0 * std::f64::consts::PI * f1);
+    let f_top = (K_MAX as f64 * fm[0].max(fm[1])).min(opt.f_cap_hz);
+    Window {
+        dt_s: gb.config.simulation.time_step_s.min(1.0 / (opt.steps_per_period * f_top)),
+        transient_s: (opt.transient_decay_times * tau1).max(opt.transient_cycles / fm[1]),
+        record_s: opt.record_cycles / fm[1],
+    }
+}
+
+/// Results at one speed.
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepPoint {
+    /// Input speed (rpm).
+    pub rpm: f64,
+    /// Window used.
+    pub window: Window,
+    /// Maximum mesh force per stage (N).
+    pub mesh_max_n: [f64; 2],
+    /// Mean mesh force per stage (N).
+    pub mesh_mean_n: [f64; 2],
+    /// RMS of the dynamic part (F - mean) per stage (N).
+    pub mesh_dynamic_rms_n: [f64; 2],
+    /// RMS radial acceleration per bearing, sqrt(rms_v^2 + rms_w^2) (m/s^2).
+    pub bearing_accel_rms_m_s2: Vec<f64>,
+    /// Contact loss (negative force of the linear model) in either stage.
+    pub contact_loss: bool,
+}
+
+/// A coincidence of a mesh harmonic with a natural frequency at a given speed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Coincidence {
+    /// Stage 1 or 2.
+    pub stage: usize,
+    /// Harmonic k.
+    pub k: usize,
+    /// Mode order (1-based).
+    pub mode: usize,
+    /// Natural frequency (Hz).
+    pub mode_hz: f64,
+    /// Mode kind code (RV/LV/TV).
+    pub kind: String,
+    /// k f_m at the speed (Hz).
+    pub excitation_hz: f64,
+    /// (k f_m - f_i) / f_i (-).
+    pub mismatch: f64,
+    /// Exact coincidence speed 60 f_i / (k z) (rpm).
+    pub coincidence_rpm: f64,
+}
+
+/// A natural frequency for the attribution.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeLine {
+    /// Order (1-based).
+    pub order: usize,
+    /// Frequency (Hz).
+    pub frequency_hz: f64,
+    /// RV / LV / TV.
+    pub kind: String,
+    /// Share of the strain energy in the meshes (-): a mode a mesh can excite has a share.
+    pub mesh_energy_share: f64,
+}
+
+/// Every coincidence k f_m(rpm) ~ f_i within `tolerance` (relative), best first.
+/// `cycles_per_rev` are the mesh cycles per input revolution of the two stages.
+pub fn attribute(rpm: f64, cycles_per_rev: [f64; 2], modes: &[ModeLine], tolerance: f64) -> Vec<Coincidence> {
+    let mut out = Vec::new();
+    for (s, c) in cycles_per_rev.iter().enumerate() {
+        for k in 1..=K_MAX {
+            let f = k as f64 * c * rpm / 60.0;
+            for m in modes {
+                let mis = (f - m.frequency_hz) / m.frequency_hz;
+                if mis.abs() <= tolerance {
+                    out.push(Coincidence {
+                        stage: s + 1,
+                        k,
+                        mode: m.order,
+                        mode_hz: m.frequency_hz,
+                        kind: m.kind.clone(),
+                        excitation_hz: f,
+                        mismatch: mis,
+                        coincidence_rpm: 60.0 * m.frequency_hz / (k as f64 * c),
+                    });
+                }
+            }
+        }
+    }
+    // Best first: the modes a mesh couples to strongly, then the smallest mismatch.
+    let share = |o: usize| modes.iter().find(|m| m.order == o).map(|m| m.mesh_energy_share).unwrap_or(0.0);
+    out.sort_by(|a, b| {
+        let sa = a.mismatch.abs() / (0.05 + share(a.mode));
+        let sb = b.mismatch.abs() / (0.05 + share(b.mode));
+        sa.total_cmp(&sb)
+    });
+    out
+}
+
+/// A local maximum of a curve.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CurvePeak {
+    /// Index into the speeds.
+    pub index: usize,
+    /// Speed (rpm), refined by a parabola through the three points around the maximum.
+    pub rpm: f64,
+    /// Value at the peak.
+    pub value: f64,
+    /// Prominence (curve unit): height above the higher of the two bounding minima.
+    pub prominence: f64,
+}
+
+/// Local maxima of `y(x)` whose prominence exceeds `fraction` of the range of `y`, by speed.
+/// End points are not peaks.
+pub fn find_peaks(x: &[f64], y: &[f64], fraction: f64) -> Vec<CurvePeak> {
+    let n = y.len();
+    if n < 3 {
+        return vec![];
+    }
+    let lo = y.iter().cloned().fold(f64::MAX, f64::min);
+    let hi = y.iter().cloned().fold(f64::MIN, f64::max);
+    let thr = fraction * (hi - lo);
+    let mut out = Vec::new();
+    for i in 1..n - 1 {
+        if !(y[i] > y[i - 1] && y[i] >= y[i + 1]) {
+            continue;
+        }
+        // lowest point on each side before the curve rises above y[i]
+        let mut left = y[i];
+        for j in (0..i).rev() {
+            if y[j] > y[i] {
+                break;
+            }
+            left = left.min(y[j]);
+        }
+        let mut right = y[i];
+        for &v in &y[i + 1..] {
+            if v > y[i] {
+                break;
+            }
+            right = right.min(v);
+        }
+        let prom = y[i] - left.max(right);
+        if prom >= thr && prom > 0.0 {
+            let (a, b, c) = (y[i - 1], y[i], y[i + 1]);
+            let den = a - 2.0 * b + c;
+            let shift = if den.abs() > 0.0 { (0.5 * (a - c) / den).clamp(-0.5, 0.5) } else { 0.0 };
+            let h = x[i + 1] - x[i];
+            out.push(CurvePeak { index: i, rpm: x[i] + shift * h, value: y[i], prominence: prom });
+        }
+    }
+    out
+}
+
+/// A curve over speed with its peaks and their attribution.
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepCurve {
+    /// Name, e.g. "stage 1 dynamic RMS".
+    pub name: String,
+    /// Unit.
+    pub unit: String,
+    /// Values per speed.
+    pub values: Vec<f64>,
+    /// Resonance peaks, with the coincidences near each (best first).
+    pub peaks: Vec<AttributedPeak>,
+}
+
+/// A peak and what it is attributed to.
+#[derive(Debug, Clone, Serialize)]
+pub struct AttributedPeak {
+    /// The peak.
+    pub peak: CurvePeak,
+    /// Coincidences within the tolerance, best first (empty: unattributed).
+    pub coincidences: Vec<Coincidence>,
+}
+
+impl AttributedPeak {
+    /// "k f_mS = f_i (kind, f Hz)" of the best coincidence, or "-".
+    pub fn label(&self) -> String {
+        match self.coincidences.first() {
+            Some(c) => format!("{} f_m{} ~ f_{} ({} {:.0} Hz)", c.k, c.stage, c.mode, c.kind, c.mode_hz),
+            None => "-".into(),
+        }
+    }
+}
+
+/// A whole sweep.
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepResult {
+    /// Configuration summary.
+    pub configuration: String,
+    /// Input speeds (rpm).
+    pub rpm: Vec<f64>,
+    /// Per-speed results.
+    pub points: Vec<SweepPoint>,
+    /// Natural frequencies used in the attribution (<= f_cap).
+    pub modes: Vec<ModeLine>,
+    /// Mesh cycles per input revolution, both stages.
+    pub cycles_per_rev: [f64; 2],
+    /// Curves: stage 1/2 maximum and dynamic RMS mesh force, mean bearing acceleration RMS.
+    pub curves: Vec<SweepCurve>,
+    /// Total Newmark steps.
+    pub steps: u64,
+}
+
+impl SweepResult {
+    /// The curve called `name`.
+    pub fn curve(&self, name: &str) -> Option<&SweepCurve> {
+        self.curves.iter().find(|c| c.name == name)
+    }
+
+    /// Distinct resonance speeds of the mesh-force curves (peaks within 1.5 steps merged,
+    /// the most prominent kept), ascending.
+    pub fn resonance_speeds(&self) -> Vec<AttributedPeak> {
+        let step = if self.rpm.len() > 1 { self.rpm[1] - self.rpm[0] } else { 1.0 };
+        let mut all: Vec<(f64, AttributedPeak)> = Vec::new();
+        for c in self.curves.iter().filter(|c| c.name.starts_with("stage")) {
+            let range = c.values.iter().cloned().fold(f64::MIN, f64::max) - c.values.iter().cloned().fold(f64::MAX, f64::min);
+            for p in &c.peaks {
+                all.push((p.peak.prominence / range.max(1e-300), p.clone()));
+            }
+        }
+        all.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let mut kept: Vec<AttributedPeak> = Vec::new();
+        for (_, p) in all {
+            if kept.iter().all(|k| (k.peak.rpm - p.peak.rpm).abs() > 1.5 * step) {
+                kept.push(p);
+            }
+        }
+        kept.sort_by(|a, b| a.peak.rpm.total_cmp(&b.peak.rpm));
+        kept
+    }
+}
+
+/// Mode lines of `gb` up to `f_cap_hz`.
+pub fn mode_lines(gb: &Gearbox, f_cap_hz: f64) -> Result<(Vec<ModeLine>, (f64, f64))> {
+    let m = gb.modes()?;
+    let first = m.modes.first().map(|x| (x.frequency_hz, x.damping_ratio)).unwrap_or((100.0, 0.02));
+    let lines = m
+        .modes
+        .iter()
+        .filter(|x| x.frequency_hz <= f_cap_hz)
+        .map(|x| ModeLine {
+            order: x.order,
+            frequency_hz: x.frequency_hz,
+            kind: match x.kind {
+                ModeKind::Torsional => "RV",
+                ModeKind::Lateral => "LV",
+                ModeKind::Translational => "TV",
+            }
+            .into(),
+            mesh_energy_share: x.mesh_energy_share,
+        })
+        .collect();
+    Ok((lines, first))
+}
+
+/// Runs the sweep of `base` over `opt.speeds()` in parallel. `progress(done, total)` after
+/// each speed.
+pub fn sweep(base: &Config, opt: &SweepOptions, progress: Option<&(dyn Fn(usize, usize) + Sync)>) -> Result<SweepResult> {
+    let gb0 = Gearbox::new(base)?;
+    let (modes, first) = mode_lines(&gb0, opt.f_cap_hz)?;
+    let speeds = opt.speeds();
+    let done = AtomicUsize::new(0);
+    let results: Vec<Result<(SweepPoint, u64)>> = speeds
+        .par_iter()
+        .map(|&rpm| {
+            let w = window(&gb0, first, rpm, opt);
+            let mut c = base.clone();
+            c.load.input_speed_rpm = rpm;
+            c.simulation.time_step_s = w.dt_s;
+            let gb = Gearbox::new(&c)?;
+            let r = run(
+                &gb,
+                &RunOptions { duration_s: w.transient_s + w.record_s, discard_s: w.transient_s, record_every: 1 },
+                None,
+            )?;
+            let st = |i: usize| &r.stages[i].mesh_force_n;
+            let dyn_rms = |i: usize| (st(i).rms.powi(2) - st(i).mean.powi(2)).max(0.0).sqrt();
+            let p = SweepPoint {
+                rpm,
+                window: w,
+                mesh_max_n: [st(0).max, st(1).max],
+                mesh_mean_n: [st(0).mean, st(1).mean],
+                mesh_dynamic_rms_n: [dyn_rms(0), dyn_rms(1)],
+                bearing_accel_rms_m_s2: r
+                    .bearings
+                    .iter()
+                    .map(|b| b.acceleration_m_s2[0].rms.hypot(b.acceleration_m_s2[1].rms))
+                    .collect(),
+                contact_loss: r.stages.iter().any(|s| s.contact_loss.occurred),
+            };
+            let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+            if let Some(f) = progress {
+                f(n, speeds.len());
+            }
+            Ok((p, r.steps))
+        })
+        .collect();
+    let mut points = Vec::with_capacity(speeds.len());
+    let mut steps = 0;
+    for r in results {
+        let (p, s) = r?;
+        steps += s;
+        points.push(p);
+    }
+    let cycles = gb0.mesh_cycles_per_input_rev();
+    let mk = |name: &str, unit: &str, values: Vec<f64>| {
+        let peaks = find_peaks(&speeds, &values, opt.prominence)
+            .into_iter()
+            .map(|p| AttributedPeak { coincidences: attribute(p.rpm, cycles, &modes, opt.tolerance), peak: p })
+            .collect();
+        SweepCurve { name: name.into(), unit: unit.into(), values, peaks }
+    };
+    let nb = points.first().map(|p| p.bearing_accel_rms_m_s2.len()).unwrap_or(0).max(1);
+    let curves = vec![
+        mk("stage 1 max", "N", points.iter().map(|p| p.mesh_max_n[0]).collect()),
+        mk("stage 2 max", "N", points.iter().map(|p| p.mesh_max_n[1]).collect()),
+        mk("stage 1 dynamic RMS", "N", points.iter().map(|p| p.mesh_dynamic_rms_n[0]).collect()),
+        mk("stage 2 dynamic RMS", "N", points.iter().map(|p| p.mesh_dynamic_rms_n[1]).collect()),
+        mk(
+            "bearing acceleration RMS",
+            "m/s^2",
+            points
+                .iter()
+                .map(|p| (p.bearing_accel_rms_m_s2.iter().map(|a| a * a).sum::<f64>() / nb as f64).sqrt())
+                .collect(),
+        ),
+    ];
+    Ok(SweepResult { configuration: super::config_summary(base), rpm: speeds, points, modes, cycles_per_rev: cycles, curves, steps })
+}
+
+/// The peaks of every curve as a table.
+pub fn table(r: &SweepResult) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "# sweep {}..{} rpm, {} speeds, {} Newmark steps; {}",
+        r.rpm.first().unwrap_or(&0.0),
+        r.rpm.last().unwrap_or(&0.0),
+        r.rpm.len(),
+        r.steps,
+        r.configuration
+    );
+    let _ = writeln!(s, "# natural frequencies (Hz) used: {}\n", r.modes.iter().map(|m| format!("{}:{:.0}{}", m.order, m.frequency_hz, m.kind)).collect::<Vec<_>>().join(" "));
+    for c in &r.curves {
+        let _ = writeln!(s, "{} ({}): {} peak(s)", c.name, c.unit, c.peaks.len());
+        let _ = writeln!(s, "  {:>10} {:>12} {:>12}  {}", "rpm", "value", "prominence", "attribution (best; others)");
+        for p in &c.peaks {
+            let others: Vec<String> = p.coincidences.iter().skip(1).take(3).map(|c| format!("{}f_m{}~f_{}", c.k, c.stage, c.mode)).collect();
+            let _ = writeln!(s, "  {:>10.0} {:>12.4e} {:>12.4e}  {}{}", p.peak.rpm, p.peak.value, p.peak.prominence, p.label(), if others.is_empty() { String::new() } else { format!("; {}", others.join(", ")) });
+        }
+    }
+    let _ = writeln!(s, "\n{:>8} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10}", "rpm", "F1 max (N)", "F2 max (N)", "F1 rms' (N)", "F2 rms' (N)", "acc (m/s2)", "dt (us)");
+    let acc = r.curves.last().map(|c| c.values.clone()).unwrap_or_default();
+    for (i, p) in r.points.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "{:>8.0} {:>12.2} {:>12.2} {:>12.2} {:>12.2} {:>12.4} {:>10.2}{}",
+            p.rpm, p.mesh_max_n[0], p.mesh_max_n[1], p.mesh_dynamic_rms_n[0], p.mesh_dynamic_rms_n[1], acc.get(i).copied().unwrap_or(0.0), p.window.dt_s * 1e6,
+            if p.contact_loss { "  contact loss" } else { "" }
+        );
+    }
+    s
+}
+
+/// Writes `<prefix>sweep_mesh_force.svg`, `<prefix>sweep_bearing_acceleration.svg` and
+/// `<prefix>campbell.svg` into `dir`.
+pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
+    let pts = |c: &SweepCurve| r.rpm.iter().copied().zip(c.values.iter().copied()).collect::<Vec<_>>();
+    let res = r.resonance_speeds();
+    let speed_markers: Vec<Marker> = res.iter().map(|p| Marker { label: format!("{:.0}", p.peak.rpm), x: p.peak.rpm }).collect();
+    let mut c = Chart::new("dynamic mesh force against input speed", "input speed (rpm)", "mesh force (N)");
+    for name in ["stage 1 max", "stage 2 max", "stage 1 dynamic RMS", "stage 2 dynamic RMS"] {
+        if let Some(cv) = r.curve(name) {
+            c = c.with(name, pts(cv));
+        }
+    }
+    c.markers = speed_markers;
+    c.write(&dir.join(format!("{prefix}sweep_mesh_force.svg")))?;
+    if let Some(cv) = r.curve("bearing acceleration RMS") {
+        let mut c = Chart::new("bearing acceleration (RMS over the six bearings) against input speed", "input speed (rpm)", "acceleration RMS (m/s^2)").with("acceleration", pts(cv));
+        c.markers = cv.peaks.iter().map(|p| Marker { label: format!("{:.0}", p.peak.rpm), x: p.peak.rpm }).collect();
+        c.write(&dir.join(format!("{prefix}sweep_bearing_acceleration.svg")))?;
+    }
+    campbell(r).write(&dir.join(format!("{prefix}campbell.svg")))
+}
+
+/// The interference (Campbell) diagram: k f_m lines against speed, natural frequencies as
+/// horizontal lines, the resonance speeds found as vertical markers.
+pub fn campbell(r: &SweepResult) -> Chart {
+    let f_top = r.modes.iter().map(|m| m.frequency_hz).fold(0.0, f64::max) * 1.05;
+    let (a, b) = (*r.rpm.first().unwrap_or(&0.0), *r.rpm.last().unwrap_or(&1.0));
+    let mut c = Chart::new("interference diagram: mesh harmonics and natural frequencies", "input speed (rpm)", "frequency (Hz)");
+    for s in 0..2 {
+        for k in 1..=K_MAX {
+            let f = |n: f64| k as f64 * r.cycles_per_rev[s] * n / 60.0;
+            // clip the line at the top frequency
+            let b_clip = if f(b) > f_top { 60.0 * f_top / (k as f64 * r.cycles_per_rev[s]) } else { b };
+            if b_clip > a {
+                c = c.with(&format!("{k} f_m{}", s + 1), vec![(a, f(a)), (b_clip, f(b_clip))]);
+            }
+        }
+    }
+    c = c.with("", vec![(a, 0.0), (a, f_top)]);
+    c.h_markers = r.modes.iter().map(|m| Marker { label: format!("f{} {:.0} {}", m.order, m.frequency_hz, m.kind), x: m.frequency_hz }).collect();
+    c.markers = r.resonance_speeds().iter().map(|p| Marker { label: format!("{:.0}", p.peak.rpm), x: p.peak.rpm }).collect();
+    c.size = (1000, 700);
+    c
+}
