@@ -86,8 +86,8 @@ struct SweepArgs {
     /// Recorded stage-2 mesh cycles per speed.
     #[arg(long, default_value_t = 50.0)]
     record_cycles: f64,
-    /// Peak prominence threshold (fraction of the curve's range).
-    #[arg(long, default_value_t = 0.05)]
+    /// Peak prominence threshold: fraction above the higher bounding minimum.
+    #[arg(long, default_value_t = 0.2)]
     prominence: f64,
 }
 

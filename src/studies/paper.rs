@@ -36,7 +36,7 @@ impl Default for PaperOptions {
     fn default() -> Self {
         PaperOptions {
             sweep: SweepOptions::default(),
-            stiffness_sweep_step_rpm: 200.0,
+            stiffness_sweep_step_rpm: 250.0,
             fine_4k_step_rpm: 25.0,
             rig_sweep_step_rpm: 50.0,
             transient_s: 0.2,
@@ -156,7 +156,7 @@ pub fn report(base: &Config, out: &Path, o: &PaperOptions, say: &(dyn Fn(&str) +
     let res: Vec<(f64, String)> = sw.resonance_speeds().iter().map(|q| (q.peak.rpm, q.label())).collect();
     let mut sweep_steps = sw.steps;
     let _ = writeln!(md, "## 7.3 Resonance speeds (sweep {:.0}-{:.0} rpm, step {:.0} rpm)\n", o.sweep.from_rpm, o.sweep.to_rpm, o.sweep.step_rpm);
-    let _ = writeln!(md, "Window per speed: transient >= {} lowest-mode decay times and >= {} stage-2 mesh cycles, then {} stage-2 mesh cycles recorded; dt = min(1e-5 s, 1/({} f_top)), f_top = min(4 f_m1, {} Hz). Peaks: local maxima with prominence >= {}% of the curve's range, attributed to k f_m (k = 1..4, both stages) within {}% of a natural frequency (strongly mesh-coupled modes first).\n",
+    let _ = writeln!(md, "Window per speed: transient >= {} lowest-mode decay times and >= {} stage-2 mesh cycles, then {} stage-2 mesh cycles recorded; dt = min(1e-5 s, 1/({} f_top)), f_top = min(4 f_m1, {} Hz). Peaks: local maxima >= {}% above the higher of their two bounding minima, attributed to k f_m (k = 1..4, both stages) within {}% of a natural frequency (strongly mesh-coupled modes first).\n",
         o.sweep.transient_decay_times, o.sweep.transient_cycles, o.sweep.record_cycles, o.sweep.steps_per_period, o.sweep.f_cap_hz, 100.0 * o.sweep.prominence, 100.0 * o.sweep.tolerance);
     md += &head(&["paper (rpm)", "nearest model peak (rpm)", "model attribution"]);
     for &ps in &p::RESONANCE_SPEEDS_RPM {
@@ -201,13 +201,14 @@ pub fn report(base: &Config, out: &Path, o: &PaperOptions, say: &(dyn Fn(&str) +
     // ---- Section 7.2: shaft stiffness
     say("shaft stiffness study");
     let so = SweepOptions { step_rpm: o.stiffness_sweep_step_rpm, ..o.sweep };
-    let stf = stiffness::study(base, &stiffness::FACTORS, Some(&so), None)?;
+    let stf = stiffness::study_reusing(base, &stiffness::FACTORS, Some(&so), None, Some((1.0, &sw)))?;
     stiffness::plots(&stf, out)?;
-    for k in &stf.cases {
+    for k in stf.cases.iter().filter(|k| k.factor != 1.0) {
         sweep_steps += k.sweep.as_ref().map(|s| s.steps).unwrap_or(0);
     }
     let _ = writeln!(md, "## 7.2 Shaft stiffness variation (Table 7)\n");
-    md += &head(&["factor", "f1 (Hz)", "f2", "f3", "f4", "f5", "in max (um)", "int max (um)", "out max (um)", "bearing end difference in/int/out (N)", "resonance speeds, sweep step 200 rpm"]);
+    let _ = writeln!(md, "Sweeps: k is the 7.3 sweep; the other factors at {} rpm steps.\n", o.stiffness_sweep_step_rpm);
+    md += &head(&["factor", "f1 (Hz)", "f2", "f3", "f4", "f5", "in max (um)", "int max (um)", "out max (um)", "bearing end difference in/int/out (N)", "resonance speeds (sweep step: k as 7.3, others coarser)"]);
     for k in &stf.cases {
         md += &row(&[format!("{}k", k.factor), format!("{:.1}", k.frequencies_hz[0]), format!("{:.0}", k.frequencies_hz[1]), format!("{:.0}", k.frequencies_hz[2]), format!("{:.0}", k.frequencies_hz[3]), format!("{:.0}", k.frequencies_hz[4]),
             format!("{:.3}", k.max_deflection[0].1 * 1e6), format!("{:.3}", k.max_deflection[1].1 * 1e6), format!("{:.3}", k.max_deflection[2].1 * 1e6),
@@ -269,7 +270,7 @@ pub fn report(base: &Config, out: &Path, o: &PaperOptions, say: &(dyn Fn(&str) +
     md += &row(&["intermediate deflection at 277 deg (um)".into(), format!("{:.3}", at(277.0)), "7.548".into(), "same".into()]);
     md += &row(&["angle of the minimum (deg)".into(), format!("{:.0} ({:.3} um)", ph.min_deflection.0, ph.min_deflection.1 * 1e6), "277".into(), "the model's minimum is where the two mesh forces on the intermediate shaft cancel most".into()]);
     md += &row(&["angle of the maximum (deg)".into(), format!("{:.0} ({:.3} um)", ph.max_deflection.0, ph.max_deflection.1 * 1e6), "57".into(), "".into()]);
-    md += &row(&["stage 1 load fluctuation over the angles (%)".into(), format!("{:.2}", 100.0 * sp[0]), "< 7".into(), "spread of the max dynamic load, (max - min) / mean over beta".into()]);
+    md += &row(&["stage 1 load fluctuation over the angles (%)".into(), format!("{:.2}", 100.0 * sp[0]), "< 7".into(), "spread of the max dynamic load, (max - min) / mean over beta; the max of a 0.5 s window of the quasi-periodic two-mesh response moves with beta through the shaft-bearing coupling (the paper does not define its measure)".into()]);
     md += &row(&["stage 2 load fluctuation over the angles (%)".into(), format!("{:.2}", 100.0 * sp[1]), "< 2".into(), "".into()]);
     let _ = writeln!(md, "\nPer angle (max - min) / mean of the mesh force over the window: stage 1 {:.3}-{:.3}, stage 2 {:.3}-{:.3}.\n\n![](phase_deflection.svg) ![](phase_max_force.svg)\n",
         ph.cases.iter().map(|k| k.fluctuation.unwrap()[0]).fold(f64::MAX, f64::min), ph.cases.iter().map(|k| k.fluctuation.unwrap()[0]).fold(f64::MIN, f64::max),

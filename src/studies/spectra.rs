@@ -12,18 +12,20 @@ use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;
 
-/// Mesh harmonics named in spectra.
+/// Mesh harmonics marked in spectrum plots.
 pub const HARMONICS: usize = 6;
 
-/// The named lines of `gb` at input speed `rpm` up to `f_max_hz`: k f_m1, k f_m2
-/// (k = 1..=[`HARMONICS`]), f_b of the three shafts and their first sidebands.
+/// The named lines of `gb` at input speed `rpm` up to `f_max_hz`: every mesh harmonic
+/// k f_m1, k f_m2 below `f_max_hz` (at most 100), f_b of the three shafts and their first
+/// sidebands k f_m +- f_b. Where two lines fall in one bin the nearer is taken.
 pub fn named_lines(gb: &Gearbox, rpm: f64, f_max_hz: f64) -> Vec<Line> {
     let fm = gb.mesh_frequencies_hz(rpm);
     let fb = gb.ball_pass_frequencies_hz(rpm);
+    let k = ((f_max_hz / fm[1].min(fm[0])).ceil() as usize).clamp(1, 100);
     spectrum::gearbox_lines(
         &[("f_m1", fm[0]), ("f_m2", fm[1])],
         &[("input", fb[0]), ("intermediate", fb[1]), ("output", fb[2])],
-        HARMONICS,
+        k,
         f_max_hz,
     )
 }

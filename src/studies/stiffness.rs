@@ -49,6 +49,12 @@ pub struct StiffnessStudy {
 
 /// Runs the study on `base` for `factors`; with `sweep_opt` each case is swept.
 pub fn study(base: &Config, factors: &[f64], sweep_opt: Option<&SweepOptions>, progress: Option<&(dyn Fn(usize, usize) + Sync)>) -> Result<StiffnessStudy> {
+    study_reusing(base, factors, sweep_opt, progress, None)
+}
+
+/// [`study`], taking the sweep of one factor from `reuse` = (factor, sweep) instead of
+/// running it (the paper report's finer nominal sweep).
+pub fn study_reusing(base: &Config, factors: &[f64], sweep_opt: Option<&SweepOptions>, progress: Option<&(dyn Fn(usize, usize) + Sync)>, reuse: Option<(f64, &SweepResult)>) -> Result<StiffnessStudy> {
     let mut cases = Vec::new();
     for &f in factors {
         let mut c = base.clone();
@@ -57,9 +63,10 @@ pub fn study(base: &Config, factors: &[f64], sweep_opt: Option<&SweepOptions>, p
         let m = gb.modes()?;
         let st = gb.statics()?;
         let radial: Vec<[f64; 2]> = (0..st.bearings.len() / 2).map(|s| [st.bearings[2 * s].radial_n, st.bearings[2 * s + 1].radial_n]).collect();
-        let sw = match sweep_opt {
-            Some(o) => Some(sweep::sweep(&c, o, progress)?),
-            None => None,
+        let sw = match (sweep_opt, reuse) {
+            (_, Some((rf, r))) if rf == f => Some(r.clone()),
+            (Some(o), _) => Some(sweep::sweep(&c, o, progress)?),
+            (None, _) => None,
         };
         cases.push(StiffnessCase {
             factor: f,

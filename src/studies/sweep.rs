@@ -47,7 +47,9 @@ pub struct SweepOptions {
     pub steps_per_period: f64,
     /// Highest natural frequency considered (Hz): attribution and dt. Default 10 kHz.
     pub f_cap_hz: f64,
-    /// Peak prominence threshold as a fraction of the curve's range (-). Default 0.05.
+    /// Peak prominence threshold (-): a peak must exceed the higher of its two bounding
+    /// minima by this fraction of that minimum. Default 0.2 (scale-free, so one huge
+    /// resonance does not hide the others; above the ~10% jitter of the windowed maxima).
     pub prominence: f64,
     /// Relative mismatch |k f_m - f_i| / f_i accepted in the attribution (-). Default 0.06.
     pub tolerance: f64,
@@ -64,7 +66,7 @@ impl Default for SweepOptions {
             record_cycles: 50.0,
             steps_per_period: 30.0,
             f_cap_hz: 10_000.0,
-            prominence: 0.05,
+            prominence: 0.2,
             tolerance: 0.06,
         }
     }
@@ -198,20 +200,17 @@ pub struct CurvePeak {
     pub rpm: f64,
     /// Value at the peak.
     pub value: f64,
-    /// Prominence (curve unit): height above the higher of the two bounding minima.
+    /// Prominence (-): value / (higher of the two bounding minima) - 1.
     pub prominence: f64,
 }
 
-/// Local maxima of `y(x)` whose prominence exceeds `fraction` of the range of `y`, by speed.
-/// End points are not peaks.
+/// Local maxima of `y(x)` (y > 0) that exceed the higher of their two bounding minima by at
+/// least `fraction` of it, by speed. End points are not peaks.
 pub fn find_peaks(x: &[f64], y: &[f64], fraction: f64) -> Vec<CurvePeak> {
     let n = y.len();
     if n < 3 {
         return vec![];
     }
-    let lo = y.iter().cloned().fold(f64::MAX, f64::min);
-    let hi = y.iter().cloned().fold(f64::MIN, f64::max);
-    let thr = fraction * (hi - lo);
     let mut out = Vec::new();
     for i in 1..n - 1 {
         if !(y[i] > y[i - 1] && y[i] >= y[i + 1]) {
@@ -232,8 +231,9 @@ pub fn find_peaks(x: &[f64], y: &[f64], fraction: f64) -> Vec<CurvePeak> {
             }
             right = right.min(v);
         }
-        let prom = y[i] - left.max(right);
-        if prom >= thr && prom > 0.0 {
+        let base = left.max(right);
+        let prom = if base > 0.0 { y[i] / base - 1.0 } else { f64::INFINITY };
+        if prom >= fraction && y[i] > base {
             let (a, b, c) = (y[i - 1], y[i], y[i + 1]);
             let den = a - 2.0 * b + c;
             let shift = if den.abs() > 0.0 { (0.5 * (a - c) / den).clamp(-0.5, 0.5) } else { 0.0 };
@@ -307,9 +307,8 @@ impl SweepResult {
         let step = if self.rpm.len() > 1 { self.rpm[1] - self.rpm[0] } else { 1.0 };
         let mut all: Vec<(f64, AttributedPeak)> = Vec::new();
         for c in self.curves.iter().filter(|c| c.name.starts_with("stage")) {
-            let range = c.values.iter().cloned().fold(f64::MIN, f64::max) - c.values.iter().cloned().fold(f64::MAX, f64::min);
             for p in &c.peaks {
-                all.push((p.peak.prominence / range.max(1e-300), p.clone()));
+                all.push((p.peak.prominence, p.clone()));
             }
         }
         all.sort_by(|a, b| b.0.total_cmp(&a.0));

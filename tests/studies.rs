@@ -1,0 +1,150 @@
+//! The studies of issue 3 (items 6-9): sweep peaks where a mesh harmonic meets a mode,
+//! ball-pass lines only with bearing fluctuation, mesh-force spectra at mesh harmonics, the
+//! phase-angle and mounting-position studies, and the table-driven peak attribution.
+
+use gearbox::config::{Config, MeshModel};
+use gearbox::dynamics::{run, RunOptions};
+use gearbox::gearbox::Gearbox;
+use gearbox::studies::sweep::{attribute, find_peaks, ModeLine, SweepOptions};
+use gearbox::studies::{bearing, mounting, phase, spectra, sweep, Signal};
+
+fn mode(order: usize, f: f64, share: f64) -> ModeLine {
+    ModeLine { order, frequency_hz: f, kind: "RV".into(), mesh_energy_share: share }
+}
+
+#[test]
+fn attribution_table() {
+    // cycles per input revolution 36 and 11.6 (the paper's gears)
+    let cyc = [36.0, 11.6];
+    let modes = [mode(1, 130.0, 0.03), mode(2, 986.0, 0.17), mode(3, 2645.0, 0.13)];
+    // (rpm, expected best (stage, k, mode))
+    let cases = [
+        (60.0 * 986.0 / 11.6, (2, 1, 2)),       // f_m2 = f_2
+        (60.0 * 986.0 / 36.0, (1, 1, 2)),       // f_m1 = f_2
+        (60.0 * 2645.0 / (2.0 * 36.0), (1, 2, 3)), // 2 f_m1 = f_3
+        (60.0 * 130.0 / (4.0 * 11.6), (2, 4, 1)), // 4 f_m2 = f_1
+    ];
+    for (rpm, (s, k, m)) in cases {
+        let a = attribute(rpm, cyc, &modes, 0.02);
+        let b = a.first().unwrap_or_else(|| panic!("nothing attributed at {rpm} rpm"));
+        assert_eq!((b.stage, b.k, b.mode), (s, k, m), "at {rpm} rpm: {a:?}");
+        assert!(b.mismatch.abs() < 1e-12);
+        assert!((b.coincidence_rpm - rpm).abs() < 1e-9);
+    }
+    // far from every coincidence: nothing within 2%
+    assert!(attribute(60.0 * 986.0 / 11.6 * 1.1, cyc, &modes[1..2], 0.02).is_empty());
+}
+
+#[test]
+fn find_peaks_uses_relative_prominence() {
+    let x: Vec<f64> = (0..11).map(|i| i as f64 * 10.0).collect();
+    //           0    10   20   30   40    50   60   70   80   90   100
+    let y = [1.0, 1.0, 3.0, 1.0, 1.05, 1.0, 1.0, 50.0, 1.0, 1.1, 1.0];
+    let p = find_peaks(&x, &y, 0.2);
+    let at: Vec<usize> = p.iter().map(|q| q.index).collect();
+    // the small 3x peak survives next to the 50x one; the 5% and 10% bumps do not
+    assert_eq!(at, vec![2, 7]);
+    assert!((p[0].prominence - 2.0).abs() < 1e-12);
+    assert!((p[0].rpm - 20.0).abs() < 1e-12, "symmetric peak: no shift");
+}
+
+#[test]
+fn sweep_finds_peak_where_harmonic_meets_mode() {
+    // Constructed case: only stage 2 excites (a pure f_m2 transmission error, constant mesh
+    // stiffness), stage 1 constant and without error, no bearing fluctuation. Mode 2 of the
+    // model (the strongly mesh-coupled torsional mode near 1 kHz) meets f_m2 at
+    // n = 60 f_2 / (z_p2 z_p1 / z_g1).
+    let mut c = Config::default();
+    c.mesh.stage1.model = MeshModel::Constant;
+    c.mesh.stage2.model = MeshModel::Constant;
+    c.mesh.stage1.te_amplitudes_m = vec![0.0];
+    c.mesh.stage2.te_amplitudes_m = vec![2e-6];
+    c.bearing.fluctuation_n_per_m = 0.0;
+    let gb = Gearbox::new(&c).unwrap();
+    let m = gb.modes().unwrap();
+    let f2 = m.modes[1].frequency_hz;
+    let n_pred = 60.0 * f2 / gb.mesh_cycles_per_input_rev()[1];
+    let o = SweepOptions {
+        from_rpm: (n_pred * 0.92 / 25.0).round() * 25.0,
+        to_rpm: (n_pred * 1.08 / 25.0).round() * 25.0,
+        step_rpm: 25.0,
+        transient_decay_times: 1.0,
+        record_cycles: 30.0,
+        steps_per_period: 20.0,
+        ..Default::default()
+    };
+    let r = sweep::sweep(&c, &o, None).unwrap();
+    let cv = r.curve("stage 2 dynamic RMS").unwrap();
+    let top = cv.peaks.iter().max_by(|a, b| a.peak.value.total_cmp(&b.peak.value)).expect("a peak");
+    assert!((top.peak.rpm - n_pred).abs() / n_pred < 0.03, "peak at {} rpm, predicted {n_pred}", top.peak.rpm);
+    let best = &top.coincidences[0];
+    assert_eq!((best.stage, best.k, best.mode), (2, 1, 2), "{:?}", top.coincidences);
+    // the resonance is a real amplification: well above the sweep's end values
+    assert!(top.peak.value > 3.0 * cv.values[0].max(*cv.values.last().unwrap()));
+}
+
+#[test]
+fn ball_pass_sidebands_only_with_bearing_fluctuation() {
+    let c = Config::default();
+    let s = bearing::study(&c, &|_| vec![Signal::BearingAcceleration(0, 0)], 0.1, 0.5, 1000.0).unwrap();
+    assert!(s.k_a_n_per_m > 0.0);
+    for name in ["f_m1 - f_b(input)", "f_m1 + f_b(input)"] {
+        let l = s.lines.iter().find(|l| l.line == name).unwrap_or_else(|| panic!("{name} missing"));
+        assert!(l.with_ka > 10.0 * l.without_ka, "{name}: with {} without {}", l.with_ka, l.without_ka);
+    }
+    // the mesh force is almost unaffected (paper Section 7.4)
+    assert!(s.mesh_max_change.iter().all(|c| c.abs() < 0.05), "{:?}", s.mesh_max_change);
+}
+
+#[test]
+fn mesh_force_spectrum_largest_lines_are_mesh_harmonics() {
+    let gb = Gearbox::paper();
+    let r = run(&gb, &RunOptions { duration_s: 0.6, discard_s: 0.1, record_every: 1 }, None).unwrap();
+    for stage in 0..2 {
+        let a = spectra::analyse(&gb, &r, Signal::MeshForce(stage), 3, 3000.0);
+        assert_eq!(a.peaks.len(), 3);
+        for p in &a.peaks {
+            let name = p.line.as_deref().unwrap_or_else(|| panic!("unnamed peak {p:?}"));
+            assert!(!name.contains("f_b"), "stage {}: {name} at {} Hz", stage + 1, p.frequency_hz);
+            assert!(name.contains("f_m"), "{name}");
+        }
+    }
+}
+
+#[test]
+fn phase_angle_changes_intermediate_deflection() {
+    let s = phase::study(&Config::default(), &phase::angles(), None).unwrap();
+    assert_eq!(s.cases.len(), 15);
+    assert!(s.cases.iter().all(|c| c.node >= 14 && c.node <= 22));
+    let (lo, hi) = (s.min_deflection, s.max_deflection);
+    assert!(hi.1 > 1.05 * lo.1, "deflection hardly varies: {lo:?} {hi:?}");
+    assert_ne!(lo.0, hi.0);
+    assert!(phase::angles().contains(&lo.0) && phase::angles().contains(&hi.0));
+    assert!(phase::table(&s).contains("minimum deflection"));
+}
+
+#[test]
+fn mounting_study_reports_maximum_frequency_change() {
+    let s = mounting::study(&Config::default(), 2).unwrap();
+    assert_eq!(s.types.len(), 2);
+    for t in &s.types {
+        assert_eq!(t.positions.len(), 5);
+        let (ch, order) = t.max_frequency_change;
+        assert!(ch.is_finite() && ch > 0.0 && (1..=20).contains(&order));
+        assert!(t.positions.iter().all(|p| p.nodes[0] != p.nodes[1]));
+    }
+    // type 1 moves only the second-stage pinion: lambda 37.5 .. 87.5 %
+    let l: Vec<f64> = s.types[0].positions.iter().map(|p| p.lambda).collect();
+    assert!((l[0] - 0.375).abs() < 1e-12 && (l[4] - 0.875).abs() < 1e-12);
+    assert!(mounting::table(&s).contains("maximum frequency change"));
+}
+
+#[test]
+fn signal_names_parse() {
+    let gb = Gearbox::paper();
+    assert_eq!(Signal::parse("mesh2", &gb).unwrap(), Signal::MeshForce(1));
+    assert_eq!(Signal::parse("accel:input_a:w", &gb).unwrap(), Signal::BearingAcceleration(0, 1));
+    assert_eq!(Signal::parse("force:4:v", &gb).unwrap(), Signal::BearingForce(3, 0));
+    assert!(Signal::parse("accel:nowhere:v", &gb).is_err());
+    assert!(Signal::parse("accel:1:x", &gb).is_err());
+}
