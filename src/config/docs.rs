@@ -99,6 +99,8 @@ pub const KEY_DOCS: &[(&str, &str)] = &[
     ("simulation.discard_s", "initial transient excluded from statistics and spectra (s)"),
     ("simulation.newmark_beta", "Newmark beta (-), 0 < beta <= 0.5; 0.25 = average acceleration"),
     ("simulation.newmark_gamma", "Newmark gamma (-), >= 0.5; 0.5 = no numerical damping"),
+    ("simulation.reduction", "time-stepping model: \"none\" (full model, banded fast path) | \"modal\" (modal truncation + one static shape per mesh/bearing spring)"),
+    ("simulation.reduction_modes", "modes kept by reduction = \"modal\" (-), >= 1; 40 keeps mesh forces within 0.1% of the full model at 500 rpm"),
 ];
 
 /// The one-line documentation of a key, if it has one.

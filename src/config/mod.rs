@@ -410,6 +410,17 @@ pub enum Drive {
     Torque,
 }
 
+/// Model reduction for time stepping.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Reduction {
+    /// The full model (banded fast path).
+    None,
+    /// Modal truncation with static correction: `reduction_modes` modes of (K0, M) plus one
+    /// static shape per mesh and bearing spring.
+    Modal,
+}
+
 /// Time integration (Newmark) and the simulated window.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -426,6 +437,10 @@ pub struct SimulationConfig {
     pub newmark_beta: f64,
     /// Newmark gamma (-), >= 0.5.
     pub newmark_gamma: f64,
+    /// Model reduction for time stepping: "none" or "modal".
+    pub reduction: Reduction,
+    /// Modes kept by the modal reduction (plus one static shape per spring), >= 1.
+    pub reduction_modes: usize,
 }
 
 impl Default for SimulationConfig {
@@ -437,6 +452,8 @@ impl Default for SimulationConfig {
             discard_s: 0.2,
             newmark_beta: 0.25,
             newmark_gamma: 0.5,
+            reduction: Reduction::None,
+            reduction_modes: 40,
         }
     }
 }

@@ -10,4 +10,4 @@ pub mod run;
 pub mod simulation;
 
 pub use run::{run, RunOptions, RunResult, SignalStats};
-pub use simulation::{Outputs, Simulation};
+pub use simulation::{Integrator, Outputs, Simulation};

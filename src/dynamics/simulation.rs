@@ -10,13 +10,23 @@
 //! Springs passed to the stepper, in order: one per mesh (u along the line of action), then
 //! v and w of every bearing. Their deviations from the mean are evaluated at t_{n+1} for
 //! every step; the transmission error enters as the force k(t) e(t) sigma u.
+//!
+//! Integrators ([`Integrator`]): the default is the banded fast path ([`BandedStepper`]): the
+//! constant part is shafts + bearings (banded in the natural DOF order), the full mesh and
+//! bearing stiffnesses are the low-rank part, Rayleigh damping beta k_mean u u^T of each mesh
+//! a constant dashpot along u. The dense path ([`NewmarkStepper`], K0 with the mean meshes,
+//! deviations per step) is kept as the reference; `simulation.reduction = "modal"` steps a
+//! modal reduction ([`ReducedStepper`]). The physics is the same in all three.
 
-use crate::config::{Drive, TorsionBoundary};
+use crate::config::{Drive, Reduction, TorsionBoundary};
 use crate::error::{Error, Result};
 use crate::excitation::{BearingStiffness, MeshStiffness, MeshStiffnessModel, TransmissionError};
 use crate::gearbox::Gearbox;
 use crate::model::dof::DofKind;
-use crate::solve::newmark::{NewmarkParams, NewmarkStepper, SparseVec, StepperSnapshot};
+use crate::solve::newmark::{
+    BandedStepper, NewmarkError, NewmarkParams, NewmarkStepper, ReducedStepper, SparseVec,
+    StepperSnapshot,
+};
 use crate::solve::statics;
 use faer::Mat;
 use std::f64::consts::PI;
@@ -79,11 +89,174 @@ struct ReactionRow {
     k: Vec<(usize, f64)>,
 }
 
+/// Which integrator a [`Simulation`] uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Integrator {
+    /// Banded Cholesky of shafts + bearings, full spring stiffnesses in the Woodbury part
+    /// (the fast path; default).
+    Banded,
+    /// Dense Cholesky of K0 + M/(beta dt^2) + gamma/(beta dt) C with the mean meshes, spring
+    /// deviations in the Woodbury part (the original reference path).
+    Dense,
+    /// Modal truncation with static correction: this many modes plus one static shape per
+    /// spring (`simulation.reduction = "modal"`).
+    Modal(usize),
+}
+
+#[derive(Debug, Clone)]
+enum Engine {
+    Banded(BandedStepper),
+    Dense(NewmarkStepper),
+    Modal(Box<ReducedStepper>),
+}
+
+impl Engine {
+    fn step(&mut self, d: &[f64], f: &[f64]) -> std::result::Result<(), NewmarkError> {
+        match self {
+            Engine::Banded(s) => s.step(d, f),
+            Engine::Dense(s) => s.step(d, f),
+            Engine::Modal(s) => s.step(d, f),
+        }
+    }
+    fn set_state(
+        &mut self,
+        q0: &[f64],
+        v0: &[f64],
+        d0: &[f64],
+        f0: &[f64],
+    ) -> std::result::Result<(), NewmarkError> {
+        match self {
+            Engine::Banded(s) => s.set_state(0.0, q0, v0, d0, f0),
+            Engine::Dense(s) => s.set_state(0.0, q0, v0, d0, f0),
+            Engine::Modal(s) => s.set_state(0.0, q0, v0, d0, f0),
+        }
+    }
+    fn set_static(&mut self, d0: &[f64], f0: &[f64]) -> std::result::Result<(), NewmarkError> {
+        match self {
+            Engine::Banded(s) => s.set_static(0.0, d0, f0),
+            Engine::Dense(s) => s.set_static(0.0, d0, f0),
+            Engine::Modal(s) => s.set_static(0.0, d0, f0),
+        }
+    }
+    fn set_dt(&mut self, dt: f64) -> std::result::Result<(), NewmarkError> {
+        match self {
+            Engine::Banded(s) => s.set_dt(dt),
+            Engine::Dense(s) => s.set_dt(dt),
+            Engine::Modal(s) => s.set_dt(dt),
+        }
+    }
+    fn snapshot(&self) -> StepperSnapshot {
+        match self {
+            Engine::Banded(s) => s.snapshot(),
+            Engine::Dense(s) => s.snapshot(),
+            Engine::Modal(s) => s.snapshot(),
+        }
+    }
+    fn restore(&mut self, snap: &StepperSnapshot) -> std::result::Result<(), NewmarkError> {
+        match self {
+            Engine::Banded(s) => s.restore(snap),
+            Engine::Dense(s) => s.restore(snap),
+            Engine::Modal(s) => s.restore(snap),
+        }
+    }
+    fn time(&self) -> f64 {
+        match self {
+            Engine::Banded(s) => s.time(),
+            Engine::Dense(s) => s.time(),
+            Engine::Modal(s) => s.modal().time(),
+        }
+    }
+    fn steps(&self) -> u64 {
+        match self {
+            Engine::Banded(s) => s.steps(),
+            Engine::Dense(s) => s.steps(),
+            Engine::Modal(s) => s.modal().steps(),
+        }
+    }
+    fn factorisations(&self) -> u64 {
+        match self {
+            Engine::Banded(s) => s.factorisations(),
+            Engine::Dense(s) => s.factorisations(),
+            Engine::Modal(s) => s.modal().factorisations(),
+        }
+    }
+    /// Size of the integrator's state (n, or the modal dimension).
+    fn dim(&self) -> usize {
+        match self {
+            Engine::Banded(s) => s.n(),
+            Engine::Dense(s) => s.n(),
+            Engine::Modal(s) => s.reduced_dim(),
+        }
+    }
+    /// Full displacements, velocities, accelerations (model DOFs).
+    fn q(&self) -> &[f64] {
+        match self {
+            Engine::Banded(s) => s.q(),
+            Engine::Dense(s) => s.q(),
+            Engine::Modal(s) => s.q(),
+        }
+    }
+    fn v(&self) -> &[f64] {
+        match self {
+            Engine::Banded(s) => s.v(),
+            Engine::Dense(s) => s.v(),
+            Engine::Modal(s) => s.v(),
+        }
+    }
+    fn a(&self) -> &[f64] {
+        match self {
+            Engine::Banded(s) => s.a(),
+            Engine::Dense(s) => s.a(),
+            Engine::Modal(s) => s.a(),
+        }
+    }
+    /// u_i^T of the integrator's displacements and velocities (deflection, rate).
+    #[inline]
+    fn spring_q_v(&self, i: usize) -> (f64, f64) {
+        match self {
+            Engine::Banded(s) => (s.springs().dot(i, s.q()), s.springs().dot(i, s.v())),
+            Engine::Dense(s) => (s.springs()[i].dot(s.q()), s.springs()[i].dot(s.v())),
+            Engine::Modal(s) => {
+                let m = s.modal();
+                (m.springs().dot(i, m.q()), m.springs().dot(i, m.v()))
+            }
+        }
+    }
+    /// f += alpha u_i in the integrator's coordinates.
+    #[inline]
+    fn spring_axpy(&self, i: usize, alpha: f64, f: &mut [f64]) {
+        match self {
+            Engine::Banded(s) => s.springs().axpy(i, alpha, f),
+            Engine::Dense(s) => s.springs()[i].axpy(alpha, f),
+            Engine::Modal(s) => s.modal().springs().axpy(i, alpha, f),
+        }
+    }
+}
+
+/// Excitation evaluated for one set of shaft angles, reused by the outputs of the same
+/// instant (speed drive: the angles of the load and of the outputs are bitwise equal).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Excitation {
+    angles: [f64; 3],
+    valid: bool,
+    /// mesh stiffness and transmission error per stage
+    k: [f64; 2],
+    e: [f64; 2],
+    /// bearing stiffness per shaft
+    kb: [f64; 3],
+}
+
 /// A gearbox time simulation. Build with [`Simulation::new`]; step with [`Simulation::step`]
 /// or [`Simulation::advance`]; read [`Simulation::outputs`].
 #[derive(Debug, Clone)]
 pub struct Simulation {
-    stepper: NewmarkStepper,
+    stepper: Engine,
+    integrator: Integrator,
+    /// stiffness already in the integrator's constant matrix, per spring (N/m): the
+    /// integrator is given k_i(t) - base_i
+    base: Vec<f64>,
+    /// static bearing stiffness of the assembly minus the mean of the bearing law (N/m)
+    bearing_offset: f64,
     dt: f64,
     drive: Drive,
     separation: bool,
@@ -106,9 +279,12 @@ pub struct Simulation {
     load_torque: f64,
     /// contact state of each mesh for the next step (separation model)
     in_contact: [bool; 2],
+    /// constant load in model DOFs, and in the integrator's coordinates
+    f_base_full: Vec<f64>,
     f_base: Vec<f64>,
     d: Vec<f64>,
     f: Vec<f64>,
+    exc: Excitation,
     out: Outputs,
 }
 
@@ -118,6 +294,16 @@ impl Simulation {
     /// stiffness of the initial positions (speed drive) or from the static deflection
     /// spinning at the initial speed (torque drive).
     pub fn new(gb: &Gearbox) -> Result<Simulation> {
+        let integrator = match gb.config.simulation.reduction {
+            Reduction::None => Integrator::Banded,
+            Reduction::Modal => Integrator::Modal(gb.config.simulation.reduction_modes),
+        };
+        Self::with_integrator(gb, integrator)
+    }
+
+    /// As [`Self::new`] with an explicit integrator (the dense reference path for checks and
+    /// benchmarks, or a reduction independent of the configuration).
+    pub fn with_integrator(gb: &Gearbox, integrator: Integrator) -> Result<Simulation> {
         let cfg = &gb.config;
         let sim = &cfg.simulation;
         let drive = sim.drive;
@@ -202,6 +388,7 @@ impl Simulation {
                 dof: [dv, dw],
             });
         }
+        let mut dense_damping: Vec<(Vec<f64>, f64)> = Vec::new();
         if drive == Drive::Torque && sys.rayleigh_alpha_per_s > 0.0 {
             // C -= alpha M r r^T M / (r^T M r): no mass-proportional damping of the rigid rotation
             let mut r = vec![0.0; n];
@@ -214,10 +401,75 @@ impl Simulation {
             let rmr: f64 = r.iter().zip(&mr).map(|(a, b)| a * b).sum();
             let alpha = sys.rayleigh_alpha_per_s;
             c = Mat::from_fn(n, n, |i, j| c[(i, j)] - alpha * mr[i] * mr[j] / rmr);
+            dense_damping.push((mr, -alpha / rmr));
         }
-        let stepper =
-            NewmarkStepper::new(asm.m.as_ref(), c.as_ref(), asm.k.as_ref(), &springs, params)
-                .map_err(|e| Error::Numerical(e.to_string()))?;
+        let num = |e: NewmarkError| Error::Numerical(e.to_string());
+        let (alpha, beta) = (sys.rayleigh_alpha_per_s, sys.rayleigh_beta_s);
+        let bearing_k: Vec<f64> = asm.bearings.iter().map(|b| b.k).collect();
+        let bearing_offset = bearing_k.first().copied().unwrap_or(0.0) - gb.bearing_stiffness.mean();
+        let mut base = Vec::with_capacity(springs.len());
+        let stepper = match integrator {
+            Integrator::Dense => {
+                base.extend(meshes.iter().map(|m| m.k_mean));
+                base.extend(bearing_k.iter().flat_map(|&k| [k, k]));
+                Engine::Dense(
+                    NewmarkStepper::new(asm.m.as_ref(), c.as_ref(), asm.k.as_ref(), &springs, params)
+                        .map_err(num)?,
+                )
+            }
+            Integrator::Banded => {
+                // constant part: shafts (K_b) and C_b = alpha M + beta (K_b + bearings); the
+                // meshes' beta k_mean + c_mesh are dashpots along u; the bearings' full
+                // stiffness and the meshes' full stiffness are the low-rank part.
+                base.resize(springs.len(), 0.0);
+                let kb = crate::assembly::reduce(d, &asm.k_shaft_full);
+                let mut cb = Mat::from_fn(n, n, |i, j| alpha * asm.m[(i, j)] + beta * kb[(i, j)]);
+                for (bi, b) in bearings.iter().enumerate() {
+                    for &i in &b.dof {
+                        cb[(i, i)] += beta * bearing_k[bi];
+                    }
+                }
+                let lists: Vec<Vec<(usize, f64)>> =
+                    springs.iter().map(|u| u.iter().collect()).collect();
+                let mut dash = vec![0.0; springs.len()];
+                for (i, m) in meshes.iter().enumerate() {
+                    dash[i] = beta * m.k_mean + m.damping;
+                }
+                Engine::Banded(
+                    BandedStepper::new(&asm.m, &cb, &kb, &lists, &dash, &dense_damping, params)
+                        .map_err(num)?,
+                )
+            }
+            Integrator::Modal(modes) => {
+                base.extend(meshes.iter().map(|m| m.k_mean));
+                base.extend(bearing_k.iter().flat_map(|&k| [k, k]));
+                let mut dash = vec![0.0; springs.len()];
+                for (i, m) in meshes.iter().enumerate() {
+                    dash[i] = m.damping;
+                }
+                let mut observed: Vec<usize> = bearings.iter().flat_map(|b| b.dof).collect();
+                for node in 0..d.nodes() {
+                    if let Some(i) = d.reduced(node, DofKind::Theta) {
+                        observed.push(i);
+                    }
+                }
+                if d.reduced(sys.node_offset(0), DofKind::Theta).is_none() {
+                    // input reaction rows read every DOF
+                    observed = (0..n).collect();
+                }
+                Engine::Modal(Box::new(ReducedStepper::new(
+                    &asm.m,
+                    &asm.k,
+                    (alpha, beta),
+                    &springs,
+                    &dash,
+                    &dense_damping,
+                    modes,
+                    &observed,
+                    params,
+                )?))
+            }
+        };
         let theta_at =
             |shaft: usize, node: usize| d.reduced(sys.node_offset(shaft) + node, DofKind::Theta);
         let gear_node = |shaft: usize| {
@@ -255,8 +507,12 @@ impl Simulation {
             None
         };
         let t_out = cfg.load.output_torque_n_m;
+        let dim = stepper.dim();
         let mut this = Simulation {
             stepper,
+            integrator,
+            base,
+            bearing_offset,
             dt: sim.time_step_s,
             drive,
             separation: cfg.mesh.separation,
@@ -274,9 +530,11 @@ impl Simulation {
             input_torque: t_out / cfg.overall_ratio(),
             load_torque: t_out,
             in_contact: [true; 2],
-            f_base: vec![0.0; n],
+            f_base_full: vec![0.0; n],
+            f_base: vec![0.0; dim],
             d: vec![0.0; springs.len()],
-            f: vec![0.0; n],
+            f: vec![0.0; dim],
+            exc: Excitation::default(),
             out: Outputs::default(),
         };
         this.start(gb)?;
@@ -284,14 +542,14 @@ impl Simulation {
     }
 
     fn start(&mut self, gb: &Gearbox) -> Result<()> {
-        let n = self.stepper.n();
+        let n = gb.assembly.n();
         self.update_base_load();
         let angles = self.nominal_angles(0.0);
-        self.load_at(angles, 0.0);
+        self.load_at(angles);
         match self.drive {
             Drive::Speed => {
                 self.stepper
-                    .set_static(0.0, &self.d, &self.f)
+                    .set_static(&self.d, &self.f)
                     .map_err(|e| Error::Numerical(format!("static start: {e}")))?;
             }
             Drive::Torque => {
@@ -304,7 +562,7 @@ impl Simulation {
                     .collect();
                 let st = statics::solve_with_mesh_stiffness(&gb.system, &gb.assembly, &k)?;
                 let dm = &gb.assembly.dofs;
-                let q0: Vec<f64> = (0..n).map(|i| st.q_full[dm.full_of_reduced(i)]).collect();
+                let mut q0: Vec<f64> = (0..n).map(|i| st.q_full[dm.full_of_reduced(i)]).collect();
                 let mut v0 = vec![0.0; n];
                 for (node, _) in (0..dm.nodes()).zip(0..) {
                     if let Some(i) = dm.reduced(node, DofKind::Theta) {
@@ -312,8 +570,12 @@ impl Simulation {
                         v0[i] = self.sense[s] * self.ratio[s] * self.speed_in;
                     }
                 }
+                if let Engine::Modal(r) = &self.stepper {
+                    q0 = r.coordinates(&gb.assembly.m, &q0);
+                    v0 = r.coordinates(&gb.assembly.m, &v0);
+                }
                 self.stepper
-                    .set_state(0.0, &q0, &v0, &self.d, &self.f)
+                    .set_state(&q0, &v0, &self.d, &self.f)
                     .map_err(|e| Error::Numerical(format!("initial state: {e}")))?;
             }
         }
@@ -325,28 +587,43 @@ impl Simulation {
     /// Constant part of the load: input torque at the input end (if free), load torque
     /// against the output's rotation at the output end (if free).
     fn update_base_load(&mut self) {
-        self.f_base.fill(0.0);
+        self.f_base_full.fill(0.0);
         if let Some(i) = self.input_dof {
-            self.f_base[i] += self.input_torque;
+            self.f_base_full[i] += self.input_torque;
         }
         if let Some(o) = self.output_dof {
-            self.f_base[o] -= self.sense[2] * self.load_torque;
+            self.f_base_full[o] -= self.sense[2] * self.load_torque;
+        }
+        match &self.stepper {
+            Engine::Modal(r) => r.project(&self.f_base_full, &mut self.f_base),
+            _ => self.f_base.copy_from_slice(&self.f_base_full),
         }
     }
 
     /// Input angles of each shaft (own sense, rad) at time t in the speed drive, or from the
     /// current state predicted to t in the torque drive.
     fn nominal_angles(&self, t: f64) -> [f64; 3] {
+        self.angles_after(t - self.stepper.time())
+    }
+
+    /// Shaft angles h seconds after the current time (speed drive: nominal; torque drive:
+    /// predicted from the current state). With h = 0 in the speed drive these are bitwise
+    /// the angles the previous step's load used.
+    #[inline]
+    fn angles_after(&self, h: f64) -> [f64; 3] {
         match self.drive {
             Drive::Speed => {
-                let a = self.angle_in + self.speed_in * (t - self.stepper.time());
+                let a = if h == 0.0 {
+                    self.angle_in
+                } else {
+                    self.angle_in + self.speed_in * h
+                };
                 [a * self.ratio[0], a * self.ratio[1], a * self.ratio[2]]
             }
             Drive::Torque => {
                 let (q, v) = (self.stepper.q(), self.stepper.v());
-                let dt = t - self.stepper.time();
                 std::array::from_fn(|s| match self.shaft_theta[s] {
-                    Some(i) => self.sense[s] * (q[i] + v[i] * dt),
+                    Some(i) => self.sense[s] * (q[i] + v[i] * h),
                     None => 0.0,
                 })
             }
@@ -359,28 +636,53 @@ impl Simulation {
             + m.phase_cycles
     }
 
-    /// Fills the spring deviations and the load vector for the given angles.
-    fn load_at(&mut self, angles: [f64; 3], _t: f64) {
+    /// Mesh stiffness and TE per stage, bearing stiffness per shaft at `angles` (cached:
+    /// one bearing-law sine per shaft, one TE evaluation per stage per instant).
+    #[inline]
+    fn excitation(&mut self, angles: [f64; 3]) -> Excitation {
+        if self.exc.valid && self.exc.angles == angles {
+            return self.exc;
+        }
+        let mut x = Excitation {
+            angles,
+            valid: true,
+            ..Excitation::default()
+        };
+        for (i, m) in self.meshes.iter().enumerate().take(2) {
+            let s = self.position(m, angles);
+            x.k[i] = m.stiffness.stiffness_at(s);
+            x.e[i] = m.te.value_at(s);
+        }
+        for (kb, &a) in x.kb.iter_mut().zip(&angles) {
+            *kb = self.bearing_law.stiffness_at(a) + self.bearing_offset;
+        }
+        self.exc = x;
+        x
+    }
+
+    /// Fills the integrator's spring stiffnesses (k_i(t) minus what its constant matrix
+    /// holds) and the load vector for the given angles.
+    fn load_at(&mut self, angles: [f64; 3]) {
+        let x = self.excitation(angles);
         self.f.copy_from_slice(&self.f_base);
         let nm = self.meshes.len();
-        for i in 0..nm {
+        for i in 0..nm.min(2) {
             let m = &self.meshes[i];
-            let s = self.position(m, angles);
-            let k = m.stiffness.stiffness_at(s);
             if self.separation && !self.in_contact[i] {
-                self.d[i] = -m.k_mean;
+                self.d[i] = -self.base[i];
             } else {
-                self.d[i] = k - m.k_mean;
-                let e = m.te.value_at(s);
+                let k = x.k[i];
+                self.d[i] = k - self.base[i];
+                let e = x.e[i];
                 if e != 0.0 {
-                    self.stepper.springs()[i].axpy(k * e * m.sigma, &mut self.f);
+                    self.stepper.spring_axpy(i, k * e * m.sigma, &mut self.f);
                 }
             }
         }
         for (b, br) in self.bearings.iter().enumerate() {
-            let dk = self.bearing_law.stiffness_at(angles[br.shaft]) - self.bearing_law.mean();
-            self.d[nm + 2 * b] = dk;
-            self.d[nm + 2 * b + 1] = dk;
+            let k = x.kb[br.shaft];
+            self.d[nm + 2 * b] = k - self.base[nm + 2 * b];
+            self.d[nm + 2 * b + 1] = k - self.base[nm + 2 * b + 1];
         }
     }
 
@@ -390,13 +692,9 @@ impl Simulation {
     }
 
     fn step_of(&mut self, h: f64) -> Result<()> {
-        let t_next = self.stepper.time() + h;
-        let angles = self.nominal_angles(t_next);
-        self.load_at(angles, t_next);
-        let (d, f) = (std::mem::take(&mut self.d), std::mem::take(&mut self.f));
-        let r = self.stepper.step(&d, &f);
-        self.d = d;
-        self.f = f;
+        let angles = self.angles_after(h);
+        self.load_at(angles);
+        let r = self.stepper.step(&self.d, &self.f);
         r.map_err(|e| Error::Numerical(e.to_string()))?;
         if self.drive == Drive::Speed {
             self.angle_in += self.speed_in * h;
@@ -440,44 +738,43 @@ impl Simulation {
         if !self.separation {
             return;
         }
-        let q = self.stepper.q();
-        let angles = self.nominal_angles(self.stepper.time());
-        for i in 0..self.meshes.len() {
+        let angles = self.angles_after(0.0);
+        let x = self.excitation(angles);
+        for i in 0..self.meshes.len().min(2) {
             let m = &self.meshes[i];
-            let delta = m.sigma * self.stepper.springs()[i].dot(q)
-                - m.te.value_at(self.position(m, angles));
+            let delta = m.sigma * self.stepper.spring_q_v(i).0 - x.e[i];
             self.in_contact[i] = delta > 0.0;
         }
     }
 
     fn compute_outputs(&mut self) {
-        let (q, v, a) = (self.stepper.q(), self.stepper.v(), self.stepper.a());
+        let angles = self.angles_after(0.0);
+        let x = self.excitation(angles);
         let t = self.stepper.time();
-        let angles = self.nominal_angles(t);
         let mut o = Outputs {
             time_s: t,
             ..Outputs::default()
         };
         let mut loss = false;
         for (i, m) in self.meshes.iter().enumerate().take(2) {
-            let u = &self.stepper.springs()[i];
-            let s = self.position(m, angles);
-            let k = m.stiffness.stiffness_at(s);
-            let defl = m.sigma * u.dot(q);
-            let rate = m.sigma * u.dot(v);
+            let (uq, uv) = self.stepper.spring_q_v(i);
+            let k = x.k[i];
+            let defl = m.sigma * uq;
+            let rate = m.sigma * uv;
             let force = if self.separation && !self.in_contact[i] {
                 loss = true;
                 0.0
             } else {
-                k * (defl - m.te.value_at(s)) + m.damping * rate
+                k * (defl - x.e[i]) + m.damping * rate
             };
             loss |= force < 0.0;
             o.mesh_force_n[i] = force;
             o.transmission_error_m[i] = defl;
             o.mesh_stiffness_n_per_m[i] = k;
         }
+        let (q, v, a) = (self.stepper.q(), self.stepper.v(), self.stepper.a());
         for (b, br) in self.bearings.iter().enumerate().take(6) {
-            let k = self.bearing_law.stiffness_at(angles[br.shaft]);
+            let k = x.kb[br.shaft];
             o.bearing_force_n[b] = [-k * q[br.dof[0]], -k * q[br.dof[1]]];
             o.bearing_acceleration_m_s2[b] = [a[br.dof[0]], a[br.dof[1]]];
         }
@@ -550,6 +847,11 @@ impl Simulation {
         &self.out
     }
 
+    /// The integrator in use.
+    pub fn integrator(&self) -> Integrator {
+        self.integrator
+    }
+
     /// Internal time step (s).
     pub fn time_step(&self) -> f64 {
         self.dt
@@ -594,7 +896,7 @@ impl Simulation {
 
     /// Restores a state from [`Self::save_state`] of a simulation of the same model.
     pub fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
-        let n = self.stepper.n();
+        let n = self.stepper.dim();
         let bad = |why: &str| Error::Numerical(format!("simulation state rejected: {why}"));
         if bytes.len() < 16 || &bytes[..8] != b"GBSIM001" {
             return Err(bad("unknown format or version"));

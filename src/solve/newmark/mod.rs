@@ -8,6 +8,10 @@
 //!   `A = K0 + M/(beta dt^2) + gamma/(beta dt) C` is factorised once (Cholesky); each step
 //!   corrects for the time-varying springs with the Woodbury identity on an r x r system.
 //!   No allocation per step.
+//! - [`BandedStepper`]: the banded fast path for the gearbox. The constant part is the banded
+//!   shaft + bearing system (Cholesky on its nonzero diagonals, [`SymBand`]); the FULL
+//!   time-varying spring stiffnesses (meshes couple shafts) and constant dashpots along them
+//!   go into the Woodbury correction; products and solves cost O(n) per step.
 //! - [`DenseNewmark`]: the plain reference (dense assembly and LU every step), for tests.
 //! - [`static_solution`], [`assemble_stiffness`]: static start and dense K(t).
 //!
@@ -20,16 +24,22 @@
 //! positive semi-definite (may be singular: a free rigid-body rotation is fine because A is
 //! still positive definite), K(t) positive semi-definite for the d_i(t) given.
 
+mod band;
+mod banded;
 mod dense;
 mod error;
 mod params;
+mod reduced;
 mod sparse;
 mod stepper;
 mod system;
 
+pub use band::{BandCholesky, SymBand, MAX_OFFSET};
+pub use banded::{BandedStepper, SpringSet};
 pub use dense::DenseNewmark;
 pub use error::NewmarkError;
 pub use params::NewmarkParams;
+pub use reduced::ReducedStepper;
 pub use sparse::{deflections, SparseVec};
 pub use stepper::{NewmarkStepper, StepperSnapshot};
 pub use system::{assemble_stiffness, static_solution};

@@ -449,7 +449,7 @@ impl NewmarkStepper {
 /// elimination with partial pivoting. `scale` is the magnitude of the terms that formed G
 /// (for G = I + D S: max(1, max|d_i S_ij|)); a pivot with |p| <= r eps scale is zero to
 /// working precision and returns `Err((row, pivot))`. No allocation.
-fn lu_solve_in_place(
+pub(super) fn lu_solve_in_place(
     g: &mut [f64],
     b: &mut [f64],
     r: usize,

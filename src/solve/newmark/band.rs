@@ -1,0 +1,389 @@
+//! Symmetric matrices stored by their nonzero diagonals, and their Cholesky factor, for the
+//! banded fast path of [`super::BandedStepper`].
+//!
+//! The shaft-plus-bearing part of the gearbox matrices is banded in the natural DOF order
+//! (each shaft is a chain of nodes; shafts are coupled only through the meshes, which the
+//! stepper keeps in its low-rank part). Storing only the diagonals that hold a nonzero makes
+//! the structure explicit: the paper element couples v-v, w-w and theta-theta of adjacent
+//! nodes only (offsets {0, 3}), so a product costs 3 multiply-adds per DOF and the triangular
+//! solves run three independent recurrences side by side.
+//!
+//! Triangular solves work in place on a padded vector (`PAD` zeros before and after the n
+//! values) so that every read of a neighbour is a read inside a fixed-size window: no bounds
+//! checks and no branches in the recurrences.
+
+use std::cell::Cell;
+
+use faer::Mat;
+
+use super::NewmarkError;
+
+/// Largest diagonal offset the banded solver handles (half-bandwidth), and the padding of
+/// the work vectors. The paper element needs 3, the Timoshenko element 9.
+pub const MAX_OFFSET: usize = 15;
+
+/// Padding of work vectors on each side (MAX_OFFSET + 1, a power of two).
+pub const PAD: usize = MAX_OFFSET + 1;
+
+/// A padded work vector of length n: `PAD` zeros, the n values, `PAD` zeros.
+pub fn padded(n: usize) -> Vec<f64> {
+    vec![0.0; n + 2 * PAD]
+}
+
+/// The n values of a padded vector.
+#[inline]
+pub fn inner(x: &[f64]) -> &[f64] {
+    let n = x.len() - 2 * PAD;
+    &x[PAD..PAD + n]
+}
+
+/// The n values of a padded vector, mutable.
+#[inline]
+pub fn inner_mut(x: &mut [f64]) -> &mut [f64] {
+    let n = x.len() - 2 * PAD;
+    &mut x[PAD..PAD + n]
+}
+
+/// A symmetric n x n matrix by its main diagonal and the sub-diagonals that hold a nonzero:
+/// `sub[k][j] = A[j + offsets[k], j]`, j = 0..n - offsets[k].
+#[derive(Debug, Clone, PartialEq)]
+pub struct SymBand {
+    n: usize,
+    diag: Vec<f64>,
+    offsets: Vec<usize>,
+    sub: Vec<Vec<f64>>,
+}
+
+impl SymBand {
+    /// The nonzero diagonals of a dense symmetric matrix (entries below the diagonal are
+    /// read; exact zeros are structural zeros).
+    pub fn from_dense(a: &Mat<f64>) -> Self {
+        let n = a.nrows();
+        let mut offsets = Vec::new();
+        let mut sub = Vec::new();
+        for off in 1..n {
+            let d: Vec<f64> = (0..n - off).map(|j| a[(j + off, j)]).collect();
+            if d.iter().any(|&x| x != 0.0) {
+                offsets.push(off);
+                sub.push(d);
+            }
+        }
+        SymBand {
+            n,
+            diag: (0..n).map(|i| a[(i, i)]).collect(),
+            offsets,
+            sub,
+        }
+    }
+
+    /// Extends the stored pattern to `offsets` (sorted, containing the current ones), with
+    /// zero diagonals where this matrix has none: matrices on one pattern are combined
+    /// diagonal by diagonal.
+    pub fn with_offsets(&self, offsets: &[usize]) -> Self {
+        let sub = offsets
+            .iter()
+            .map(|&off| match self.offsets.iter().position(|&o| o == off) {
+                Some(k) => self.sub[k].clone(),
+                None => vec![0.0; self.n - off],
+            })
+            .collect();
+        SymBand {
+            n: self.n,
+            diag: self.diag.clone(),
+            offsets: offsets.to_vec(),
+            sub,
+        }
+    }
+
+    /// Sorted union of the offsets of several matrices.
+    pub fn union_offsets(mats: &[&SymBand]) -> Vec<usize> {
+        let mut o: Vec<usize> = mats.iter().flat_map(|m| m.offsets.iter().copied()).collect();
+        o.sort_unstable();
+        o.dedup();
+        o
+    }
+
+    /// Dimension n.
+    pub fn n(&self) -> usize {
+        self.n
+    }
+
+    /// Offsets of the stored sub-diagonals (ascending).
+    pub fn offsets(&self) -> &[usize] {
+        &self.offsets
+    }
+
+    /// Largest offset (half-bandwidth), 0 for a diagonal matrix.
+    pub fn bandwidth(&self) -> usize {
+        self.offsets.last().copied().unwrap_or(0)
+    }
+
+    /// Main diagonal.
+    pub fn diag(&self) -> &[f64] {
+        &self.diag
+    }
+
+    /// Sub-diagonal k (offset `offsets()[k]`).
+    pub fn sub(&self, k: usize) -> &[f64] {
+        &self.sub[k]
+    }
+
+    /// `sum_i w_i A_i` for matrices on the same pattern.
+    ///
+    /// # Panics
+    /// If the patterns differ.
+    pub fn combine(terms: &[(f64, &SymBand)]) -> SymBand {
+        let (_, first) = terms[0];
+        let mut out = SymBand {
+            n: first.n,
+            diag: vec![0.0; first.n],
+            offsets: first.offsets.clone(),
+            sub: first.sub.iter().map(|s| vec![0.0; s.len()]).collect(),
+        };
+        for &(w, m) in terms {
+            assert_eq!(m.offsets, out.offsets, "SymBand::combine: patterns differ");
+            for (o, x) in out.diag.iter_mut().zip(&m.diag) {
+                *o += w * x;
+            }
+            for (os, ms) in out.sub.iter_mut().zip(&m.sub) {
+                for (o, x) in os.iter_mut().zip(ms) {
+                    *o += w * x;
+                }
+            }
+        }
+        out
+    }
+
+    /// Dense copy (set-up and tests).
+    pub fn to_dense(&self) -> Mat<f64> {
+        let mut a = Mat::<f64>::zeros(self.n, self.n);
+        for (i, &d) in self.diag.iter().enumerate() {
+            a[(i, i)] = d;
+        }
+        for (&off, s) in self.offsets.iter().zip(&self.sub) {
+            for (j, &x) in s.iter().enumerate() {
+                a[(j + off, j)] = x;
+                a[(j, j + off)] = x;
+            }
+        }
+        a
+    }
+
+    /// y += alpha A x (slices of length n). Allocation-free; every loop is a zip of slices.
+    #[inline]
+    pub fn mul_add(&self, y: &mut [f64], x: &[f64], alpha: f64) {
+        let n = self.n;
+        let (y, x) = (&mut y[..n], &x[..n]);
+        for ((yi, d), xi) in y.iter_mut().zip(&self.diag).zip(x) {
+            *yi += alpha * d * xi;
+        }
+        for (&off, s) in self.offsets.iter().zip(&self.sub) {
+            let m = n - off;
+            // lower triangle: y[j + off] += A[j + off, j] x[j]
+            for ((yi, a), xi) in y[off..].iter_mut().zip(&s[..m]).zip(&x[..m]) {
+                *yi += alpha * a * xi;
+            }
+            // upper triangle: y[j] += A[j, j + off] x[j + off]
+            for ((yi, a), xi) in y[..m].iter_mut().zip(&s[..m]).zip(&x[off..]) {
+                *yi += alpha * a * xi;
+            }
+        }
+    }
+
+    /// Cholesky factor A = L L^T (L on the same diagonals plus the fill inside the band).
+    /// Errors with the failing pivot index when A is not positive definite, or when the
+    /// bandwidth exceeds [`MAX_OFFSET`].
+    pub fn cholesky(&self, what: &'static str) -> Result<BandCholesky, NewmarkError> {
+        let n = self.n;
+        let bw = self.bandwidth();
+        if bw > MAX_OFFSET {
+            return Err(NewmarkError::InvalidParameter {
+                name: "bandwidth",
+                value: bw as f64,
+                rule: "half-bandwidth <= 15 for the banded solver (order the DOFs node by node)",
+            });
+        }
+        // dense band, row-major: row i holds L[i, i - bw ..= i]
+        let w = bw + 1;
+        let mut l = vec![0.0; n * w];
+        for i in 0..n {
+            l[i * w + bw] = self.diag[i];
+        }
+        for (&off, s) in self.offsets.iter().zip(&self.sub) {
+            for (j, &x) in s.iter().enumerate() {
+                l[(j + off) * w + bw - off] = x;
+            }
+        }
+        for i in 0..n {
+            for jj in 0..w {
+                let j = (i + jj).checked_sub(bw);
+                let Some(j) = j else { continue };
+                // L[i, j] = (A[i, j] - sum_{k < j} L[i, k] L[j, k]) / L[j, j]
+                let mut s = l[i * w + jj];
+                let lo = i.saturating_sub(bw).max(j.saturating_sub(bw));
+                for k in lo..j {
+                    s -= l[i * w + k + bw - i] * l[j * w + k + bw - j];
+                }
+                if j == i {
+                    if !(s > 0.0) {
+                        return Err(NewmarkError::NotPositiveDefinite { what, index: i });
+                    }
+                    l[i * w + bw] = s.sqrt();
+                } else {
+                    l[i * w + jj] = s / l[j * w + bw];
+                }
+            }
+        }
+        let offsets: Vec<usize> = (1..=bw)
+            .filter(|&off| (off..n).any(|i| l[i * w + bw - off] != 0.0))
+            .collect();
+        let nk = offsets.len();
+        let mut lower = vec![0.0; n * nk];
+        let mut upper = vec![0.0; n * nk];
+        for (k, &off) in offsets.iter().enumerate() {
+            for i in off..n {
+                let x = l[i * w + bw - off];
+                lower[i * nk + k] = x; // row i: L[i, i - off]
+                upper[(i - off) * nk + k] = x; // row i - off of L^T: L[i, i - off]
+            }
+        }
+        Ok(BandCholesky {
+            n,
+            inv_diag: (0..n).map(|i| 1.0 / l[i * w + bw]).collect(),
+            window_lower: offsets.iter().map(|&o| MAX_OFFSET - o).collect(),
+            window_upper: offsets.clone(),
+            offsets,
+            lower,
+            upper,
+        })
+    }
+}
+
+/// Cholesky factor of a [`SymBand`]: L stored row by row on its nonzero diagonals.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BandCholesky {
+    n: usize,
+    inv_diag: Vec<f64>,
+    offsets: Vec<usize>,
+    /// Positions of x[i - off] in the forward window (MAX_OFFSET - off).
+    window_lower: Vec<usize>,
+    /// Positions of x[i + off] in the backward window (off).
+    window_upper: Vec<usize>,
+    /// Row i, entry k: L[i, i - offsets[k]] (0 above the matrix).
+    lower: Vec<f64>,
+    /// Row i, entry k: L[i + offsets[k], i] (0 past the matrix).
+    upper: Vec<f64>,
+}
+
+impl BandCholesky {
+    /// Dimension n.
+    pub fn n(&self) -> usize {
+        self.n
+    }
+
+    /// Offsets of the nonzero sub-diagonals of L.
+    pub fn offsets(&self) -> &[usize] {
+        &self.offsets
+    }
+
+    /// x <- A^{-1} x for a padded vector (see [`padded`]; the padding must be zero and stays
+    /// zero). Allocation-free and bounds-check-free: every neighbour is read through a
+    /// fixed-size window whose index is masked to the window length.
+    pub fn solve_padded(&self, x: &mut [f64]) {
+        let n = self.n;
+        assert_eq!(x.len(), n + 2 * PAD, "BandCholesky::solve_padded: length");
+        let nk = self.offsets.len();
+        if nk == 0 {
+            let xs = inner_mut(x);
+            for (xi, d) in xs.iter_mut().zip(&self.inv_diag) {
+                *xi *= d * d;
+            }
+            return;
+        }
+        let cells = Cell::from_mut(x).as_slice_of_cells();
+        // Forward, L y = b: window j covers x[j - MAX_OFFSET ..= j] (padded positions
+        // j + 1 ..= j + PAD), its last cell is x[j].
+        for ((win, row), d) in cells[1..]
+            .windows(PAD)
+            .take(n)
+            .zip(self.lower.chunks_exact(nk))
+            .zip(&self.inv_diag)
+        {
+            let win: &[Cell<f64>; PAD] = win.try_into().expect("window of PAD cells");
+            let mut s = win[MAX_OFFSET].get();
+            for (l, &p) in row.iter().zip(&self.window_lower) {
+                s -= l * win[p & MAX_OFFSET].get();
+            }
+            win[MAX_OFFSET].set(s * d);
+        }
+        // Backward, L^T x = y: window j covers x[j ..= j + MAX_OFFSET], its first cell is x[j].
+        for ((win, row), d) in cells[PAD..]
+            .windows(PAD)
+            .take(n)
+            .rev()
+            .zip(self.upper.chunks_exact(nk).rev())
+            .zip(self.inv_diag.iter().rev())
+        {
+            let win: &[Cell<f64>; PAD] = win.try_into().expect("window of PAD cells");
+            let mut s = win[0].get();
+            for (l, &p) in row.iter().zip(&self.window_upper) {
+                s -= l * win[p & MAX_OFFSET].get();
+            }
+            win[0].set(s * d);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(n: usize, offs: &[usize]) -> Mat<f64> {
+        let mut a = Mat::<f64>::zeros(n, n);
+        for i in 0..n {
+            a[(i, i)] = 10.0 + i as f64 * 0.1;
+            for &o in offs {
+                if i + o < n {
+                    let x = -1.0 + 0.01 * (i as f64);
+                    a[(i + o, i)] = x;
+                    a[(i, i + o)] = x;
+                }
+            }
+        }
+        a
+    }
+
+    /// A x = b solved through the padded band factor matches the dense matrix product, for
+    /// the paper pattern {3}, the Timoshenko-like {2, 3, 5, 7} and a diagonal matrix.
+    #[test]
+    fn band_cholesky_solves_and_mul_add_matches_dense() {
+        for offs in [&[3usize][..], &[2, 3, 5, 7], &[]] {
+            let n = 40;
+            let a = sample(n, offs);
+            let b = SymBand::from_dense(&a);
+            assert_eq!(b.offsets(), offs);
+            assert_eq!(b.to_dense(), a);
+            let x_true: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin()).collect();
+            let mut ax = vec![0.0; n];
+            b.mul_add(&mut ax, &x_true, 1.0);
+            for i in 0..n {
+                let dense: f64 = (0..n).map(|j| a[(i, j)] * x_true[j]).sum();
+                assert!((ax[i] - dense).abs() < 1e-12 * 20.0);
+            }
+            let l = b.cholesky("test").unwrap();
+            let mut x = padded(n);
+            inner_mut(&mut x).copy_from_slice(&ax);
+            l.solve_padded(&mut x);
+            for (xi, ti) in inner(&x).iter().zip(&x_true) {
+                assert!((xi - ti).abs() < 1e-13, "{offs:?}: {xi} vs {ti}");
+            }
+            assert!(x[..PAD].iter().chain(&x[PAD + n..]).all(|&p| p == 0.0));
+        }
+        let mut a = sample(5, &[1]);
+        a[(2, 2)] = -1.0;
+        assert!(matches!(
+            SymBand::from_dense(&a).cholesky("neg"),
+            Err(NewmarkError::NotPositiveDefinite { index: 2, .. })
+        ));
+    }
+}

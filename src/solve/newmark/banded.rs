@@ -1,0 +1,790 @@
+//! The banded fast path: a banded Cholesky of the constant part, the full time-varying
+//! springs in a Woodbury correction, banded products, no allocation and no bounds checks in
+//! the stepping loop.
+
+use faer::Mat;
+
+use super::band::{inner, inner_mut, padded, BandCholesky, SymBand};
+use super::params::{validate_dt, Coefficients};
+use super::stepper::lu_solve_in_place;
+use super::system::{check_len, validate_system};
+use super::{static_solution, NewmarkError, NewmarkParams, StepperSnapshot};
+
+/// Sparse vectors of any length in CSR form: spring i has entries `ptr[i]..ptr[i + 1]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpringSet {
+    n: usize,
+    ptr: Vec<usize>,
+    idx: Vec<usize>,
+    val: Vec<f64>,
+}
+
+impl SpringSet {
+    /// From `(index, value)` lists, one per spring, in R^n. Checks index < n, finite values.
+    pub fn new(n: usize, springs: &[Vec<(usize, f64)>]) -> Result<Self, NewmarkError> {
+        let mut s = SpringSet {
+            n,
+            ptr: vec![0],
+            idx: Vec::new(),
+            val: Vec::new(),
+        };
+        for u in springs {
+            for &(i, x) in u {
+                if i >= n {
+                    return Err(NewmarkError::IndexOutOfRange { index: i, n });
+                }
+                if !x.is_finite() {
+                    return Err(NewmarkError::NonFiniteInput {
+                        what: "spring vector value",
+                        row: i,
+                        col: 0,
+                        value: x,
+                    });
+                }
+                s.idx.push(i);
+                s.val.push(x);
+            }
+            s.ptr.push(s.idx.len());
+        }
+        Ok(s)
+    }
+
+    /// Number of springs r.
+    pub fn len(&self) -> usize {
+        self.ptr.len() - 1
+    }
+
+    /// True when there is no spring.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Dimension n.
+    pub fn dim(&self) -> usize {
+        self.n
+    }
+
+    /// `(index, value)` pairs of spring i.
+    pub fn entries(&self, i: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
+        let r = self.ptr[i]..self.ptr[i + 1];
+        self.idx[r.clone()].iter().copied().zip(self.val[r].iter().copied())
+    }
+
+    /// u_i^T x (x of length n).
+    #[inline]
+    pub fn dot(&self, i: usize, x: &[f64]) -> f64 {
+        let x = &x[..self.n];
+        let r = self.ptr[i]..self.ptr[i + 1];
+        self.idx[r.clone()]
+            .iter()
+            .zip(&self.val[r])
+            .map(|(&j, v)| v * x[j])
+            .sum()
+    }
+
+    /// y += alpha u_i (y of length n).
+    #[inline]
+    pub fn axpy(&self, i: usize, alpha: f64, y: &mut [f64]) {
+        let y = &mut y[..self.n];
+        let r = self.ptr[i]..self.ptr[i + 1];
+        for (&j, v) in self.idx[r.clone()].iter().zip(&self.val[r]) {
+            y[j] += alpha * v;
+        }
+    }
+}
+
+/// Newmark integrator (Bathe Table 9.3, incremental form, same equations as
+/// [`super::NewmarkStepper`]) of
+///
+/// ```text
+/// M q'' + C q' + K(t) q = F(t),
+/// K(t) = K_b + sum_i d_i(t) u_i u_i^T,
+/// C    = C_b + sum_i c_i u_i u_i^T + sum_j g_j w_j w_j^T,
+/// ```
+///
+/// with M, K_b, C_b banded (stored by diagonals, [`SymBand`]; half-bandwidth <= 15), u_i
+/// sparse springs whose FULL stiffness d_i(t) is given each step (so the constant part stays
+/// banded even when the springs couple distant DOFs), c_i constant dashpots along the same
+/// u_i (e.g. beta times a mean mesh stiffness in Rayleigh damping), and w_j dense constant
+/// damping vectors (e.g. a projection of mass-proportional damping off a rigid rotation).
+///
+/// The effective matrix is `A_b + a1 W G W^T + U E(t) U^T` with the banded
+/// `A_b = K_b + a0 M + a1 C_b` (Cholesky once), `E = D(t) + a1 diag(c)`. The dense constant
+/// part is removed with a precomputed Woodbury correction inside every solve with A_b; the
+/// springs with `Z = A_c^{-1} U`, `S = U^T Z` precomputed: `(I + E S) c = E U^T y`,
+/// `dq = y - Z c`. When every e_i >= 0 the r x r system is solved in the symmetric form
+/// `(I + E^1/2 S E^1/2) x = E^1/2 U^T y` by Cholesky, otherwise by LU with pivoting.
+///
+/// Cost per step: one fused banded product (K_b, M, C_b), two banded triangular solves, the
+/// sparse spring terms, r^3/6 for the small Cholesky, and Z c over each column's nonzero rows
+/// only. Allocation-free in [`Self::step`].
+#[derive(Debug, Clone)]
+pub struct BandedStepper {
+    n: usize,
+    params: NewmarkParams,
+    coef: Coefficients,
+    m: SymBand,
+    c: SymBand,
+    k: SymBand,
+    damped: bool,
+    springs: SpringSet,
+    spring_damping: Vec<f64>,
+    /// dense damping vectors, n x p column-major, and their coefficients
+    w: Vec<f64>,
+    g: Vec<f64>,
+    l_a: BandCholesky,
+    l_m: BandCholesky,
+    /// A_b^{-1} W (n x p) and (1/(a1 G) + W^T A_b^{-1} W)^{-1} (p x p, row-major)
+    zw: Vec<f64>,
+    pw: Vec<f64>,
+    /// Z = A_c^{-1} U (n x r column-major), the nonzero row range of each column, S = U^T Z.
+    z: Vec<f64>,
+    z_range: Vec<(usize, usize)>,
+    s: Vec<f64>,
+    q: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    y: Vec<f64>,
+    w_m: Vec<f64>,
+    w_c: Vec<f64>,
+    v_new: Vec<f64>,
+    a_new: Vec<f64>,
+    tp: Vec<f64>,
+    e: Vec<f64>,
+    cv: Vec<f64>,
+    h: Vec<f64>,
+    epoch_time: f64,
+    epoch_step: u64,
+    steps: u64,
+    factorisations: u64,
+}
+
+/// Diagonals of a dense matrix on a given pattern.
+fn on_pattern(a: &Mat<f64>, offsets: &[usize]) -> SymBand {
+    SymBand::from_dense(a).with_offsets(offsets)
+}
+
+impl BandedStepper {
+    /// Builds the stepper from dense M, C_b, K_b (n x n, finite, symmetric, banded in the
+    /// given DOF order; M SPD), the springs u_i with their constant dashpots c_i (N s/m), and
+    /// the dense damping terms (w_j, g_j). Factorises A_b and M once, precomputes Z and S.
+    /// The state starts at rest at t0 = 0.
+    pub fn new(
+        m: &Mat<f64>,
+        c_band: &Mat<f64>,
+        k_band: &Mat<f64>,
+        springs: &[Vec<(usize, f64)>],
+        spring_damping: &[f64],
+        dense_damping: &[(Vec<f64>, f64)],
+        params: NewmarkParams,
+    ) -> Result<Self, NewmarkError> {
+        params.validate()?;
+        let n = validate_system(m.as_ref(), c_band.as_ref(), k_band.as_ref(), &[])?;
+        let springs = SpringSet::new(n, springs)?;
+        let r = springs.len();
+        if spring_damping.len() != r {
+            return Err(NewmarkError::Dimension {
+                what: "spring damping",
+                expected: r,
+                got: spring_damping.len(),
+            });
+        }
+        let p = dense_damping.len();
+        let mut w = vec![0.0; n * p];
+        let mut g = vec![0.0; p];
+        for (j, (wj, gj)) in dense_damping.iter().enumerate() {
+            check_len("dense damping vector", wj, n)?;
+            w[j * n..(j + 1) * n].copy_from_slice(wj);
+            g[j] = *gj;
+        }
+        let (mb, cb, kb) = (
+            SymBand::from_dense(m),
+            SymBand::from_dense(c_band),
+            SymBand::from_dense(k_band),
+        );
+        let offsets = SymBand::union_offsets(&[&mb, &cb, &kb]);
+        let damped = c_band.col_iter().any(|c| c.iter().any(|&x| x != 0.0))
+            || spring_damping.iter().any(|&x| x != 0.0)
+            || p > 0;
+        let l_m = mb.cholesky("M")?;
+        let mut this = BandedStepper {
+            n,
+            params,
+            coef: params.coefficients(),
+            m: on_pattern(m, &offsets),
+            c: on_pattern(c_band, &offsets),
+            k: on_pattern(k_band, &offsets),
+            damped,
+            springs,
+            spring_damping: spring_damping.to_vec(),
+            w,
+            g,
+            l_a: l_m.clone(),
+            l_m,
+            zw: vec![0.0; n * p],
+            pw: vec![0.0; p * p],
+            z: vec![0.0; n * r],
+            z_range: vec![(0, 0); r],
+            s: vec![0.0; r * r],
+            q: padded(n),
+            v: vec![0.0; n],
+            a: vec![0.0; n],
+            y: padded(n),
+            w_m: vec![0.0; n],
+            w_c: vec![0.0; n],
+            v_new: vec![0.0; n],
+            a_new: vec![0.0; n],
+            tp: vec![0.0; p],
+            e: vec![0.0; r],
+            cv: vec![0.0; r],
+            h: vec![0.0; r * r],
+            epoch_time: 0.0,
+            epoch_step: 0,
+            steps: 0,
+            factorisations: 0,
+        };
+        this.factorise()?;
+        Ok(this)
+    }
+
+    /// Factorises A_b, then the dense-damping correction, Z and S. Assigns on success only.
+    fn factorise(&mut self) -> Result<(), NewmarkError> {
+        let (n, r, p) = (self.n, self.springs.len(), self.g.len());
+        let (a0, a1) = (self.coef.a0, self.coef.a1);
+        let ab = SymBand::combine(&[(1.0, &self.k), (a0, &self.m), (a1, &self.c)]);
+        let l_a = ab.cholesky("effective matrix A = K_b + M/(beta dt^2) + gamma/(beta dt) C_b")?;
+        // dense damping: Zw = A_b^{-1} W, Pw = (1/(a1 G) + W^T Zw)^{-1}
+        let mut zw = vec![0.0; n * p];
+        let mut col = padded(n);
+        for j in 0..p {
+            col.fill(0.0);
+            inner_mut(&mut col).copy_from_slice(&self.w[j * n..(j + 1) * n]);
+            l_a.solve_padded(&mut col);
+            zw[j * n..(j + 1) * n].copy_from_slice(inner(&col));
+        }
+        let mut pw = vec![0.0; p * p];
+        if p > 0 {
+            let mut q = vec![0.0; p * p];
+            for i in 0..p {
+                for j in 0..p {
+                    let wi = &self.w[i * n..(i + 1) * n];
+                    q[i * p + j] = wi.iter().zip(&zw[j * n..(j + 1) * n]).map(|(a, b)| a * b).sum();
+                }
+                q[i * p + i] += 1.0 / (a1 * self.g[i]);
+            }
+            let scale = q.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+            for j in 0..p {
+                let mut g = q.clone();
+                let mut e = vec![0.0; p];
+                e[j] = 1.0;
+                lu_solve_in_place(&mut g, &mut e, p, scale).map_err(|(row, _)| {
+                    NewmarkError::NotPositiveDefinite {
+                        what: "dense damping correction 1/(a1 G) + W^T A^-1 W",
+                        index: row,
+                    }
+                })?;
+                for i in 0..p {
+                    pw[i * p + j] = e[i];
+                }
+            }
+        }
+        let mut z = vec![0.0; n * r];
+        let mut z_range = vec![(0, 0); r];
+        let mut tp = vec![0.0; p];
+        for j in 0..r {
+            col.fill(0.0);
+            self.springs.axpy(j, 1.0, inner_mut(&mut col));
+            solve_c(&l_a, &self.w, &zw, &pw, &mut tp, &mut col);
+            let zc = inner(&col);
+            let lo = zc.iter().position(|&x| x != 0.0).unwrap_or(0);
+            let hi = zc.iter().rposition(|&x| x != 0.0).map_or(0, |i| i + 1);
+            z_range[j] = (lo, hi.max(lo));
+            z[j * n..(j + 1) * n].copy_from_slice(zc);
+        }
+        let mut s = vec![0.0; r * r];
+        for i in 0..r {
+            for j in 0..r {
+                s[i * r + j] = self.springs.dot(i, &z[j * n..(j + 1) * n]);
+            }
+        }
+        for i in 0..r {
+            for j in 0..i {
+                let mean = 0.5 * (s[i * r + j] + s[j * r + i]);
+                s[i * r + j] = mean;
+                s[j * r + i] = mean;
+            }
+        }
+        self.l_a = l_a;
+        self.zw = zw;
+        self.pw = pw;
+        self.z = z;
+        self.z_range = z_range;
+        self.s = s;
+        self.factorisations += 1;
+        Ok(())
+    }
+
+    /// y += -K_b q + M wm + C_b wc (fused banded product over the shared pattern).
+    #[inline]
+    fn fused_product(&self, y: &mut [f64], q: &[f64], wm: &[f64], wc: &[f64]) {
+        let n = self.n;
+        let (y, q, wm, wc) = (&mut y[..n], &q[..n], &wm[..n], &wc[..n]);
+        let (k, m, c) = (&self.k, &self.m, &self.c);
+        for ((yi, (kd, qi)), ((md, mi), (cd, ci))) in y
+            .iter_mut()
+            .zip(k.diag().iter().zip(q))
+            .zip(m.diag().iter().zip(wm).zip(c.diag().iter().zip(wc)))
+        {
+            *yi += md * mi + cd * ci - kd * qi;
+        }
+        for (kk, &off) in k.offsets().iter().enumerate() {
+            let len = n - off;
+            let (ks, ms, cs) = (&k.sub(kk)[..len], &m.sub(kk)[..len], &c.sub(kk)[..len]);
+            for ((yi, (kd, qi)), ((md, mi), (cd, ci))) in y[off..]
+                .iter_mut()
+                .zip(ks.iter().zip(&q[..len]))
+                .zip(ms.iter().zip(&wm[..len]).zip(cs.iter().zip(&wc[..len])))
+            {
+                *yi += md * mi + cd * ci - kd * qi;
+            }
+            for ((yi, (kd, qi)), ((md, mi), (cd, ci))) in y[..len]
+                .iter_mut()
+                .zip(ks.iter().zip(&q[off..]))
+                .zip(ms.iter().zip(&wm[off..]).zip(cs.iter().zip(&wc[off..])))
+            {
+                *yi += md * mi + cd * ci - kd * qi;
+            }
+        }
+    }
+
+    /// rhs -= C v (banded, spring dashpots and dense terms), for set_state.
+    fn sub_damping_force(&self, rhs: &mut [f64], v: &[f64]) {
+        self.c.mul_add(rhs, v, -1.0);
+        for i in 0..self.springs.len() {
+            let ci = self.spring_damping[i];
+            if ci != 0.0 {
+                let x = self.springs.dot(i, v);
+                self.springs.axpy(i, -ci * x, rhs);
+            }
+        }
+        let n = self.n;
+        for (wj, gj) in self.w.chunks_exact(n.max(1)).zip(&self.g) {
+            let t: f64 = wj.iter().zip(v).map(|(a, b)| a * b).sum();
+            for (r, x) in rhs.iter_mut().zip(wj) {
+                *r -= gj * t * x;
+            }
+        }
+    }
+
+    /// Sets t0 and the state (q0, v0), computing a0 from `M a0 = F0 - C v0 - K(t0) q0` with
+    /// `d0 = d(t0)` (full spring stiffnesses) and `f0 = F(t0)`. Resets the step counter.
+    /// Allocation-free.
+    pub fn set_state(
+        &mut self,
+        t0: f64,
+        q0: &[f64],
+        v0: &[f64],
+        d0: &[f64],
+        f0: &[f64],
+    ) -> Result<(), NewmarkError> {
+        let n = self.n;
+        check_len("q0", q0, n)?;
+        check_len("v0", v0, n)?;
+        check_len("d(t0)", d0, self.springs.len())?;
+        check_len("F(t0)", f0, n)?;
+        if !t0.is_finite() {
+            return Err(NewmarkError::InvalidParameter {
+                name: "t0",
+                value: t0,
+                rule: "finite t0",
+            });
+        }
+        let mut rhs = std::mem::take(&mut self.y);
+        rhs.fill(0.0);
+        inner_mut(&mut rhs).copy_from_slice(f0);
+        self.k.mul_add(inner_mut(&mut rhs), q0, -1.0);
+        for (i, &di) in d0.iter().enumerate() {
+            let x = self.springs.dot(i, q0);
+            self.springs.axpy(i, -di * x, inner_mut(&mut rhs));
+        }
+        self.sub_damping_force(inner_mut(&mut rhs), v0);
+        self.l_m.solve_padded(&mut rhs);
+        let bad = [
+            (q0, "initial displacement q0"),
+            (v0, "initial velocity v0"),
+            (inner(&rhs), "initial acceleration a0"),
+        ]
+        .into_iter()
+        .find(|(x, _)| !x.iter().all(|x| x.is_finite()))
+        .map(|(_, what)| what);
+        if let Some(what) = bad {
+            self.y = rhs;
+            self.y.fill(0.0);
+            return Err(NewmarkError::NonFinite {
+                step: 0,
+                time: t0,
+                what,
+            });
+        }
+        inner_mut(&mut self.q).copy_from_slice(q0);
+        self.v.copy_from_slice(v0);
+        self.a.copy_from_slice(inner(&rhs));
+        rhs.fill(0.0);
+        self.y = rhs;
+        self.epoch_time = t0;
+        self.epoch_step = 0;
+        self.steps = 0;
+        Ok(())
+    }
+
+    /// Dense K(t) = K_b + sum d_i u_i u_i^T (allocates; set-up and tests).
+    pub fn stiffness_dense(&self, d: &[f64]) -> Mat<f64> {
+        let mut k = self.k.to_dense();
+        for (i, &di) in d.iter().enumerate() {
+            for (a, ua) in self.springs.entries(i) {
+                for (b, ub) in self.springs.entries(i) {
+                    k[(a, b)] += di * ua * ub;
+                }
+            }
+        }
+        k
+    }
+
+    /// Starts from the static solution q0 = K(t0)^{-1} F0, v0 = 0 (dense; allocates).
+    pub fn set_static(&mut self, t0: f64, d0: &[f64], f0: &[f64]) -> Result<(), NewmarkError> {
+        check_len("d(t0)", d0, self.springs.len())?;
+        let k = self.stiffness_dense(d0);
+        let q0 = static_solution(k.as_ref(), &[], t0, &[], f0)?;
+        let v0 = vec![0.0; self.n];
+        self.set_state(t0, &q0, &v0, d0, f0)
+    }
+
+    /// Changes the time step (s): refactorises (counted). State kept; on error nothing changes.
+    pub fn set_dt(&mut self, dt: f64) -> Result<(), NewmarkError> {
+        validate_dt(dt)?;
+        let now = self.time();
+        let old = (self.params, self.coef);
+        self.params.dt = dt;
+        self.coef = self.params.coefficients();
+        if let Err(e) = self.factorise() {
+            (self.params, self.coef) = old;
+            return Err(e);
+        }
+        self.epoch_time = now;
+        self.epoch_step = self.steps;
+        Ok(())
+    }
+
+    /// Advances one step with the full spring stiffnesses `d = d(t_{n+1})` (length r, N/m)
+    /// and the load `f = F(t_{n+1})` (length n). Allocation-free; on error the state and the
+    /// step counter are unchanged.
+    pub fn step(&mut self, d: &[f64], f: &[f64]) -> Result<(), NewmarkError> {
+        let (n, r) = (self.n, self.springs.len());
+        check_len("d(t)", d, r)?;
+        check_len("F(t)", f, n)?;
+        let step = self.steps + 1;
+        let time = self.time_at(step);
+        let k = self.coef;
+        for (((wm, wc), v), a) in self
+            .w_m
+            .iter_mut()
+            .zip(self.w_c.iter_mut())
+            .zip(&self.v)
+            .zip(&self.a)
+        {
+            *wm = k.a2 * v + k.a3 * a;
+            *wc = k.a4 * v + k.a5 * a;
+        }
+        let mut y = std::mem::take(&mut self.y);
+        inner_mut(&mut y).copy_from_slice(f);
+        {
+            let q = inner(&self.q);
+            let yi = inner_mut(&mut y);
+            if self.damped {
+                self.fused_product(yi, q, &self.w_m, &self.w_c);
+            } else {
+                self.k.mul_add(yi, q, -1.0);
+                self.m.mul_add(yi, &self.w_m, 1.0);
+            }
+            // springs: -d_i u_i u_i^T q + c_i u_i u_i^T wc
+            for (i, (&di, &ci)) in d.iter().zip(&self.spring_damping).enumerate() {
+                let mut coef = 0.0;
+                if di != 0.0 {
+                    coef -= di * self.springs.dot(i, q);
+                }
+                if ci != 0.0 {
+                    coef += ci * self.springs.dot(i, &self.w_c);
+                }
+                if coef != 0.0 {
+                    self.springs.axpy(i, coef, yi);
+                }
+            }
+            for (wj, gj) in self.w.chunks_exact(n.max(1)).zip(&self.g) {
+                let t: f64 = wj.iter().zip(&self.w_c).map(|(a, b)| a * b).sum();
+                for (r, x) in yi.iter_mut().zip(wj) {
+                    *r += gj * t * x;
+                }
+            }
+        }
+        solve_c(&self.l_a, &self.w, &self.zw, &self.pw, &mut self.tp, &mut y);
+        if let Err((row, pivot)) = self.woodbury(d, &mut y) {
+            self.y = y;
+            self.y.fill(0.0);
+            return Err(NewmarkError::SingularCorrection {
+                step,
+                time,
+                row,
+                pivot,
+            });
+        }
+        let ok = {
+            let yi = inner_mut(&mut y);
+            let q = inner(&self.q);
+            let mut finite = true;
+            for ((yi, qi), ((v, a), (vn, an))) in yi.iter_mut().zip(q).zip(
+                self.v
+                    .iter()
+                    .zip(&self.a)
+                    .zip(self.v_new.iter_mut().zip(self.a_new.iter_mut())),
+            ) {
+                let dq = *yi;
+                let a_new = k.a0 * dq - k.a2 * v - k.a3 * a;
+                let v_new = v + k.a6 * a + k.a7 * a_new;
+                *an = a_new;
+                *vn = v_new;
+                *yi = qi + dq;
+                finite &= (dq + a_new + v_new).is_finite();
+            }
+            finite
+        };
+        if !ok {
+            let what = [
+                (inner(&y), "displacement q"),
+                (&self.v_new[..], "velocity v"),
+                (&self.a_new[..], "acceleration a"),
+            ]
+            .iter()
+            .find(|(x, _)| !x.iter().all(|x| x.is_finite()))
+            .map_or("state", |(_, w)| *w);
+            self.y = y;
+            self.y.fill(0.0);
+            return Err(NewmarkError::NonFinite { step, time, what });
+        }
+        // y's padding is zero; it becomes q, the old q (padding zero) the next work vector
+        self.y = std::mem::replace(&mut self.q, y);
+        std::mem::swap(&mut self.v, &mut self.v_new);
+        std::mem::swap(&mut self.a, &mut self.a_new);
+        self.steps = step;
+        Ok(())
+    }
+
+    /// Woodbury correction of y = A_c^{-1} R for the springs with e_i = d_i + a1 c_i.
+    fn woodbury(&mut self, d: &[f64], y: &mut [f64]) -> Result<(), (usize, f64)> {
+        let (n, r) = (self.n, self.springs.len());
+        if r == 0 {
+            return Ok(());
+        }
+        let a1 = self.coef.a1;
+        let mut any = false;
+        let mut nonneg = true;
+        for ((e, &di), &ci) in self.e.iter_mut().zip(d).zip(&self.spring_damping) {
+            *e = di + a1 * ci;
+            any |= *e != 0.0;
+            nonneg &= *e >= 0.0;
+        }
+        if !any {
+            return Ok(());
+        }
+        let yi = inner_mut(y);
+        if nonneg {
+            // (I + E^1/2 S E^1/2) x = E^1/2 U^T y, c = E^1/2 x; e_i <- sqrt(e_i)
+            for (i, (e, cv)) in self.e.iter_mut().zip(self.cv.iter_mut()).enumerate() {
+                *e = e.sqrt();
+                *cv = *e * self.springs.dot(i, yi);
+            }
+            for ((hrow, srow), &ei) in self
+                .h
+                .chunks_exact_mut(r)
+                .zip(self.s.chunks_exact(r))
+                .zip(&self.e)
+            {
+                for ((h, s), &ej) in hrow.iter_mut().zip(srow).zip(&self.e) {
+                    *h = ei * s * ej;
+                }
+            }
+            for (i, hrow) in self.h.chunks_exact_mut(r).enumerate() {
+                hrow[i] += 1.0;
+            }
+            cholesky_solve_small(&mut self.h, &mut self.cv, r)?;
+            for (cv, e) in self.cv.iter_mut().zip(&self.e) {
+                *cv *= e;
+            }
+        } else {
+            let mut scale = 1.0_f64;
+            for (i, ((grow, srow), &ei)) in self
+                .h
+                .chunks_exact_mut(r)
+                .zip(self.s.chunks_exact(r))
+                .zip(&self.e)
+                .enumerate()
+            {
+                self.cv[i] = ei * self.springs.dot(i, yi);
+                for (g, s) in grow.iter_mut().zip(srow) {
+                    *g = ei * s;
+                    scale = scale.max(g.abs());
+                }
+                grow[i] += 1.0;
+            }
+            lu_solve_in_place(&mut self.h, &mut self.cv, r, scale)?;
+        }
+        for ((zc, &(lo, hi)), &c) in self.z.chunks_exact(n).zip(&self.z_range).zip(&self.cv) {
+            if c != 0.0 {
+                for (y, z) in yi[lo..hi].iter_mut().zip(&zc[lo..hi]) {
+                    *y -= c * z;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The complete integrator state (time bookkeeping, dt, q, v, a), for save/restore.
+    pub fn snapshot(&self) -> StepperSnapshot {
+        StepperSnapshot {
+            epoch_time: self.epoch_time,
+            epoch_step: self.epoch_step,
+            steps: self.steps,
+            dt: self.params.dt,
+            q: inner(&self.q).to_vec(),
+            v: self.v.clone(),
+            a: self.a.clone(),
+        }
+    }
+
+    /// Restores a [`Self::snapshot`] bit for bit (refactorises when dt differs).
+    pub fn restore(&mut self, s: &StepperSnapshot) -> Result<(), NewmarkError> {
+        let n = self.n;
+        check_len("q", &s.q, n)?;
+        check_len("v", &s.v, n)?;
+        check_len("a", &s.a, n)?;
+        if s.dt != self.params.dt {
+            self.set_dt(s.dt)?;
+        }
+        inner_mut(&mut self.q).copy_from_slice(&s.q);
+        self.v.copy_from_slice(&s.v);
+        self.a.copy_from_slice(&s.a);
+        self.epoch_time = s.epoch_time;
+        self.epoch_step = s.epoch_step;
+        self.steps = s.steps;
+        Ok(())
+    }
+
+    fn time_at(&self, step: u64) -> f64 {
+        self.epoch_time + (step - self.epoch_step) as f64 * self.params.dt
+    }
+
+    /// Current time t0 + n dt (s).
+    pub fn time(&self) -> f64 {
+        self.time_at(self.steps)
+    }
+
+    /// Steps since the last set_state.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Factorisations of A so far.
+    pub fn factorisations(&self) -> u64 {
+        self.factorisations
+    }
+
+    /// Displacements.
+    pub fn q(&self) -> &[f64] {
+        inner(&self.q)
+    }
+
+    /// Velocities.
+    pub fn v(&self) -> &[f64] {
+        &self.v
+    }
+
+    /// Accelerations.
+    pub fn a(&self) -> &[f64] {
+        &self.a
+    }
+
+    /// Number of DOF n.
+    pub fn n(&self) -> usize {
+        self.n
+    }
+
+    /// The springs.
+    pub fn springs(&self) -> &SpringSet {
+        &self.springs
+    }
+
+    /// Half-bandwidth of the banded part and the offsets of the factor's diagonals.
+    pub fn band_offsets(&self) -> &[usize] {
+        self.l_a.offsets()
+    }
+
+    /// Current parameters.
+    pub fn params(&self) -> NewmarkParams {
+        self.params
+    }
+}
+
+/// y <- A_c^{-1} y with A_c = A_b + a1 W G W^T: banded solve, then the dense Woodbury term.
+#[inline]
+fn solve_c(l_a: &BandCholesky, w: &[f64], zw: &[f64], pw: &[f64], tp: &mut [f64], y: &mut [f64]) {
+    l_a.solve_padded(y);
+    let p = tp.len();
+    if p == 0 {
+        return;
+    }
+    let n = l_a.n();
+    let yi = inner_mut(y);
+    for (t, wj) in tp.iter_mut().zip(w.chunks_exact(n)) {
+        *t = wj.iter().zip(yi.iter()).map(|(a, b)| a * b).sum();
+    }
+    for (zj, prow) in zw.chunks_exact(n).zip(pw.chunks_exact(p)) {
+        let s: f64 = prow.iter().zip(tp.iter()).map(|(a, b)| a * b).sum();
+        for (y, z) in yi.iter_mut().zip(zj) {
+            *y -= s * z;
+        }
+    }
+}
+
+/// Solves H x = b in place by Cholesky (H row-major r x r SPD, overwritten by L; b becomes
+/// x). A pivot <= r eps is zero to working precision (H = I + PSD has pivots >= 1 in exact
+/// arithmetic) and returns `Err((row, pivot))`. No allocation.
+fn cholesky_solve_small(h: &mut [f64], b: &mut [f64], r: usize) -> Result<(), (usize, f64)> {
+    let tol = r as f64 * f64::EPSILON;
+    for i in 0..r {
+        let (done, rest) = h.split_at_mut(i * r);
+        let row_i = &mut rest[..r];
+        for (j, lj) in done.chunks_exact(r).enumerate() {
+            let s: f64 = row_i[..j].iter().zip(&lj[..j]).map(|(a, b)| a * b).sum();
+            row_i[j] = (row_i[j] - s) / lj[j];
+        }
+        let s: f64 = row_i[..i].iter().map(|x| x * x).sum();
+        let p = row_i[i] - s;
+        if !(p > tol) {
+            return Err((i, p));
+        }
+        row_i[i] = p.sqrt();
+    }
+    // L z = b
+    for (i, li) in h.chunks_exact(r).enumerate() {
+        let s: f64 = li[..i].iter().zip(&b[..i]).map(|(a, b)| a * b).sum();
+        b[i] = (b[i] - s) / li[i];
+    }
+    // L^T x = z
+    for i in (0..r).rev() {
+        let mut s = b[i];
+        for (lk, bk) in h[(i + 1) * r..].chunks_exact(r).zip(&b[i + 1..]) {
+            s -= lk[i] * bk;
+        }
+        b[i] = s / h[i * r + i];
+    }
+    Ok(())
+}
