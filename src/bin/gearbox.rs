@@ -8,6 +8,9 @@ use gearbox::report;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+#[path = "gearbox/bench.rs"]
+mod bench;
+
 #[derive(Parser)]
 #[command(
     name = "gearbox",
@@ -104,6 +107,22 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         plot: Option<PathBuf>,
     },
+    /// Performance suite (issue 5): Newmark steps/s, real-time factor, modal/static wall
+    /// time, element scaling, the 951-speed sweep, modal-reduction error; medians of repeats.
+    Bench {
+        /// Print a JSON document instead of tables.
+        #[arg(long)]
+        json: bool,
+        /// Repetitions per figure (the median is reported).
+        #[arg(long, default_value_t = 5)]
+        repeats: usize,
+        /// Newmark steps per repetition.
+        #[arg(long, default_value_t = 200_000)]
+        steps: usize,
+        /// Skip the 951-speed sweep.
+        #[arg(long)]
+        no_sweep: bool,
+    },
     /// Static transmission error over one mesh cycle of each stage.
     Ste {
         #[command(flatten)]
@@ -196,6 +215,28 @@ fn run(cli: Cli) -> Result<()> {
                 );
             } else {
                 print!("{}", report::simulation_table(&g, &r));
+            }
+        }
+        Command::Bench {
+            json,
+            repeats,
+            steps,
+            no_sweep,
+        } => {
+            let command = std::env::args().collect::<Vec<_>>().join(" ");
+            let opts = bench::BenchOptions {
+                repeats: repeats.max(1),
+                steps: steps.max(100),
+                sweep: !no_sweep,
+            };
+            let r = bench::run(opts, command)?;
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&r).expect("serialisable")
+                );
+            } else {
+                print!("{}", bench::table(&r));
             }
         }
         Command::Ste {

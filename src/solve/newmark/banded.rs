@@ -141,6 +141,10 @@ pub struct BandedStepper {
     z: Vec<f64>,
     z_range: Vec<(usize, usize)>,
     s: Vec<f64>,
+    /// elimination order of the r x r system (sparsest rows of S first) and, per permuted
+    /// row, the first structurally nonzero column (envelope of S, kept by its Cholesky factor)
+    perm: Vec<usize>,
+    first: Vec<usize>,
     q: Vec<f64>,
     v: Vec<f64>,
     a: Vec<f64>,
@@ -226,6 +230,8 @@ impl BandedStepper {
             z: vec![0.0; n * r],
             z_range: vec![(0, 0); r],
             s: vec![0.0; r * r],
+            perm: (0..r).collect(),
+            first: vec![0; r],
             q: padded(n),
             v: vec![0.0; n],
             a: vec![0.0; n],
@@ -314,12 +320,29 @@ impl BandedStepper {
                 s[j * r + i] = mean;
             }
         }
+        // elimination order: fewest structural nonzeros in S first (the bearing springs, whose
+        // blocks of A are decoupled, before the meshes, which couple everything), so that
+        // the envelope Cholesky of the r x r system touches only its nonzero profile
+        let degree = |i: usize| (0..r).filter(|&j| s[i * r + j] != 0.0).count();
+        let mut perm: Vec<usize> = (0..r).collect();
+        perm.sort_by_key(|&i| degree(i));
+        let sp: Vec<f64> = (0..r * r).map(|k| s[perm[k / r] * r + perm[k % r]]).collect();
+        let first: Vec<usize> = (0..r)
+            .map(|i| (0..=i).find(|&j| sp[i * r + j] != 0.0).unwrap_or(i))
+            .collect();
+        let mut zp = vec![0.0; n * r];
+        for (k, &j) in perm.iter().enumerate() {
+            zp[k * n..(k + 1) * n].copy_from_slice(&z[j * n..(j + 1) * n]);
+        }
+        let z_range = perm.iter().map(|&j| z_range[j]).collect();
         self.l_a = l_a;
         self.zw = zw;
         self.pw = pw;
-        self.z = z;
+        self.z = zp;
         self.z_range = z_range;
-        self.s = s;
+        self.s = sp;
+        self.perm = perm;
+        self.first = first;
         self.factorisations += 1;
         Ok(())
     }
@@ -578,7 +601,8 @@ impl BandedStepper {
         Ok(())
     }
 
-    /// Woodbury correction of y = A_c^{-1} R for the springs with e_i = d_i + a1 c_i.
+    /// Woodbury correction of y = A_c^{-1} R for the springs with e_i = d_i + a1 c_i, in the
+    /// elimination order `perm` (S, Z and the work vectors are stored permuted).
     fn woodbury(&mut self, d: &[f64], y: &mut [f64]) -> Result<(), (usize, f64)> {
         let (n, r) = (self.n, self.springs.len());
         if r == 0 {
@@ -587,8 +611,8 @@ impl BandedStepper {
         let a1 = self.coef.a1;
         let mut any = false;
         let mut nonneg = true;
-        for ((e, &di), &ci) in self.e.iter_mut().zip(d).zip(&self.spring_damping) {
-            *e = di + a1 * ci;
+        for (e, &j) in self.e.iter_mut().zip(&self.perm) {
+            *e = d[j] + a1 * self.spring_damping[j];
             any |= *e != 0.0;
             nonneg &= *e >= 0.0;
         }
@@ -598,24 +622,24 @@ impl BandedStepper {
         let yi = inner_mut(y);
         if nonneg {
             // (I + E^1/2 S E^1/2) x = E^1/2 U^T y, c = E^1/2 x; e_i <- sqrt(e_i)
-            for (i, (e, cv)) in self.e.iter_mut().zip(self.cv.iter_mut()).enumerate() {
+            for ((e, cv), &j) in self.e.iter_mut().zip(self.cv.iter_mut()).zip(&self.perm) {
                 *e = e.sqrt();
-                *cv = *e * self.springs.dot(i, yi);
+                *cv = *e * self.springs.dot(j, yi);
             }
-            for ((hrow, srow), &ei) in self
+            for (i, ((hrow, srow), &ei)) in self
                 .h
                 .chunks_exact_mut(r)
                 .zip(self.s.chunks_exact(r))
                 .zip(&self.e)
+                .enumerate()
             {
-                for ((h, s), &ej) in hrow.iter_mut().zip(srow).zip(&self.e) {
+                let f = self.first[i];
+                for ((h, s), &ej) in hrow[f..=i].iter_mut().zip(&srow[f..=i]).zip(&self.e[f..=i]) {
                     *h = ei * s * ej;
                 }
-            }
-            for (i, hrow) in self.h.chunks_exact_mut(r).enumerate() {
                 hrow[i] += 1.0;
             }
-            cholesky_solve_small(&mut self.h, &mut self.cv, r)?;
+            envelope_cholesky_solve(&mut self.h, &mut self.cv, &self.first, r)?;
             for (cv, e) in self.cv.iter_mut().zip(&self.e) {
                 *cv *= e;
             }
@@ -628,7 +652,7 @@ impl BandedStepper {
                 .zip(&self.e)
                 .enumerate()
             {
-                self.cv[i] = ei * self.springs.dot(i, yi);
+                self.cv[i] = ei * self.springs.dot(self.perm[i], yi);
                 for (g, s) in grow.iter_mut().zip(srow) {
                     *g = ei * s;
                     scale = scale.max(g.abs());
@@ -754,37 +778,49 @@ fn solve_c(l_a: &BandCholesky, w: &[f64], zw: &[f64], pw: &[f64], tp: &mut [f64]
     }
 }
 
-/// Solves H x = b in place by Cholesky (H row-major r x r SPD, overwritten by L; b becomes
-/// x). A pivot <= r eps is zero to working precision (H = I + PSD has pivots >= 1 in exact
-/// arithmetic) and returns `Err((row, pivot))`. No allocation.
-fn cholesky_solve_small(h: &mut [f64], b: &mut [f64], r: usize) -> Result<(), (usize, f64)> {
+/// Solves H x = b in place by an envelope (skyline) Cholesky: H row-major r x r SPD whose
+/// row i is structurally zero left of `first[i]` (the factor keeps that envelope), only the
+/// lower envelope is read; H is overwritten by L with its diagonal replaced by 1/L_ii, b
+/// becomes x. A pivot <= r eps is zero to working precision (H = I + PSD has pivots >= 1 in
+/// exact arithmetic) and returns `Err((row, pivot))`. No allocation.
+fn envelope_cholesky_solve(
+    h: &mut [f64],
+    b: &mut [f64],
+    first: &[usize],
+    r: usize,
+) -> Result<(), (usize, f64)> {
     let tol = r as f64 * f64::EPSILON;
     for i in 0..r {
         let (done, rest) = h.split_at_mut(i * r);
         let row_i = &mut rest[..r];
-        for (j, lj) in done.chunks_exact(r).enumerate() {
-            let s: f64 = row_i[..j].iter().zip(&lj[..j]).map(|(a, b)| a * b).sum();
-            row_i[j] = (row_i[j] - s) / lj[j];
+        let fi = first[i];
+        for (j, lj) in done.chunks_exact(r).enumerate().skip(fi) {
+            let k0 = fi.max(first[j]);
+            let s: f64 = row_i[k0..j].iter().zip(&lj[k0..j]).map(|(a, b)| a * b).sum();
+            row_i[j] = (row_i[j] - s) * lj[j];
         }
-        let s: f64 = row_i[..i].iter().map(|x| x * x).sum();
+        let s: f64 = row_i[fi..i].iter().map(|x| x * x).sum();
         let p = row_i[i] - s;
         if !(p > tol) {
             return Err((i, p));
         }
-        row_i[i] = p.sqrt();
+        row_i[i] = 1.0 / p.sqrt();
     }
     // L z = b
     for (i, li) in h.chunks_exact(r).enumerate() {
-        let s: f64 = li[..i].iter().zip(&b[..i]).map(|(a, b)| a * b).sum();
-        b[i] = (b[i] - s) / li[i];
+        let fi = first[i];
+        let s: f64 = li[fi..i].iter().zip(&b[fi..i]).map(|(a, b)| a * b).sum();
+        b[i] = (b[i] - s) * li[i];
     }
-    // L^T x = z
+    // L^T x = z (column i of L^T = row i of L)
     for i in (0..r).rev() {
-        let mut s = b[i];
-        for (lk, bk) in h[(i + 1) * r..].chunks_exact(r).zip(&b[i + 1..]) {
-            s -= lk[i] * bk;
+        let li = &h[i * r..(i + 1) * r];
+        let xi = b[i] * li[i];
+        b[i] = xi;
+        let fi = first[i];
+        for (bk, l) in b[fi..i].iter_mut().zip(&li[fi..i]) {
+            *bk -= l * xi;
         }
-        b[i] = s / h[i * r + i];
     }
     Ok(())
 }

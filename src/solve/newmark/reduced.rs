@@ -67,6 +67,8 @@ impl ReducedStepper {
             let x = faer::linalg::solvers::Solve::solve(&llt, &rhs);
             // M-orthogonalise against the basis so far (twice, classical Gram-Schmidt)
             let mut x: Vec<f64> = (0..n).map(|i| x[(i, 0)]).collect();
+            let mx0 = crate::solve::linear::mat_vec(m, &x);
+            let norm0: f64 = x.iter().zip(&mx0).map(|(a, b)| a * b).sum::<f64>().sqrt();
             for _ in 0..2 {
                 for c in &cols {
                     let mc = crate::solve::linear::mat_vec(m, c);
@@ -79,11 +81,8 @@ impl ReducedStepper {
             }
             let mx = crate::solve::linear::mat_vec(m, &x);
             let norm: f64 = x.iter().zip(&mx).map(|(a, b)| a * b).sum::<f64>().sqrt();
-            let first = cols.first().map_or(1.0, |c| {
-                let mc = crate::solve::linear::mat_vec(m, c);
-                c.iter().zip(&mc).map(|(a, b)| a * b).sum::<f64>().sqrt()
-            });
-            if norm > 1e-8 * first {
+            // keep the shape unless it lies in the span already (to round-off)
+            if norm > 1e-8 * norm0 {
                 cols.push(x.iter().map(|v| v / norm).collect());
             }
         }
