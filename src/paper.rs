@@ -66,8 +66,20 @@ pub const PHASE_LOAD_FLUCTUATION_PCT: [f64; 2] = [7.0, 2.0];
 /// Table 9: mode kinds of orders 4, 5, 6 (rows) at mounting positions 1-5 (type 1).
 pub const TABLE9_KINDS: [[&str; 5]; 3] = [
     ["Bending", "Bending", "Bending", "Torsional", "Torsional"],
-    ["Torsional", "Torsional", "Torsional", "Bending", "Torsional"],
-    ["Torsional", "Torsional", "Torsional", "Torsional", "Bending"],
+    [
+        "Torsional",
+        "Torsional",
+        "Torsional",
+        "Bending",
+        "Torsional",
+    ],
+    [
+        "Torsional",
+        "Torsional",
+        "Torsional",
+        "Torsional",
+        "Bending",
+    ],
 ];
 
 /// Section 8.2: maximum natural-frequency change of mounting type 2 (%).

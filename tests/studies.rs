@@ -9,24 +9,35 @@ use gearbox::studies::sweep::{attribute, find_peaks, ModeLine, SweepOptions};
 use gearbox::studies::{bearing, mounting, phase, spectra, sweep, Signal};
 
 fn mode(order: usize, f: f64, share: f64) -> ModeLine {
-    ModeLine { order, frequency_hz: f, kind: "RV".into(), mesh_energy_share: share }
+    ModeLine {
+        order,
+        frequency_hz: f,
+        kind: "RV".into(),
+        mesh_energy_share: share,
+    }
 }
 
 #[test]
 fn attribution_table() {
     // cycles per input revolution 36 and 11.6 (the paper's gears)
     let cyc = [36.0, 11.6];
-    let modes = [mode(1, 130.0, 0.03), mode(2, 986.0, 0.17), mode(3, 2645.0, 0.13)];
+    let modes = [
+        mode(1, 130.0, 0.03),
+        mode(2, 986.0, 0.17),
+        mode(3, 2645.0, 0.13),
+    ];
     // (rpm, expected best (stage, k, mode))
     let cases = [
-        (60.0 * 986.0 / 11.6, (2, 1, 2)),       // f_m2 = f_2
-        (60.0 * 986.0 / 36.0, (1, 1, 2)),       // f_m1 = f_2
+        (60.0 * 986.0 / 11.6, (2, 1, 2)),          // f_m2 = f_2
+        (60.0 * 986.0 / 36.0, (1, 1, 2)),          // f_m1 = f_2
         (60.0 * 2645.0 / (2.0 * 36.0), (1, 2, 3)), // 2 f_m1 = f_3
-        (60.0 * 130.0 / (4.0 * 11.6), (2, 4, 1)), // 4 f_m2 = f_1
+        (60.0 * 130.0 / (4.0 * 11.6), (2, 4, 1)),  // 4 f_m2 = f_1
     ];
     for (rpm, (s, k, m)) in cases {
         let a = attribute(rpm, cyc, &modes, 0.02);
-        let b = a.first().unwrap_or_else(|| panic!("nothing attributed at {rpm} rpm"));
+        let b = a
+            .first()
+            .unwrap_or_else(|| panic!("nothing attributed at {rpm} rpm"));
         assert_eq!((b.stage, b.k, b.mode), (s, k, m), "at {rpm} rpm: {a:?}");
         assert!(b.mismatch.abs() < 1e-12);
         assert!((b.coincidence_rpm - rpm).abs() < 1e-9);
@@ -75,10 +86,23 @@ fn sweep_finds_peak_where_harmonic_meets_mode() {
     };
     let r = sweep::sweep(&c, &o, None).unwrap();
     let cv = r.curve("stage 2 dynamic RMS").unwrap();
-    let top = cv.peaks.iter().max_by(|a, b| a.peak.value.total_cmp(&b.peak.value)).expect("a peak");
-    assert!((top.peak.rpm - n_pred).abs() / n_pred < 0.03, "peak at {} rpm, predicted {n_pred}", top.peak.rpm);
+    let top = cv
+        .peaks
+        .iter()
+        .max_by(|a, b| a.peak.value.total_cmp(&b.peak.value))
+        .expect("a peak");
+    assert!(
+        (top.peak.rpm - n_pred).abs() / n_pred < 0.03,
+        "peak at {} rpm, predicted {n_pred}",
+        top.peak.rpm
+    );
     let best = &top.coincidences[0];
-    assert_eq!((best.stage, best.k, best.mode), (2, 1, 2), "{:?}", top.coincidences);
+    assert_eq!(
+        (best.stage, best.k, best.mode),
+        (2, 1, 2),
+        "{:?}",
+        top.coincidences
+    );
     // the resonance is a real amplification: well above the sweep's end values
     assert!(top.peak.value > 3.0 * cv.values[0].max(*cv.values.last().unwrap()));
 }
@@ -86,26 +110,63 @@ fn sweep_finds_peak_where_harmonic_meets_mode() {
 #[test]
 fn ball_pass_sidebands_only_with_bearing_fluctuation() {
     let c = Config::default();
-    let s = bearing::study(&c, &|_| vec![Signal::BearingAcceleration(0, 0)], 0.1, 0.5, 1000.0).unwrap();
+    let s = bearing::study(
+        &c,
+        &|_| vec![Signal::BearingAcceleration(0, 0)],
+        0.1,
+        0.5,
+        1000.0,
+    )
+    .unwrap();
     assert!(s.k_a_n_per_m > 0.0);
     for name in ["f_m1 - f_b(input)", "f_m1 + f_b(input)"] {
-        let l = s.lines.iter().find(|l| l.line == name).unwrap_or_else(|| panic!("{name} missing"));
-        assert!(l.with_ka > 10.0 * l.without_ka, "{name}: with {} without {}", l.with_ka, l.without_ka);
+        let l = s
+            .lines
+            .iter()
+            .find(|l| l.line == name)
+            .unwrap_or_else(|| panic!("{name} missing"));
+        assert!(
+            l.with_ka > 10.0 * l.without_ka,
+            "{name}: with {} without {}",
+            l.with_ka,
+            l.without_ka
+        );
     }
     // the mesh force is almost unaffected (paper Section 7.4)
-    assert!(s.mesh_max_change.iter().all(|c| c.abs() < 0.05), "{:?}", s.mesh_max_change);
+    assert!(
+        s.mesh_max_change.iter().all(|c| c.abs() < 0.05),
+        "{:?}",
+        s.mesh_max_change
+    );
 }
 
 #[test]
 fn mesh_force_spectrum_largest_lines_are_mesh_harmonics() {
     let gb = Gearbox::paper();
-    let r = run(&gb, &RunOptions { duration_s: 0.6, discard_s: 0.1, record_every: 1 }, None).unwrap();
+    let r = run(
+        &gb,
+        &RunOptions {
+            duration_s: 0.6,
+            discard_s: 0.1,
+            record_every: 1,
+        },
+        None,
+    )
+    .unwrap();
     for stage in 0..2 {
         let a = spectra::analyse(&gb, &r, Signal::MeshForce(stage), 3, 3000.0);
         assert_eq!(a.peaks.len(), 3);
         for p in &a.peaks {
-            let name = p.line.as_deref().unwrap_or_else(|| panic!("unnamed peak {p:?}"));
-            assert!(!name.contains("f_b"), "stage {}: {name} at {} Hz", stage + 1, p.frequency_hz);
+            let name = p
+                .line
+                .as_deref()
+                .unwrap_or_else(|| panic!("unnamed peak {p:?}"));
+            assert!(
+                !name.contains("f_b"),
+                "stage {}: {name} at {} Hz",
+                stage + 1,
+                p.frequency_hz
+            );
             assert!(name.contains("f_m"), "{name}");
         }
     }
@@ -117,7 +178,10 @@ fn phase_angle_changes_intermediate_deflection() {
     assert_eq!(s.cases.len(), 15);
     assert!(s.cases.iter().all(|c| c.node >= 14 && c.node <= 22));
     let (lo, hi) = (s.min_deflection, s.max_deflection);
-    assert!(hi.1 > 1.05 * lo.1, "deflection hardly varies: {lo:?} {hi:?}");
+    assert!(
+        hi.1 > 1.05 * lo.1,
+        "deflection hardly varies: {lo:?} {hi:?}"
+    );
     assert_ne!(lo.0, hi.0);
     assert!(phase::angles().contains(&lo.0) && phase::angles().contains(&hi.0));
     assert!(phase::table(&s).contains("minimum deflection"));
@@ -143,8 +207,14 @@ fn mounting_study_reports_maximum_frequency_change() {
 fn signal_names_parse() {
     let gb = Gearbox::paper();
     assert_eq!(Signal::parse("mesh2", &gb).unwrap(), Signal::MeshForce(1));
-    assert_eq!(Signal::parse("accel:input_a:w", &gb).unwrap(), Signal::BearingAcceleration(0, 1));
-    assert_eq!(Signal::parse("force:4:v", &gb).unwrap(), Signal::BearingForce(3, 0));
+    assert_eq!(
+        Signal::parse("accel:input_a:w", &gb).unwrap(),
+        Signal::BearingAcceleration(0, 1)
+    );
+    assert_eq!(
+        Signal::parse("force:4:v", &gb).unwrap(),
+        Signal::BearingForce(3, 0)
+    );
     assert!(Signal::parse("accel:nowhere:v", &gb).is_err());
     assert!(Signal::parse("accel:1:x", &gb).is_err());
 }

@@ -8,6 +8,9 @@ use gearbox::report;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+#[path = "gearbox/bench.rs"]
+mod bench;
+
 #[derive(Parser)]
 #[command(
     name = "gearbox",
@@ -111,7 +114,8 @@ impl SweepArgs {
 }
 
 fn out_dir(o: &Option<PathBuf>, name: &str) -> PathBuf {
-    o.clone().unwrap_or_else(|| gearbox::studies::default_out(name))
+    o.clone()
+        .unwrap_or_else(|| gearbox::studies::default_out(name))
 }
 
 fn print_json<T: serde::Serialize>(v: &T) {
@@ -261,6 +265,22 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },
+    /// Performance suite (issue 5): Newmark steps/s, real-time factor, modal/static wall
+    /// time, element scaling, the 951-speed sweep, modal-reduction error; medians of repeats.
+    Bench {
+        /// Print a JSON document instead of tables.
+        #[arg(long)]
+        json: bool,
+        /// Repetitions per figure (the median is reported).
+        #[arg(long, default_value_t = 5)]
+        repeats: usize,
+        /// Newmark steps per repetition.
+        #[arg(long, default_value_t = 200_000)]
+        steps: usize,
+        /// Skip the 951-speed sweep.
+        #[arg(long)]
+        no_sweep: bool,
+    },
     /// Static transmission error over one mesh cycle of each stage.
     Ste {
         #[command(flatten)]
@@ -355,17 +375,38 @@ fn run(cli: Cli) -> Result<()> {
                 print!("{}", report::simulation_table(&g, &r));
             }
         }
-        Command::Spectrum { model, run, signal, peaks, f_max, out } => {
+        Command::Spectrum {
+            model,
+            run,
+            signal,
+            peaks,
+            f_max,
+            out,
+        } => {
             use gearbox::studies::{spectra, Signal};
             let g = Gearbox::new(&run.apply(load(&model)?))?;
             let sig = Signal::parse(&signal, &g)?;
             let (tr, rec) = window(&run, 1.0);
             let bar = report::progress_bar(!model.json, "spectrum");
             let tick = |f: f64| bar.set_position((f * 100.0) as u64);
-            let (_, a) = spectra::run_spectrum(&g, &spectra::SpectrumOptions { signal: sig, transient_s: tr, record_s: rec, peaks, f_max_hz: f_max }, Some(&tick))?;
+            let (_, a) = spectra::run_spectrum(
+                &g,
+                &spectra::SpectrumOptions {
+                    signal: sig,
+                    transient_s: tr,
+                    record_s: rec,
+                    peaks,
+                    f_max_hz: f_max,
+                },
+                Some(&tick),
+            )?;
             bar.finish_and_clear();
             spectra::plots(&a, &out_dir(&out, "spectrum"))?;
-            if model.json { print_json(&a) } else { print!("{}", spectra::table(&a)) }
+            if model.json {
+                print_json(&a)
+            } else {
+                print!("{}", spectra::table(&a))
+            }
         }
         Command::Sweep { model, sweep, out } => {
             use gearbox::studies::sweep as sw;
@@ -375,18 +416,36 @@ fn run(cli: Cli) -> Result<()> {
             let r = sw::sweep(&cfg, &sweep.options(), Some(&tick))?;
             bar.finish_and_clear();
             sw::plots(&r, &out_dir(&out, "sweep"), "")?;
-            if model.json { print_json(&r) } else { print!("{}", sw::table(&r)) }
+            if model.json {
+                print_json(&r)
+            } else {
+                print!("{}", sw::table(&r))
+            }
         }
-        Command::Stiffness { model, sweep, no_sweep, out } => {
+        Command::Stiffness {
+            model,
+            sweep,
+            no_sweep,
+            out,
+        } => {
             use gearbox::studies::stiffness as st;
             let cfg = sweep.apply(load(&model)?);
             let o = sweep.options();
             let bar = report::progress_bar(!model.json, "stiffness sweeps");
             let tick = |d: usize, n: usize| bar.set_position((100 * d / n.max(1)) as u64);
-            let r = st::study(&cfg, &st::FACTORS, if no_sweep { None } else { Some(&o) }, Some(&tick))?;
+            let r = st::study(
+                &cfg,
+                &st::FACTORS,
+                if no_sweep { None } else { Some(&o) },
+                Some(&tick),
+            )?;
             bar.finish_and_clear();
             st::plots(&r, &out_dir(&out, "stiffness"))?;
-            if model.json { print_json(&r) } else { print!("{}", st::table(&r)) }
+            if model.json {
+                print_json(&r)
+            } else {
+                print!("{}", st::table(&r))
+            }
         }
         Command::Rigid { model, run, out } => {
             use gearbox::studies::rigid;
@@ -395,7 +454,11 @@ fn run(cli: Cli) -> Result<()> {
             let r = rigid::study(&cfg, tr, rec)?;
             let f2 = Gearbox::new(&cfg)?.mesh_frequencies_hz(cfg.load.input_speed_rpm)[1];
             rigid::plots(&r, &out_dir(&out, "rigid"), 5.0 / f2)?;
-            if model.json { print_json(&r) } else { print!("{}", rigid::table(&r)) }
+            if model.json {
+                print_json(&r)
+            } else {
+                print!("{}", rigid::table(&r))
+            }
         }
         Command::BearingVariation { model, run, out } => {
             use gearbox::studies::bearing;
@@ -403,21 +466,46 @@ fn run(cli: Cli) -> Result<()> {
             let (tr, rec) = window(&run, 2.0);
             let r = bearing::study(&cfg, &bearing::default_signals, tr, rec, 2000.0)?;
             bearing::plots(&r, &out_dir(&out, "bearing-variation"))?;
-            if model.json { print_json(&r) } else { print!("{}", bearing::table(&r)) }
+            if model.json {
+                print_json(&r)
+            } else {
+                print!("{}", bearing::table(&r))
+            }
         }
-        Command::Phase { model, run, no_dynamics, out } => {
+        Command::Phase {
+            model,
+            run,
+            no_dynamics,
+            out,
+        } => {
             use gearbox::studies::phase;
             let cfg = run.apply(load(&model)?);
             let w = window(&run, 0.5);
-            let r = phase::study(&cfg, &phase::angles(), if no_dynamics { None } else { Some(w) })?;
+            let r = phase::study(
+                &cfg,
+                &phase::angles(),
+                if no_dynamics { None } else { Some(w) },
+            )?;
             phase::plots(&r, &out_dir(&out, "phase"))?;
-            if model.json { print_json(&r) } else { print!("{}", phase::table(&r)) }
+            if model.json {
+                print_json(&r)
+            } else {
+                print!("{}", phase::table(&r))
+            }
         }
-        Command::Mounting { model, distance, out } => {
+        Command::Mounting {
+            model,
+            distance,
+            out,
+        } => {
             use gearbox::studies::mounting;
             let r = mounting::study(&load(&model)?, distance)?;
             mounting::plots(&r, &out_dir(&out, "mounting"))?;
-            if model.json { print_json(&r) } else { print!("{}", mounting::table(&r)) }
+            if model.json {
+                print_json(&r)
+            } else {
+                print!("{}", mounting::table(&r))
+            }
         }
         Command::Paper { model, step, out } => {
             use gearbox::studies::paper;
@@ -427,12 +515,42 @@ fn run(cli: Cli) -> Result<()> {
             o.sweep.step_rpm = step;
             let quiet = model.json;
             let t0 = std::time::Instant::now();
-            let say = move |m: &str| if !quiet { eprintln!("[{:7.1} s] {m}", t0.elapsed().as_secs_f64()) };
+            let say = move |m: &str| {
+                if !quiet {
+                    eprintln!("[{:7.1} s] {m}", t0.elapsed().as_secs_f64())
+                }
+            };
             let r = paper::report(&cfg, &dir, &o, &say)?;
             if model.json {
                 print_json(&r)
             } else {
-                println!("wrote {} ({:.1} s)", dir.join("report.md").display(), r.wall_time_s);
+                println!(
+                    "wrote {} ({:.1} s)",
+                    dir.join("report.md").display(),
+                    r.wall_time_s
+                );
+            }
+        }
+        Command::Bench {
+            json,
+            repeats,
+            steps,
+            no_sweep,
+        } => {
+            let command = std::env::args().collect::<Vec<_>>().join(" ");
+            let opts = bench::BenchOptions {
+                repeats: repeats.max(1),
+                steps: steps.max(100),
+                sweep: !no_sweep,
+            };
+            let r = bench::run(opts, command)?;
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&r).expect("serialisable")
+                );
+            } else {
+                print!("{}", bench::table(&r));
             }
         }
         Command::Ste {

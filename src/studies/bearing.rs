@@ -51,13 +51,31 @@ pub struct BearingStudy {
 
 /// Runs `base` with and without the fluctuation; `signals` are the bearing outputs
 /// analysed (the first is plotted).
-pub fn study(base: &Config, signals_of: &dyn Fn(&Gearbox) -> Vec<Signal>, transient_s: f64, record_s: f64, f_max_hz: f64) -> Result<BearingStudy> {
-    let ka = if base.bearing.fluctuation_n_per_m != 0.0 { base.bearing.fluctuation_n_per_m } else { 3.7e7 };
+pub fn study(
+    base: &Config,
+    signals_of: &dyn Fn(&Gearbox) -> Vec<Signal>,
+    transient_s: f64,
+    record_s: f64,
+    f_max_hz: f64,
+) -> Result<BearingStudy> {
+    let ka = if base.bearing.fluctuation_n_per_m != 0.0 {
+        base.bearing.fluctuation_n_per_m
+    } else {
+        3.7e7
+    };
     let mk = |k: f64| -> Result<(Gearbox, crate::dynamics::RunResult)> {
         let mut c = base.clone();
         c.bearing.fluctuation_n_per_m = k;
         let gb = Gearbox::new(&c)?;
-        let r = run(&gb, &RunOptions { duration_s: transient_s + record_s, discard_s: transient_s, record_every: 1 }, None)?;
+        let r = run(
+            &gb,
+            &RunOptions {
+                duration_s: transient_s + record_s,
+                discard_s: transient_s,
+                record_every: 1,
+            },
+            None,
+        )?;
         Ok((gb, r))
     };
     let (a, b) = rayon::join(|| mk(ka), || mk(0.0));
@@ -91,9 +109,15 @@ pub fn study(base: &Config, signals_of: &dyn Fn(&Gearbox) -> Vec<Signal>, transi
             spectra = vec![sa, sb];
         }
     }
-    let mx = |r: &crate::dynamics::RunResult| [r.stages[0].mesh_force_n.max, r.stages[1].mesh_force_n.max];
+    let mx = |r: &crate::dynamics::RunResult| {
+        [r.stages[0].mesh_force_n.max, r.stages[1].mesh_force_n.max]
+    };
     let dr = |r: &crate::dynamics::RunResult| {
-        let f = |i: usize| (r.stages[i].mesh_force_n.rms.powi(2) - r.stages[i].mesh_force_n.mean.powi(2)).max(0.0).sqrt();
+        let f = |i: usize| {
+            (r.stages[i].mesh_force_n.rms.powi(2) - r.stages[i].mesh_force_n.mean.powi(2))
+                .max(0.0)
+                .sqrt()
+        };
         [f(0), f(1)]
     };
     let (ma, mb) = (mx(&ra), mx(&rb));
@@ -111,20 +135,53 @@ pub fn study(base: &Config, signals_of: &dyn Fn(&Gearbox) -> Vec<Signal>, transi
 
 /// The radial (v) acceleration of the first bearing of each shaft, the default signals.
 pub fn default_signals(gb: &Gearbox) -> Vec<Signal> {
-    (0..gb.assembly.bearings.len()).step_by(2).map(|b| Signal::BearingAcceleration(b, 0)).collect()
+    (0..gb.assembly.bearings.len())
+        .step_by(2)
+        .map(|b| Signal::BearingAcceleration(b, 0))
+        .collect()
 }
 
 /// Tables.
 pub fn table(s: &BearingStudy) -> String {
     let mut o = String::new();
-    let _ = writeln!(o, "# bearing stiffness fluctuation k_a = {:.3e} N/m vs 0 at {} rpm; {}\n", s.k_a_n_per_m, s.rpm, s.configuration);
-    let _ = writeln!(o, "{:<8} {:>16} {:>16} {:>10} {:>16} {:>16}", "stage", "max with (N)", "max without (N)", "change %", "rms' with (N)", "rms' without (N)");
+    let _ = writeln!(
+        o,
+        "# bearing stiffness fluctuation k_a = {:.3e} N/m vs 0 at {} rpm; {}\n",
+        s.k_a_n_per_m, s.rpm, s.configuration
+    );
+    let _ = writeln!(
+        o,
+        "{:<8} {:>16} {:>16} {:>10} {:>16} {:>16}",
+        "stage", "max with (N)", "max without (N)", "change %", "rms' with (N)", "rms' without (N)"
+    );
     for i in 0..2 {
-        let _ = writeln!(o, "{:<8} {:>16.2} {:>16.2} {:>10.3} {:>16.2} {:>16.2}", i + 1, s.mesh_max_n[0][i], s.mesh_max_n[1][i], 100.0 * s.mesh_max_change[i], s.mesh_dynamic_rms_n[0][i], s.mesh_dynamic_rms_n[1][i]);
+        let _ = writeln!(
+            o,
+            "{:<8} {:>16.2} {:>16.2} {:>10.3} {:>16.2} {:>16.2}",
+            i + 1,
+            s.mesh_max_n[0][i],
+            s.mesh_max_n[1][i],
+            100.0 * s.mesh_max_change[i],
+            s.mesh_dynamic_rms_n[0][i],
+            s.mesh_dynamic_rms_n[1][i]
+        );
     }
-    let _ = writeln!(o, "\n{:<42} {:<28} {:>10} {:>12} {:>12} {:>10}", "signal", "line", "f (Hz)", "with k_a", "k_a = 0", "ratio");
+    let _ = writeln!(
+        o,
+        "\n{:<42} {:<28} {:>10} {:>12} {:>12} {:>10}",
+        "signal", "line", "f (Hz)", "with k_a", "k_a = 0", "ratio"
+    );
     for l in &s.lines {
-        let _ = writeln!(o, "{:<42} {:<28} {:>10.2} {:>12.4e} {:>12.4e} {:>10.1}", l.signal, l.line, l.frequency_hz, l.with_ka, l.without_ka, l.with_ka / l.without_ka.max(1e-300));
+        let _ = writeln!(
+            o,
+            "{:<42} {:<28} {:>10.2} {:>12.4e} {:>12.4e} {:>10.1}",
+            l.signal,
+            l.line,
+            l.frequency_hz,
+            l.with_ka,
+            l.without_ka,
+            l.with_ka / l.without_ka.max(1e-300)
+        );
     }
     o
 }
@@ -132,23 +189,38 @@ pub fn table(s: &BearingStudy) -> String {
 /// Writes `bearing_spectrum.svg` (with and without) and a zoom around f_m1.
 pub fn plots(s: &BearingStudy, dir: &Path) -> Result<()> {
     if s.spectra.len() == 2 {
-        let title = format!("{} spectrum, {} rpm, with and without k_a", s.spectra[0].signal, s.rpm);
-        super::spectra::chart(&title, &[("k_a on", &s.spectra[0]), ("k_a = 0", &s.spectra[1])]).write(&dir.join("bearing_spectrum.svg"))?;
+        let title = format!(
+            "{} spectrum, {} rpm, with and without k_a",
+            s.spectra[0].signal, s.rpm
+        );
+        super::spectra::chart(
+            &title,
+            &[("k_a on", &s.spectra[0]), ("k_a = 0", &s.spectra[1])],
+        )
+        .write(&dir.join("bearing_spectrum.svg"))?;
         let fm = s.spectra[0].mesh_hz[0];
         let zoom = |a: &SpectrumAnalysis| {
             let mut z = a.clone();
-            let keep: Vec<usize> = (0..z.spectrum.frequency_hz.len()).filter(|&i| (z.spectrum.frequency_hz[i] - fm).abs() <= 0.25 * fm).collect();
+            let keep: Vec<usize> = (0..z.spectrum.frequency_hz.len())
+                .filter(|&i| (z.spectrum.frequency_hz[i] - fm).abs() <= 0.25 * fm)
+                .collect();
             z.spectrum.frequency_hz = keep.iter().map(|&i| a.spectrum.frequency_hz[i]).collect();
             z.spectrum.amplitude = keep.iter().map(|&i| a.spectrum.amplitude[i]).collect();
             z
         };
         let (za, zb) = (zoom(&s.spectra[0]), zoom(&s.spectra[1]));
-        let mut c = super::spectra::chart(&format!("{title}: around f_m1"), &[("k_a on", &za), ("k_a = 0", &zb)]);
+        let mut c = super::spectra::chart(
+            &format!("{title}: around f_m1"),
+            &[("k_a on", &za), ("k_a = 0", &zb)],
+        );
         let fb = s.spectra[0].ballpass_hz;
         c.markers.retain(|m| (m.x - fm).abs() <= 0.25 * fm);
         for (j, n) in ["in", "int", "out"].iter().enumerate() {
             for sgn in [-1.0, 1.0] {
-                c.markers.push(crate::plot::Marker { label: format!("{}fb_{n}", if sgn < 0.0 { "-" } else { "+" }), x: fm + sgn * fb[j] });
+                c.markers.push(crate::plot::Marker {
+                    label: format!("{}fb_{n}", if sgn < 0.0 { "-" } else { "+" }),
+                    x: fm + sgn * fb[j],
+                });
             }
         }
         c.write(&dir.join("bearing_spectrum_fm1.svg"))?;

@@ -59,7 +59,12 @@ impl Signal {
         if parts.len() != 3 {
             return Err(bad("unknown signal"));
         }
-        let names: Vec<&str> = gb.assembly.bearings.iter().map(|b| b.name.as_str()).collect();
+        let names: Vec<&str> = gb
+            .assembly
+            .bearings
+            .iter()
+            .map(|b| b.name.as_str())
+            .collect();
         let b = match names.iter().position(|n| *n == parts[1]) {
             Some(i) => i,
             None => match parts[1].parse::<usize>() {
@@ -94,7 +99,12 @@ impl Signal {
         match *self {
             Signal::MeshForce(i) => format!("stage {} mesh force", i + 1),
             Signal::BearingForce(b, c) => {
-                format!("{} (node {}) force {}", gb.assembly.bearings[b].name, gb.assembly.bearings[b].node + 1, comp(c))
+                format!(
+                    "{} (node {}) force {}",
+                    gb.assembly.bearings[b].name,
+                    gb.assembly.bearings[b].node + 1,
+                    comp(c)
+                )
             }
             Signal::BearingAcceleration(b, c) => format!(
                 "{} (node {}) acceleration {}",

@@ -68,7 +68,12 @@ fn position(base: &Config, gear1: usize, pinion2: usize, lambda: f64) -> Result<
         lambda,
         nodes: [gear1, pinion2],
         frequencies_hz: m.modes.iter().take(20).map(|x| x.frequency_hz).collect(),
-        kinds: m.modes.iter().take(20).map(|x| x.kind.paper_code().to_string()).collect(),
+        kinds: m
+            .modes
+            .iter()
+            .take(20)
+            .map(|x| x.kind.paper_code().to_string())
+            .collect(),
         intermediate_max_deflection_m: st.shafts[1].max_deflection_m,
     })
 }
@@ -79,7 +84,10 @@ pub fn max_change(p: &[Position]) -> (f64, usize) {
     (0..n)
         .map(|i| {
             let v: Vec<f64> = p.iter().map(|x| x.frequencies_hz[i]).collect();
-            let (a, b) = (v.iter().cloned().fold(f64::MAX, f64::min), v.iter().cloned().fold(f64::MIN, f64::max));
+            let (a, b) = (
+                v.iter().cloned().fold(f64::MAX, f64::min),
+                v.iter().cloned().fold(f64::MIN, f64::max),
+            );
             ((b - a) / a, i + 1)
         })
         .fold((0.0, 0), |acc, x| if x.0 > acc.0 { x } else { acc })
@@ -89,32 +97,65 @@ pub fn max_change(p: &[Position]) -> (f64, usize) {
 pub fn study(base: &Config, distance: usize) -> Result<MountingStudy> {
     let ne = base.shaft.intermediate.elements as f64;
     let g1 = base.gear.gear1.node;
-    let t1: Vec<Position> = (4..=8).map(|n| position(base, g1, n, (n - 1) as f64 / ne)).collect::<Result<_>>()?;
-    let t2: Vec<Position> = (2..=6).map(|n| position(base, n, n + distance, (n - 1) as f64 / ne)).collect::<Result<_>>()?;
+    let t1: Vec<Position> = (4..=8)
+        .map(|n| position(base, g1, n, (n - 1) as f64 / ne))
+        .collect::<Result<_>>()?;
+    let t2: Vec<Position> = (2..=6)
+        .map(|n| position(base, n, n + distance, (n - 1) as f64 / ne))
+        .collect::<Result<_>>()?;
     Ok(MountingStudy {
         configuration: super::config_summary(base),
         type2_distance_elements: distance,
         types: vec![
-            MountingType { kind: 1, max_frequency_change: max_change(&t1), positions: t1 },
-            MountingType { kind: 2, max_frequency_change: max_change(&t2), positions: t2 },
+            MountingType {
+                kind: 1,
+                max_frequency_change: max_change(&t1),
+                positions: t1,
+            },
+            MountingType {
+                kind: 2,
+                max_frequency_change: max_change(&t2),
+                positions: t2,
+            },
         ],
     })
 }
 
 /// "Bending" (LV, TV) or "Torsional" (RV), the words of Table 9.
 pub fn table9_word(kind: &str) -> &'static str {
-    if kind == "RV" { "Torsional" } else { "Bending" }
+    if kind == "RV" {
+        "Torsional"
+    } else {
+        "Bending"
+    }
 }
 
 /// Tables, Table 9 side by side.
 pub fn table(s: &MountingStudy) -> String {
     let mut o = String::new();
-    let _ = writeln!(o, "# gear mounting position study (type 2 distance {} elements); {}\n", s.type2_distance_elements, s.configuration);
+    let _ = writeln!(
+        o,
+        "# gear mounting position study (type 2 distance {} elements); {}\n",
+        s.type2_distance_elements, s.configuration
+    );
     for t in &s.types {
-        let _ = writeln!(o, "type {}: {}", t.kind, if t.kind == 1 { "second-stage pinion moved (lambda of the pinion)" } else { "both intermediate gears moved (lambda of the first-stage gear)" });
+        let _ = writeln!(
+            o,
+            "type {}: {}",
+            t.kind,
+            if t.kind == 1 {
+                "second-stage pinion moved (lambda of the pinion)"
+            } else {
+                "both intermediate gears moved (lambda of the first-stage gear)"
+            }
+        );
         let _ = write!(o, "{:<6}", "order");
         for p in &t.positions {
-            let _ = write!(o, " {:>16}", format!("{:.1}% n{},{}", 100.0 * p.lambda, p.nodes[0], p.nodes[1]));
+            let _ = write!(
+                o,
+                " {:>16}",
+                format!("{:.1}% n{},{}", 100.0 * p.lambda, p.nodes[0], p.nodes[1])
+            );
         }
         let _ = writeln!(o);
         for i in 0..10 {
@@ -128,15 +169,32 @@ pub fn table(s: &MountingStudy) -> String {
         for p in &t.positions {
             let _ = write!(o, " {:>13.4}um", p.intermediate_max_deflection_m * 1e6);
         }
-        let _ = writeln!(o, "\nmaximum frequency change {:.1}% (order {}){}\n", 100.0 * t.max_frequency_change.0, t.max_frequency_change.1,
-            if t.kind == 2 { format!(" -- paper {}%", crate::paper::MOUNTING_TYPE2_MAX_CHANGE_PCT) } else { String::new() });
+        let _ = writeln!(
+            o,
+            "\nmaximum frequency change {:.1}% (order {}){}\n",
+            100.0 * t.max_frequency_change.0,
+            t.max_frequency_change.1,
+            if t.kind == 2 {
+                format!(" -- paper {}%", crate::paper::MOUNTING_TYPE2_MAX_CHANGE_PCT)
+            } else {
+                String::new()
+            }
+        );
     }
     if let Some(t) = s.types.first() {
         let _ = writeln!(o, "Table 9 (type 1) orders 4-6, model / paper:");
         for (r, ord) in (4..=6).enumerate() {
             let _ = write!(o, "{:<6}", ord);
             for (j, p) in t.positions.iter().enumerate() {
-                let _ = write!(o, " {:>22}", format!("{}/{}", table9_word(&p.kinds[ord - 1]), crate::paper::TABLE9_KINDS[r][j]));
+                let _ = write!(
+                    o,
+                    " {:>22}",
+                    format!(
+                        "{}/{}",
+                        table9_word(&p.kinds[ord - 1]),
+                        crate::paper::TABLE9_KINDS[r][j]
+                    )
+                );
             }
             let _ = writeln!(o);
         }
@@ -147,9 +205,22 @@ pub fn table(s: &MountingStudy) -> String {
 /// Writes `mounting_type{1,2}_frequencies.svg`.
 pub fn plots(s: &MountingStudy, dir: &Path) -> Result<()> {
     for t in &s.types {
-        let mut c = Chart::new(&format!("natural frequencies against mounting position, type {}", t.kind), "position ratio lambda (%)", "frequency (Hz)");
+        let mut c = Chart::new(
+            &format!(
+                "natural frequencies against mounting position, type {}",
+                t.kind
+            ),
+            "position ratio lambda (%)",
+            "frequency (Hz)",
+        );
         for i in 0..10 {
-            c = c.with(&format!("f{}", i + 1), t.positions.iter().map(|p| (100.0 * p.lambda, p.frequencies_hz[i])).collect());
+            c = c.with(
+                &format!("f{}", i + 1),
+                t.positions
+                    .iter()
+                    .map(|p| (100.0 * p.lambda, p.frequencies_hz[i]))
+                    .collect(),
+            );
         }
         c.write(&dir.join(format!("mounting_type{}_frequencies.svg", t.kind)))?;
     }

@@ -55,11 +55,21 @@ pub struct SpectrumAnalysis {
 }
 
 /// Spectrum of `signal` of a finished run, its `count` largest peaks below `f_max_hz` named.
-pub fn analyse(gb: &Gearbox, r: &RunResult, signal: Signal, count: usize, f_max_hz: f64) -> SpectrumAnalysis {
+pub fn analyse(
+    gb: &Gearbox,
+    r: &RunResult,
+    signal: Signal,
+    count: usize,
+    f_max_hz: f64,
+) -> SpectrumAnalysis {
     let h = &r.histories;
     let x = signal.samples(h);
     let mut sp = spectrum::amplitude_spectrum(x, h.dt());
-    let keep = sp.frequency_hz.iter().take_while(|f| **f <= f_max_hz).count();
+    let keep = sp
+        .frequency_hz
+        .iter()
+        .take_while(|f| **f <= f_max_hz)
+        .count();
     sp.frequency_hz.truncate(keep);
     sp.amplitude.truncate(keep);
     let rpm = gb.config.load.input_speed_rpm;
@@ -103,7 +113,11 @@ pub struct SpectrumOptions {
 }
 
 /// Runs `gb` at its configured operating point and analyses `opt.signal`.
-pub fn run_spectrum(gb: &Gearbox, opt: &SpectrumOptions, progress: Option<&dyn Fn(f64)>) -> Result<(RunResult, SpectrumAnalysis)> {
+pub fn run_spectrum(
+    gb: &Gearbox,
+    opt: &SpectrumOptions,
+    progress: Option<&dyn Fn(f64)>,
+) -> Result<(RunResult, SpectrumAnalysis)> {
     let r = run(
         gb,
         &RunOptions {
@@ -125,7 +139,14 @@ pub fn table(a: &SpectrumAnalysis) -> String {
         "# spectrum of {} at {} rpm: f_m1 {:.2} Hz, f_m2 {:.2} Hz, f_b {:.3}/{:.3}/{:.3} Hz (input/intermediate/output); Hann window, {:.3} s record, {:.3} Hz resolution\n",
         a.signal, a.rpm, a.mesh_hz[0], a.mesh_hz[1], a.ballpass_hz[0], a.ballpass_hz[1], a.ballpass_hz[2], a.record_s, a.resolution_hz
     );
-    let _ = writeln!(s, "{:>4} {:>12} {:>14} {:<32}", "#", "freq (Hz)", format!("ampl ({})", a.unit), "line");
+    let _ = writeln!(
+        s,
+        "{:>4} {:>12} {:>14} {:<32}",
+        "#",
+        "freq (Hz)",
+        format!("ampl ({})", a.unit),
+        "line"
+    );
     for (i, p) in a.peaks.iter().enumerate() {
         let _ = writeln!(
             s,
@@ -140,19 +161,30 @@ pub fn table(a: &SpectrumAnalysis) -> String {
 }
 
 /// Markers of the mesh harmonics (and f_b lines below `fb_below_hz`) up to `f_max`.
-pub fn mesh_markers(mesh_hz: [f64; 2], ballpass_hz: [f64; 3], f_max: f64, fb_below_hz: f64) -> Vec<Marker> {
+pub fn mesh_markers(
+    mesh_hz: [f64; 2],
+    ballpass_hz: [f64; 3],
+    f_max: f64,
+    fb_below_hz: f64,
+) -> Vec<Marker> {
     let mut m = Vec::new();
     for k in 1..=HARMONICS {
         for (j, f) in mesh_hz.iter().enumerate() {
             let x = k as f64 * f;
             if x <= f_max {
-                m.push(Marker { label: format!("{k}f_m{}", j + 1), x });
+                m.push(Marker {
+                    label: format!("{k}f_m{}", j + 1),
+                    x,
+                });
             }
         }
     }
     for (j, name) in ["fb_in", "fb_int", "fb_out"].iter().enumerate() {
         if ballpass_hz[j] <= fb_below_hz.min(f_max) {
-            m.push(Marker { label: name.to_string(), x: ballpass_hz[j] });
+            m.push(Marker {
+                label: name.to_string(),
+                x: ballpass_hz[j],
+            });
         }
     }
     m
@@ -167,7 +199,12 @@ pub fn chart(title: &str, curves: &[(&str, &SpectrumAnalysis)]) -> Chart {
     for (name, a) in curves {
         c = c.with(
             name,
-            a.spectrum.frequency_hz.iter().copied().zip(a.spectrum.amplitude.iter().copied()).collect(),
+            a.spectrum
+                .frequency_hz
+                .iter()
+                .copied()
+                .zip(a.spectrum.amplitude.iter().copied())
+                .collect(),
         );
     }
     c.markers = mesh_markers(a0.mesh_hz, a0.ballpass_hz, f_max, f64::MAX);
@@ -176,5 +213,9 @@ pub fn chart(title: &str, curves: &[(&str, &SpectrumAnalysis)]) -> Chart {
 
 /// Writes `spectrum.svg` into `dir`.
 pub fn plots(a: &SpectrumAnalysis, dir: &Path) -> Result<()> {
-    chart(&format!("{} spectrum, {} rpm", a.signal, a.rpm), &[("amplitude", a)]).write(&dir.join("spectrum.svg"))
+    chart(
+        &format!("{} spectrum, {} rpm", a.signal, a.rpm),
+        &[("amplitude", a)],
+    )
+    .write(&dir.join("spectrum.svg"))
 }

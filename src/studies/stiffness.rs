@@ -48,13 +48,24 @@ pub struct StiffnessStudy {
 }
 
 /// Runs the study on `base` for `factors`; with `sweep_opt` each case is swept.
-pub fn study(base: &Config, factors: &[f64], sweep_opt: Option<&SweepOptions>, progress: Option<&(dyn Fn(usize, usize) + Sync)>) -> Result<StiffnessStudy> {
+pub fn study(
+    base: &Config,
+    factors: &[f64],
+    sweep_opt: Option<&SweepOptions>,
+    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+) -> Result<StiffnessStudy> {
     study_reusing(base, factors, sweep_opt, progress, None)
 }
 
 /// [`study`], taking the sweep of one factor from `reuse` = (factor, sweep) instead of
 /// running it (the paper report's finer nominal sweep).
-pub fn study_reusing(base: &Config, factors: &[f64], sweep_opt: Option<&SweepOptions>, progress: Option<&(dyn Fn(usize, usize) + Sync)>, reuse: Option<(f64, &SweepResult)>) -> Result<StiffnessStudy> {
+pub fn study_reusing(
+    base: &Config,
+    factors: &[f64],
+    sweep_opt: Option<&SweepOptions>,
+    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    reuse: Option<(f64, &SweepResult)>,
+) -> Result<StiffnessStudy> {
     let mut cases = Vec::new();
     for &f in factors {
         let mut c = base.clone();
@@ -62,7 +73,9 @@ pub fn study_reusing(base: &Config, factors: &[f64], sweep_opt: Option<&SweepOpt
         let gb = Gearbox::new(&c)?;
         let m = gb.modes()?;
         let st = gb.statics()?;
-        let radial: Vec<[f64; 2]> = (0..st.bearings.len() / 2).map(|s| [st.bearings[2 * s].radial_n, st.bearings[2 * s + 1].radial_n]).collect();
+        let radial: Vec<[f64; 2]> = (0..st.bearings.len() / 2)
+            .map(|s| [st.bearings[2 * s].radial_n, st.bearings[2 * s + 1].radial_n])
+            .collect();
         let sw = match (sweep_opt, reuse) {
             (_, Some((rf, r))) if rf == f => Some(r.clone()),
             (Some(o), _) => Some(sweep::sweep(&c, o, progress)?),
@@ -71,15 +84,27 @@ pub fn study_reusing(base: &Config, factors: &[f64], sweep_opt: Option<&SweepOpt
         cases.push(StiffnessCase {
             factor: f,
             frequencies_hz: m.modes.iter().take(20).map(|x| x.frequency_hz).collect(),
-            kinds: m.modes.iter().take(20).map(|x| x.kind.paper_code().to_string()).collect(),
-            max_deflection: st.shafts.iter().map(|s| (s.name.clone(), s.max_deflection_m, s.node)).collect(),
+            kinds: m
+                .modes
+                .iter()
+                .take(20)
+                .map(|x| x.kind.paper_code().to_string())
+                .collect(),
+            max_deflection: st
+                .shafts
+                .iter()
+                .map(|s| (s.name.clone(), s.max_deflection_m, s.node))
+                .collect(),
             bearing_difference_n: radial.iter().map(|r| (r[0] - r[1]).abs()).collect(),
             bearing_radial_n: radial,
             resonances: sw.as_ref().map(|s| s.resonance_speeds()),
             sweep: sw,
         });
     }
-    Ok(StiffnessStudy { configuration: super::config_summary(base), cases })
+    Ok(StiffnessStudy {
+        configuration: super::config_summary(base),
+        cases,
+    })
 }
 
 /// Table 7's factor columns, in [`FACTORS`] order, and its orders.
@@ -97,7 +122,12 @@ pub fn table(s: &StiffnessStudy) -> String {
     for i in 0..20 {
         let _ = write!(o, "{:<6}", i + 1);
         for c in &s.cases {
-            let _ = write!(o, " {:>10.1} {:<3}", c.frequencies_hz.get(i).copied().unwrap_or(f64::NAN), c.kinds.get(i).map(|x| x.as_str()).unwrap_or(""));
+            let _ = write!(
+                o,
+                " {:>10.1} {:<3}",
+                c.frequencies_hz.get(i).copied().unwrap_or(f64::NAN),
+                c.kinds.get(i).map(|x| x.as_str()).unwrap_or("")
+            );
         }
         let _ = writeln!(o);
     }
@@ -113,22 +143,60 @@ pub fn table(s: &StiffnessStudy) -> String {
     for (r, ord) in TABLE7_ORDERS.iter().enumerate() {
         let _ = write!(o, "{:<6}", ord);
         for c in &s.cases {
-            let p = FACTORS.iter().position(|f| *f == c.factor).map(|j| paper::TABLE7_KINDS[r][j]).unwrap_or("?");
-            let _ = write!(o, " {:>9}", format!("{}/{}", c.kinds.get(ord - 1).map(|x| x.as_str()).unwrap_or("?"), p));
+            let p = FACTORS
+                .iter()
+                .position(|f| *f == c.factor)
+                .map(|j| paper::TABLE7_KINDS[r][j])
+                .unwrap_or("?");
+            let _ = write!(
+                o,
+                " {:>9}",
+                format!(
+                    "{}/{}",
+                    c.kinds.get(ord - 1).map(|x| x.as_str()).unwrap_or("?"),
+                    p
+                )
+            );
         }
         let _ = writeln!(o);
     }
-    let _ = writeln!(o, "\n{:<8} {:>14} {:>14} {:>14} {:>14} {:>14} {:>14}", "factor", "in max (um)", "int max (um)", "out max (um)", "in dF (N)", "int dF (N)", "out dF (N)");
+    let _ = writeln!(
+        o,
+        "\n{:<8} {:>14} {:>14} {:>14} {:>14} {:>14} {:>14}",
+        "factor",
+        "in max (um)",
+        "int max (um)",
+        "out max (um)",
+        "in dF (N)",
+        "int dF (N)",
+        "out dF (N)"
+    );
     for c in &s.cases {
-        let _ = writeln!(o, "{:<8} {:>14.4} {:>14.4} {:>14.4} {:>14.2} {:>14.2} {:>14.2}", c.factor,
-            c.max_deflection[0].1 * 1e6, c.max_deflection[1].1 * 1e6, c.max_deflection[2].1 * 1e6,
-            c.bearing_difference_n[0], c.bearing_difference_n[1], c.bearing_difference_n[2]);
+        let _ = writeln!(
+            o,
+            "{:<8} {:>14.4} {:>14.4} {:>14.4} {:>14.2} {:>14.2} {:>14.2}",
+            c.factor,
+            c.max_deflection[0].1 * 1e6,
+            c.max_deflection[1].1 * 1e6,
+            c.max_deflection[2].1 * 1e6,
+            c.bearing_difference_n[0],
+            c.bearing_difference_n[1],
+            c.bearing_difference_n[2]
+        );
     }
     if s.cases.iter().any(|c| c.resonances.is_some()) {
         let _ = writeln!(o, "\nresonance speeds (rpm) of the sweeps:");
         for c in &s.cases {
             if let Some(r) = &c.resonances {
-                let _ = writeln!(o, "{:<6} {}", format!("{}k", c.factor), r.iter().map(|p| format!("{:.0} [{}]", p.peak.rpm, p.label())).collect::<Vec<_>>().join(", "));
+                let _ = writeln!(
+                    o,
+                    "{:<6} {}",
+                    format!("{}k", c.factor),
+                    r.iter()
+                        .map(|p| format!("{:.0} [{}]", p.peak.rpm, p.label()))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                );
             }
         }
     }
@@ -136,21 +204,54 @@ pub fn table(s: &StiffnessStudy) -> String {
 }
 
 fn first(s: &StiffnessStudy, f: f64) -> f64 {
-    s.cases.iter().find(|c| c.factor == f).and_then(|c| c.frequencies_hz.first().copied()).unwrap_or(f64::NAN)
+    s.cases
+        .iter()
+        .find(|c| c.factor == f)
+        .and_then(|c| c.frequencies_hz.first().copied())
+        .unwrap_or(f64::NAN)
 }
 
 /// Writes `stiffness_frequencies.svg` (first ten frequencies against the factor),
 /// `stiffness_deflection.svg`, and each case's sweep curves into `dir`.
 pub fn plots(s: &StiffnessStudy, dir: &Path) -> Result<()> {
-    let mut c = Chart::new("natural frequencies against shaft stiffness factor", "shaft stiffness factor (-)", "frequency (Hz)");
+    let mut c = Chart::new(
+        "natural frequencies against shaft stiffness factor",
+        "shaft stiffness factor (-)",
+        "frequency (Hz)",
+    );
     for i in 0..10 {
-        c = c.with(&format!("f{}", i + 1), s.cases.iter().map(|k| (k.factor, k.frequencies_hz.get(i).copied().unwrap_or(f64::NAN))).collect());
+        c = c.with(
+            &format!("f{}", i + 1),
+            s.cases
+                .iter()
+                .map(|k| {
+                    (
+                        k.factor,
+                        k.frequencies_hz.get(i).copied().unwrap_or(f64::NAN),
+                    )
+                })
+                .collect(),
+        );
     }
     c.write(&dir.join("stiffness_frequencies.svg"))?;
-    let mut d = Chart::new("maximum static deflection against shaft stiffness factor", "shaft stiffness factor (-)", "deflection (um)");
+    let mut d = Chart::new(
+        "maximum static deflection against shaft stiffness factor",
+        "shaft stiffness factor (-)",
+        "deflection (um)",
+    );
     for j in 0..3 {
-        let name = s.cases.first().map(|k| k.max_deflection[j].0.clone()).unwrap_or_default();
-        d = d.with(&name, s.cases.iter().map(|k| (k.factor, k.max_deflection[j].1 * 1e6)).collect());
+        let name = s
+            .cases
+            .first()
+            .map(|k| k.max_deflection[j].0.clone())
+            .unwrap_or_default();
+        d = d.with(
+            &name,
+            s.cases
+                .iter()
+                .map(|k| (k.factor, k.max_deflection[j].1 * 1e6))
+                .collect(),
+        );
     }
     d.write(&dir.join("stiffness_deflection.svg"))?;
     for k in &s.cases {

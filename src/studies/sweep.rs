@@ -75,8 +75,12 @@ impl Default for SweepOptions {
 impl SweepOptions {
     /// The speeds of the sweep.
     pub fn speeds(&self) -> Vec<f64> {
-        let n = ((self.to_rpm - self.from_rpm) / self.step_rpm + 1e-9).floor().max(0.0) as usize;
-        (0..=n).map(|i| self.from_rpm + i as f64 * self.step_rpm).collect()
+        let n = ((self.to_rpm - self.from_rpm) / self.step_rpm + 1e-9)
+            .floor()
+            .max(0.0) as usize;
+        (0..=n)
+            .map(|i| self.from_rpm + i as f64 * self.step_rpm)
+            .collect()
     }
 }
 
@@ -98,7 +102,11 @@ pub fn window(gb: &Gearbox, first_mode: (f64, f64), rpm: f64, opt: &SweepOptions
     let tau1 = 1.0 / (z1.max(1e-4) * 2.0 * std::f64::consts::PI * f1);
     let f_top = (K_MAX as f64 * fm[0].max(fm[1])).min(opt.f_cap_hz);
     Window {
-        dt_s: gb.config.simulation.time_step_s.min(1.0 / (opt.steps_per_period * f_top)),
+        dt_s: gb
+            .config
+            .simulation
+            .time_step_s
+            .min(1.0 / (opt.steps_per_period * f_top)),
         transient_s: (opt.transient_decay_times * tau1).max(opt.transient_cycles / fm[1]),
         record_s: opt.record_cycles / fm[1],
     }
@@ -159,7 +167,12 @@ pub struct ModeLine {
 
 /// Every coincidence k f_m(rpm) ~ f_i within `tolerance` (relative), best first.
 /// `cycles_per_rev` are the mesh cycles per input revolution of the two stages.
-pub fn attribute(rpm: f64, cycles_per_rev: [f64; 2], modes: &[ModeLine], tolerance: f64) -> Vec<Coincidence> {
+pub fn attribute(
+    rpm: f64,
+    cycles_per_rev: [f64; 2],
+    modes: &[ModeLine],
+    tolerance: f64,
+) -> Vec<Coincidence> {
     let mut out = Vec::new();
     for (s, c) in cycles_per_rev.iter().enumerate() {
         for k in 1..=K_MAX {
@@ -182,7 +195,13 @@ pub fn attribute(rpm: f64, cycles_per_rev: [f64; 2], modes: &[ModeLine], toleran
         }
     }
     // Best first: the modes a mesh couples to strongly, then the smallest mismatch.
-    let share = |o: usize| modes.iter().find(|m| m.order == o).map(|m| m.mesh_energy_share).unwrap_or(0.0);
+    let share = |o: usize| {
+        modes
+            .iter()
+            .find(|m| m.order == o)
+            .map(|m| m.mesh_energy_share)
+            .unwrap_or(0.0)
+    };
     out.sort_by(|a, b| {
         let sa = a.mismatch.abs() / (0.05 + share(a.mode));
         let sb = b.mismatch.abs() / (0.05 + share(b.mode));
@@ -232,13 +251,26 @@ pub fn find_peaks(x: &[f64], y: &[f64], fraction: f64) -> Vec<CurvePeak> {
             right = right.min(v);
         }
         let base = left.max(right);
-        let prom = if base > 0.0 { y[i] / base - 1.0 } else { f64::INFINITY };
+        let prom = if base > 0.0 {
+            y[i] / base - 1.0
+        } else {
+            f64::INFINITY
+        };
         if prom >= fraction && y[i] > base {
             let (a, b, c) = (y[i - 1], y[i], y[i + 1]);
             let den = a - 2.0 * b + c;
-            let shift = if den.abs() > 0.0 { (0.5 * (a - c) / den).clamp(-0.5, 0.5) } else { 0.0 };
+            let shift = if den.abs() > 0.0 {
+                (0.5 * (a - c) / den).clamp(-0.5, 0.5)
+            } else {
+                0.0
+            };
             let h = x[i + 1] - x[i];
-            out.push(CurvePeak { index: i, rpm: x[i] + shift * h, value: y[i], prominence: prom });
+            out.push(CurvePeak {
+                index: i,
+                rpm: x[i] + shift * h,
+                value: y[i],
+                prominence: prom,
+            });
         }
     }
     out
@@ -270,7 +302,10 @@ impl AttributedPeak {
     /// "k f_mS = f_i (kind, f Hz)" of the best coincidence, or "-".
     pub fn label(&self) -> String {
         match self.coincidences.first() {
-            Some(c) => format!("{} f_m{} ~ f_{} ({} {:.0} Hz)", c.k, c.stage, c.mode, c.kind, c.mode_hz),
+            Some(c) => format!(
+                "{} f_m{} ~ f_{} ({} {:.0} Hz)",
+                c.k, c.stage, c.mode, c.kind, c.mode_hz
+            ),
             None => "-".into(),
         }
     }
@@ -304,7 +339,11 @@ impl SweepResult {
     /// Distinct resonance speeds of the mesh-force curves (peaks within 1.5 steps merged,
     /// the most prominent kept), ascending.
     pub fn resonance_speeds(&self) -> Vec<AttributedPeak> {
-        let step = if self.rpm.len() > 1 { self.rpm[1] - self.rpm[0] } else { 1.0 };
+        let step = if self.rpm.len() > 1 {
+            self.rpm[1] - self.rpm[0]
+        } else {
+            1.0
+        };
         let mut all: Vec<(f64, AttributedPeak)> = Vec::new();
         for c in self.curves.iter().filter(|c| c.name.starts_with("stage")) {
             for p in &c.peaks {
@@ -314,7 +353,10 @@ impl SweepResult {
         all.sort_by(|a, b| b.0.total_cmp(&a.0));
         let mut kept: Vec<AttributedPeak> = Vec::new();
         for (_, p) in all {
-            if kept.iter().all(|k| (k.peak.rpm - p.peak.rpm).abs() > 1.5 * step) {
+            if kept
+                .iter()
+                .all(|k| (k.peak.rpm - p.peak.rpm).abs() > 1.5 * step)
+            {
                 kept.push(p);
             }
         }
@@ -326,7 +368,11 @@ impl SweepResult {
 /// Mode lines of `gb` up to `f_cap_hz`.
 pub fn mode_lines(gb: &Gearbox, f_cap_hz: f64) -> Result<(Vec<ModeLine>, (f64, f64))> {
     let m = gb.modes()?;
-    let first = m.modes.first().map(|x| (x.frequency_hz, x.damping_ratio)).unwrap_or((100.0, 0.02));
+    let first = m
+        .modes
+        .first()
+        .map(|x| (x.frequency_hz, x.damping_ratio))
+        .unwrap_or((100.0, 0.02));
     let lines = m
         .modes
         .iter()
@@ -348,7 +394,11 @@ pub fn mode_lines(gb: &Gearbox, f_cap_hz: f64) -> Result<(Vec<ModeLine>, (f64, f
 
 /// Runs the sweep of `base` over `opt.speeds()` in parallel. `progress(done, total)` after
 /// each speed.
-pub fn sweep(base: &Config, opt: &SweepOptions, progress: Option<&(dyn Fn(usize, usize) + Sync)>) -> Result<SweepResult> {
+pub fn sweep(
+    base: &Config,
+    opt: &SweepOptions,
+    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+) -> Result<SweepResult> {
     let gb0 = Gearbox::new(base)?;
     let (modes, first) = mode_lines(&gb0, opt.f_cap_hz)?;
     let speeds = opt.speeds();
@@ -363,7 +413,11 @@ pub fn sweep(base: &Config, opt: &SweepOptions, progress: Option<&(dyn Fn(usize,
             let gb = Gearbox::new(&c)?;
             let r = run(
                 &gb,
-                &RunOptions { duration_s: w.transient_s + w.record_s, discard_s: w.transient_s, record_every: 1 },
+                &RunOptions {
+                    duration_s: w.transient_s + w.record_s,
+                    discard_s: w.transient_s,
+                    record_every: 1,
+                },
                 None,
             )?;
             let st = |i: usize| &r.stages[i].mesh_force_n;
@@ -399,26 +453,64 @@ pub fn sweep(base: &Config, opt: &SweepOptions, progress: Option<&(dyn Fn(usize,
     let mk = |name: &str, unit: &str, values: Vec<f64>| {
         let peaks = find_peaks(&speeds, &values, opt.prominence)
             .into_iter()
-            .map(|p| AttributedPeak { coincidences: attribute(p.rpm, cycles, &modes, opt.tolerance), peak: p })
+            .map(|p| AttributedPeak {
+                coincidences: attribute(p.rpm, cycles, &modes, opt.tolerance),
+                peak: p,
+            })
             .collect();
-        SweepCurve { name: name.into(), unit: unit.into(), values, peaks }
+        SweepCurve {
+            name: name.into(),
+            unit: unit.into(),
+            values,
+            peaks,
+        }
     };
-    let nb = points.first().map(|p| p.bearing_accel_rms_m_s2.len()).unwrap_or(0).max(1);
+    let nb = points
+        .first()
+        .map(|p| p.bearing_accel_rms_m_s2.len())
+        .unwrap_or(0)
+        .max(1);
     let curves = vec![
-        mk("stage 1 max", "N", points.iter().map(|p| p.mesh_max_n[0]).collect()),
-        mk("stage 2 max", "N", points.iter().map(|p| p.mesh_max_n[1]).collect()),
-        mk("stage 1 dynamic RMS", "N", points.iter().map(|p| p.mesh_dynamic_rms_n[0]).collect()),
-        mk("stage 2 dynamic RMS", "N", points.iter().map(|p| p.mesh_dynamic_rms_n[1]).collect()),
+        mk(
+            "stage 1 max",
+            "N",
+            points.iter().map(|p| p.mesh_max_n[0]).collect(),
+        ),
+        mk(
+            "stage 2 max",
+            "N",
+            points.iter().map(|p| p.mesh_max_n[1]).collect(),
+        ),
+        mk(
+            "stage 1 dynamic RMS",
+            "N",
+            points.iter().map(|p| p.mesh_dynamic_rms_n[0]).collect(),
+        ),
+        mk(
+            "stage 2 dynamic RMS",
+            "N",
+            points.iter().map(|p| p.mesh_dynamic_rms_n[1]).collect(),
+        ),
         mk(
             "bearing acceleration RMS",
             "m/s^2",
             points
                 .iter()
-                .map(|p| (p.bearing_accel_rms_m_s2.iter().map(|a| a * a).sum::<f64>() / nb as f64).sqrt())
+                .map(|p| {
+                    (p.bearing_accel_rms_m_s2.iter().map(|a| a * a).sum::<f64>() / nb as f64).sqrt()
+                })
                 .collect(),
         ),
     ];
-    Ok(SweepResult { configuration: super::config_summary(base), rpm: speeds, points, modes, cycles_per_rev: cycles, curves, steps })
+    Ok(SweepResult {
+        configuration: super::config_summary(base),
+        rpm: speeds,
+        points,
+        modes,
+        cycles_per_rev: cycles,
+        curves,
+        steps,
+    })
 }
 
 /// The peaks of every curve as a table.
@@ -433,22 +525,66 @@ pub fn table(r: &SweepResult) -> String {
         r.steps,
         r.configuration
     );
-    let _ = writeln!(s, "# natural frequencies (Hz) used: {}\n", r.modes.iter().map(|m| format!("{}:{:.0}{}", m.order, m.frequency_hz, m.kind)).collect::<Vec<_>>().join(" "));
+    let _ = writeln!(
+        s,
+        "# natural frequencies (Hz) used: {}\n",
+        r.modes
+            .iter()
+            .map(|m| format!("{}:{:.0}{}", m.order, m.frequency_hz, m.kind))
+            .collect::<Vec<_>>()
+            .join(" ")
+    );
     for c in &r.curves {
         let _ = writeln!(s, "{} ({}): {} peak(s)", c.name, c.unit, c.peaks.len());
-        let _ = writeln!(s, "  {:>10} {:>12} {:>12}  {}", "rpm", "value", "prominence", "attribution (best; others)");
+        let _ = writeln!(
+            s,
+            "  {:>10} {:>12} {:>12}  {}",
+            "rpm", "value", "prominence", "attribution (best; others)"
+        );
         for p in &c.peaks {
-            let others: Vec<String> = p.coincidences.iter().skip(1).take(3).map(|c| format!("{}f_m{}~f_{}", c.k, c.stage, c.mode)).collect();
-            let _ = writeln!(s, "  {:>10.0} {:>12.4e} {:>12.4e}  {}{}", p.peak.rpm, p.peak.value, p.peak.prominence, p.label(), if others.is_empty() { String::new() } else { format!("; {}", others.join(", ")) });
+            let others: Vec<String> = p
+                .coincidences
+                .iter()
+                .skip(1)
+                .take(3)
+                .map(|c| format!("{}f_m{}~f_{}", c.k, c.stage, c.mode))
+                .collect();
+            let _ = writeln!(
+                s,
+                "  {:>10.0} {:>12.4e} {:>12.4e}  {}{}",
+                p.peak.rpm,
+                p.peak.value,
+                p.peak.prominence,
+                p.label(),
+                if others.is_empty() {
+                    String::new()
+                } else {
+                    format!("; {}", others.join(", "))
+                }
+            );
         }
     }
-    let _ = writeln!(s, "\n{:>8} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10}", "rpm", "F1 max (N)", "F2 max (N)", "F1 rms' (N)", "F2 rms' (N)", "acc (m/s2)", "dt (us)");
-    let acc = r.curves.last().map(|c| c.values.clone()).unwrap_or_default();
+    let _ = writeln!(
+        s,
+        "\n{:>8} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10}",
+        "rpm", "F1 max (N)", "F2 max (N)", "F1 rms' (N)", "F2 rms' (N)", "acc (m/s2)", "dt (us)"
+    );
+    let acc = r
+        .curves
+        .last()
+        .map(|c| c.values.clone())
+        .unwrap_or_default();
     for (i, p) in r.points.iter().enumerate() {
         let _ = writeln!(
             s,
             "{:>8.0} {:>12.2} {:>12.2} {:>12.2} {:>12.2} {:>12.4} {:>10.2}{}",
-            p.rpm, p.mesh_max_n[0], p.mesh_max_n[1], p.mesh_dynamic_rms_n[0], p.mesh_dynamic_rms_n[1], acc.get(i).copied().unwrap_or(0.0), p.window.dt_s * 1e6,
+            p.rpm,
+            p.mesh_max_n[0],
+            p.mesh_max_n[1],
+            p.mesh_dynamic_rms_n[0],
+            p.mesh_dynamic_rms_n[1],
+            acc.get(i).copied().unwrap_or(0.0),
+            p.window.dt_s * 1e6,
             if p.contact_loss { "  contact loss" } else { "" }
         );
     }
@@ -458,11 +594,32 @@ pub fn table(r: &SweepResult) -> String {
 /// Writes `<prefix>sweep_mesh_force.svg`, `<prefix>sweep_bearing_acceleration.svg` and
 /// `<prefix>campbell.svg` into `dir`.
 pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
-    let pts = |c: &SweepCurve| r.rpm.iter().copied().zip(c.values.iter().copied()).collect::<Vec<_>>();
+    let pts = |c: &SweepCurve| {
+        r.rpm
+            .iter()
+            .copied()
+            .zip(c.values.iter().copied())
+            .collect::<Vec<_>>()
+    };
     let res = r.resonance_speeds();
-    let speed_markers: Vec<Marker> = res.iter().map(|p| Marker { label: format!("{:.0}", p.peak.rpm), x: p.peak.rpm }).collect();
-    let mut c = Chart::new("dynamic mesh force against input speed", "input speed (rpm)", "mesh force (N)");
-    for name in ["stage 1 max", "stage 2 max", "stage 1 dynamic RMS", "stage 2 dynamic RMS"] {
+    let speed_markers: Vec<Marker> = res
+        .iter()
+        .map(|p| Marker {
+            label: format!("{:.0}", p.peak.rpm),
+            x: p.peak.rpm,
+        })
+        .collect();
+    let mut c = Chart::new(
+        "dynamic mesh force against input speed",
+        "input speed (rpm)",
+        "mesh force (N)",
+    );
+    for name in [
+        "stage 1 max",
+        "stage 2 max",
+        "stage 1 dynamic RMS",
+        "stage 2 dynamic RMS",
+    ] {
         if let Some(cv) = r.curve(name) {
             c = c.with(name, pts(cv));
         }
@@ -470,8 +627,20 @@ pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
     c.markers = speed_markers;
     c.write(&dir.join(format!("{prefix}sweep_mesh_force.svg")))?;
     if let Some(cv) = r.curve("bearing acceleration RMS") {
-        let mut c = Chart::new("bearing acceleration (RMS over the six bearings) against input speed", "input speed (rpm)", "acceleration RMS (m/s^2)").with("acceleration", pts(cv));
-        c.markers = cv.peaks.iter().map(|p| Marker { label: format!("{:.0}", p.peak.rpm), x: p.peak.rpm }).collect();
+        let mut c = Chart::new(
+            "bearing acceleration (RMS over the six bearings) against input speed",
+            "input speed (rpm)",
+            "acceleration RMS (m/s^2)",
+        )
+        .with("acceleration", pts(cv));
+        c.markers = cv
+            .peaks
+            .iter()
+            .map(|p| Marker {
+                label: format!("{:.0}", p.peak.rpm),
+                x: p.peak.rpm,
+            })
+            .collect();
         c.write(&dir.join(format!("{prefix}sweep_bearing_acceleration.svg")))?;
     }
     campbell(r).write(&dir.join(format!("{prefix}campbell.svg")))
@@ -481,21 +650,49 @@ pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
 /// horizontal lines, the resonance speeds found as vertical markers.
 pub fn campbell(r: &SweepResult) -> Chart {
     let f_top = r.modes.iter().map(|m| m.frequency_hz).fold(0.0, f64::max) * 1.05;
-    let (a, b) = (*r.rpm.first().unwrap_or(&0.0), *r.rpm.last().unwrap_or(&1.0));
-    let mut c = Chart::new("interference diagram: mesh harmonics and natural frequencies", "input speed (rpm)", "frequency (Hz)");
+    let (a, b) = (
+        *r.rpm.first().unwrap_or(&0.0),
+        *r.rpm.last().unwrap_or(&1.0),
+    );
+    let mut c = Chart::new(
+        "interference diagram: mesh harmonics and natural frequencies",
+        "input speed (rpm)",
+        "frequency (Hz)",
+    );
     for s in 0..2 {
         for k in 1..=K_MAX {
             let f = |n: f64| k as f64 * r.cycles_per_rev[s] * n / 60.0;
             // clip the line at the top frequency
-            let b_clip = if f(b) > f_top { 60.0 * f_top / (k as f64 * r.cycles_per_rev[s]) } else { b };
+            let b_clip = if f(b) > f_top {
+                60.0 * f_top / (k as f64 * r.cycles_per_rev[s])
+            } else {
+                b
+            };
             if b_clip > a {
-                c = c.with(&format!("{k} f_m{}", s + 1), vec![(a, f(a)), (b_clip, f(b_clip))]);
+                c = c.with(
+                    &format!("{k} f_m{}", s + 1),
+                    vec![(a, f(a)), (b_clip, f(b_clip))],
+                );
             }
         }
     }
     c = c.with("", vec![(a, 0.0), (a, f_top)]);
-    c.h_markers = r.modes.iter().map(|m| Marker { label: format!("f{} {:.0} {}", m.order, m.frequency_hz, m.kind), x: m.frequency_hz }).collect();
-    c.markers = r.resonance_speeds().iter().map(|p| Marker { label: format!("{:.0}", p.peak.rpm), x: p.peak.rpm }).collect();
+    c.h_markers = r
+        .modes
+        .iter()
+        .map(|m| Marker {
+            label: format!("f{} {:.0} {}", m.order, m.frequency_hz, m.kind),
+            x: m.frequency_hz,
+        })
+        .collect();
+    c.markers = r
+        .resonance_speeds()
+        .iter()
+        .map(|p| Marker {
+            label: format!("{:.0}", p.peak.rpm),
+            x: p.peak.rpm,
+        })
+        .collect();
     c.size = (1000, 700);
     c
 }
