@@ -15,6 +15,7 @@ pub mod config;
 pub mod error;
 pub mod excitation;
 pub mod fmi;
+pub mod fmu;
 pub mod gearbox;
 pub mod model;
 pub mod paper;

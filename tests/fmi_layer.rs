@@ -334,7 +334,10 @@ impl CoSimModel for Oscillator {
     }
 }
 
-gearbox::export_fmi2!(Oscillator);
+// The module form: the library itself exports the gearbox FMU's `fmi2*` C symbols, so this
+// binary must not define a second, unmangled set.
+gearbox::export_fmi2!(Oscillator, mod osc);
+use osc::*;
 
 // ----- harness ----------------------------------------------------------------------------
 
@@ -1264,7 +1267,7 @@ fn logging_follows_logging_on_and_set_debug_logging() {
     }
 }
 
-// The non-`#[no_mangle]` form of the macro, for a binary that already exports the C names.
+// A second module-form instance of the macro in the same binary.
 gearbox::export_fmi2!(Oscillator, mod plain_exports);
 
 #[test]

@@ -1,0 +1,664 @@
+//! The two-stage gearbox as an FMI 2.0 Co-Simulation FMU, on the generic layer [`crate::fmi`].
+//!
+//! ```text
+//! table.rs        the one variable table: spec (XML) + binding (config key / input / output)
+//! mod.rs          GearboxFmu: values of parameters and inputs, config built from them in
+//!                 exit_initialization, Simulation stepped in do_step, FMU-state bytes
+//! description.rs  modelDescription.xml, documentation/index.html, README table (from the table)
+//! exports.rs      export_fmi2!(GearboxFmu): the 34 C symbols of the shared library
+//! ```
+//!
+//! Life cycle: parameters (all fixed) and inputs are stored as set. `fmi2ExitInitializationMode`
+//! writes every parameter onto its configuration key (`Config::with_overrides`), the input
+//! values onto `load.input_speed_rpm` / `load.output_torque_n_m`, chooses the torsional
+//! boundary for the drive, validates and builds the [`Gearbox`] and its [`Simulation`] (which
+//! starts from the static solution). Each `fmi2DoStep` hands the current inputs to the
+//! simulation and advances it by exactly h (internal Newmark steps of `solver.timeStep`, the
+//! last one shortened).
+
+pub mod description;
+mod engine;
+pub mod exports;
+pub mod table;
+
+use std::path::{Path, PathBuf};
+
+use crate::config::{Config, Drive};
+use crate::error::Error;
+use crate::fmi::variables::Value;
+use crate::fmi::{CoSimModel, ModelError, Phase, Start, ValueRef, VarType, VariableSpec};
+use crate::gearbox::Gearbox;
+pub use engine::{Outputs, Simulation};
+use table::{Bind, Input, Output, Var, VARS};
+
+/// `modelIdentifier`: the shared library is `binaries/linux64/TwoStageGearbox.so`.
+pub const MODEL_IDENTIFIER: &str = "TwoStageGearbox";
+
+/// The FMU's GUID. Make a new one whenever the variable table changes (the test
+/// `fmu_description::guid_follows_the_table` then fails until [`TABLE_FINGERPRINT`] is
+/// updated too).
+pub const GUID: &str = "{5d2f7c1e-93a4-4b8e-a6f0-2c71e9b4d308}";
+
+/// FNV-1a 64 of the table's names, value references, types, causalities and variabilities
+/// ([`table_fingerprint`]) for which [`GUID`] was made.
+pub const TABLE_FINGERPRINT: u64 = 0;
+
+/// FNV-1a 64 over what identifies the interface (see [`TABLE_FINGERPRINT`]).
+pub fn table_fingerprint() -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |bytes: &[u8]| {
+        for &b in bytes {
+            h = (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+        }
+    };
+    for v in VARS.iter() {
+        let s = &v.spec;
+        eat(s.name.as_bytes());
+        eat(&s.vr.to_le_bytes());
+        eat(s.var_type.name().as_bytes());
+        eat(s.causality.name().as_bytes());
+        eat(s.variability.name().as_bytes());
+        eat(b";");
+    }
+    h
+}
+
+/// Version of the model part of an FMU state ([`GearboxFmu::save_state`]).
+const STATE_VERSION: u32 = 1;
+
+/// The input values at `fmi2ExitInitializationMode` (they set the static start solution).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InitialInputs {
+    /// rad/s.
+    pub speed: f64,
+    /// N m.
+    pub torque: f64,
+    /// N m.
+    pub load_torque: f64,
+}
+
+/// One running simulation and the configuration it was built from.
+struct Run {
+    init: InitialInputs,
+    config: Config,
+    sim: Simulation,
+}
+
+/// The gearbox FMU model.
+pub struct GearboxFmu {
+    /// Value of every table entry (outputs: unused placeholders), index = value reference.
+    values: Vec<Value>,
+    resources: Option<PathBuf>,
+    run: Option<Run>,
+}
+
+fn start_value(spec: &VariableSpec) -> Value {
+    match spec.start {
+        Some(Start::Real(x)) => Value::Real(x),
+        Some(Start::Integer(i)) => Value::Integer(i),
+        Some(Start::Boolean(b)) => Value::Boolean(b),
+        Some(Start::String(s)) => Value::String(s.to_string()),
+        None => match spec.var_type {
+            VarType::Real => Value::Real(0.0),
+            VarType::Integer => Value::Integer(0),
+            VarType::Boolean => Value::Boolean(false),
+            VarType::String => Value::String(String::new()),
+        },
+    }
+}
+
+/// The table entry bound to configuration key `key` (first array element for arrays).
+pub fn var_for_key(key: &str) -> Option<&'static Var> {
+    VARS.iter().find(|v| match v.bind {
+        Bind::Config(k) | Bind::ConfigArray(k, _) => k == key,
+        Bind::Boundary => key == "boundary.torsion",
+        _ => false,
+    })
+}
+
+/// A library error as a model error that names the FMU variable, its value and the rule.
+fn model_error(e: Error, what: &str) -> ModelError {
+    match e {
+        Error::InvalidParameter { key, value, rule } => match var_for_key(&key) {
+            Some(v) => ModelError::invalid_value(
+                v.spec.name,
+                value,
+                &format!("{rule} (configuration key {key})"),
+            ),
+            None => ModelError::invalid_value(&key, value, &rule),
+        },
+        other => ModelError::new(format!("{what}: {other}")),
+    }
+}
+
+fn toml_text(v: &Value) -> String {
+    match v {
+        Value::Real(x) => format!("{x:?}"),
+        Value::Integer(i) => i.to_string(),
+        Value::Boolean(b) => b.to_string(),
+        Value::String(s) => toml::Value::String(s.clone()).to_string(),
+    }
+}
+
+fn real_of(v: &Value) -> f64 {
+    match v {
+        Value::Real(x) => *x,
+        _ => f64::NAN,
+    }
+}
+
+fn string_of(v: &Value) -> &str {
+    match v {
+        Value::String(s) => s,
+        _ => "",
+    }
+}
+
+/// Current value of an input.
+fn input_value(values: &[Value], which: Input) -> f64 {
+    let i = VARS
+        .iter()
+        .position(|v| v.bind == Bind::Input(which))
+        .expect("every input is in the table");
+    real_of(&values[i])
+}
+
+/// The configuration that the parameter values `values` (table order) and the initial inputs
+/// describe. Errors name the FMU variable, its value and the rule.
+pub fn build_config(
+    values: &[Value],
+    init: InitialInputs,
+    resources: Option<&Path>,
+) -> Result<Config, ModelError> {
+    let mut sets: Vec<(String, &'static Var, String)> = Vec::new();
+    let mut arrays: Vec<(&'static str, Vec<(usize, &'static Var, &Value)>)> = Vec::new();
+    let mut boundary = "auto".to_string();
+    for (var, value) in VARS.iter().zip(values) {
+        match var.bind {
+            Bind::Config(key) => {
+                let text = match value {
+                    Value::String(s) if key.ends_with(".table_file") && !s.is_empty() => {
+                        let p = Path::new(s);
+                        let full = match resources {
+                            Some(r) if p.is_relative() => r.join(p),
+                            _ => p.to_path_buf(),
+                        };
+                        toml_text(&Value::String(full.display().to_string()))
+                    }
+                    _ => toml_text(value),
+                };
+                sets.push((format!("{key}={text}"), var, value.to_string()));
+            }
+            Bind::ConfigArray(key, i) => match arrays.iter_mut().find(|(k, _)| *k == key) {
+                Some((_, items)) => items.push((i, var, value)),
+                None => arrays.push((key, vec![(i, var, value)])),
+            },
+            Bind::Boundary => boundary = string_of(value).to_string(),
+            Bind::Input(_) | Bind::Output(_) => {}
+        }
+    }
+    // Transmission-error harmonics: drop the zero-amplitude ones after the last non-zero.
+    let te_len = |amp_key: &str| -> usize {
+        arrays
+            .iter()
+            .find(|(k, _)| *k == amp_key)
+            .map(|(_, items)| {
+                items
+                    .iter()
+                    .filter(|(_, _, v)| real_of(v) != 0.0)
+                    .map(|(i, _, _)| i + 1)
+                    .max()
+                    .unwrap_or(1)
+            })
+            .unwrap_or(1)
+    };
+    for (key, items) in &arrays {
+        let len = if let Some(stage) = key.strip_suffix(".te_amplitudes_m") {
+            te_len(&format!("{stage}.te_amplitudes_m"))
+        } else if let Some(stage) = key.strip_suffix(".te_phases_deg") {
+            te_len(&format!("{stage}.te_amplitudes_m"))
+        } else {
+            items.len()
+        };
+        let mut sorted = items.clone();
+        sorted.sort_by_key(|(i, _, _)| *i);
+        let parts: Vec<String> = sorted.iter().take(len).map(|(_, _, v)| toml_text(v)).collect();
+        let shown: Vec<String> = sorted.iter().take(len).map(|(_, _, v)| v.to_string()).collect();
+        sets.push((
+            format!("{key}=[{}]", parts.join(", ")),
+            sorted[0].1,
+            format!("[{}]", shown.join(", ")),
+        ));
+    }
+    let drive = VARS
+        .iter()
+        .zip(values)
+        .find(|(v, _)| v.spec.name == "drive")
+        .map(|(_, x)| string_of(x).to_string())
+        .unwrap_or_default();
+    let torsion = match (drive.as_str(), boundary.as_str()) {
+        ("speed", "auto" | "input_held") => "input_held",
+        ("torque", "auto") => "inertias",
+        ("torque", b @ ("free" | "inertias")) => b,
+        ("speed" | "torque", b) => {
+            return Err(ModelError::invalid_value(
+                "boundary.torsion",
+                format!("{b:?}"),
+                &format!(
+                    "must be auto or, with drive = {drive:?}, {}",
+                    if drive == "speed" {
+                        "input_held (the input follows the prescribed speed, the load torque acts at the output)"
+                    } else {
+                        "free or inertias (the rigid rotation is integrated)"
+                    }
+                ),
+            ))
+        }
+        (d, _) => {
+            return Err(ModelError::invalid_value(
+                "drive",
+                format!("{d:?}"),
+                "must be \"speed\" or \"torque\"",
+            ))
+        }
+    };
+    let var_boundary = VARS.iter().find(|v| v.bind == Bind::Boundary).expect("in the table");
+    sets.push((format!("boundary.torsion=\"{torsion}\""), var_boundary, format!("{boundary:?}")));
+    let speed_var = VARS.iter().find(|v| v.bind == Bind::Input(Input::Speed)).expect("in the table");
+    let load_var = VARS.iter().find(|v| v.bind == Bind::Input(Input::LoadTorque)).expect("in the table");
+    sets.push((
+        format!("load.input_speed_rpm={:?}", init.speed * 30.0 / std::f64::consts::PI),
+        speed_var,
+        init.speed.to_string(),
+    ));
+    sets.push((
+        format!("load.output_torque_n_m={:?}", init.load_torque),
+        load_var,
+        init.load_torque.to_string(),
+    ));
+    let all: Vec<&str> = sets.iter().map(|(s, _, _)| s.as_str()).collect();
+    let base = Config::default();
+    base.with_overrides(&all).map_err(|e| {
+        // Find the one assignment that fails on its own, to name its variable.
+        for (set, var, shown) in &sets {
+            if let Err(single) = base.with_overrides(&[set.as_str()]) {
+                let rule = match single {
+                    Error::Config(m) => m,
+                    other => other.to_string(),
+                };
+                return ModelError::invalid_value(var.spec.name, shown, &rule);
+            }
+        }
+        model_error(e, "configuration not built")
+    })
+}
+
+impl GearboxFmu {
+    /// The configuration the current parameter and input values describe.
+    pub fn config(&self) -> Result<Config, ModelError> {
+        build_config(&self.values, self.current_inputs(), self.resources.as_deref())
+    }
+
+    fn current_inputs(&self) -> InitialInputs {
+        InitialInputs {
+            speed: input_value(&self.values, Input::Speed),
+            torque: input_value(&self.values, Input::Torque),
+            load_torque: input_value(&self.values, Input::LoadTorque),
+        }
+    }
+
+    fn start_run(&self, init: InitialInputs) -> Result<Run, ModelError> {
+        let config = build_config(&self.values, init, self.resources.as_deref())?;
+        let gearbox = Gearbox::new(&config).map_err(|e| model_error(e, "gearbox not built"))?;
+        let sim = Simulation::new(&gearbox).map_err(|e| model_error(e, "simulation not built"))?;
+        let mut run = Run { init, config, sim };
+        run.apply_inputs(&self.values);
+        Ok(run)
+    }
+
+    fn output(&self, o: Output) -> f64 {
+        let Some(run) = &self.run else { return 0.0 };
+        let out = run.sim.outputs();
+        match o {
+            Output::MeshForce(i) => out.mesh_force_n[i],
+            Output::TransmissionError(i) => out.transmission_error_m[i],
+            Output::MeshStiffness(i) => out.mesh_stiffness_n_per_m[i],
+            Output::BearingForce(b, a) => out.bearing_force_n[b][a],
+            Output::BearingAcceleration(b, a) => out.bearing_acceleration_m_s2[b][a],
+            Output::ShaftSpeed(s) => out.shaft_speed_rad_s[s],
+            Output::ShaftAngle(s) => out.shaft_angle_rad[s],
+            Output::InputTorque => out.input_torque_n_m,
+            Output::ContactLoss => f64::from(u8::from(out.contact_loss)),
+        }
+    }
+
+    fn entry(ty: VarType, vr: ValueRef) -> Result<&'static Var, ModelError> {
+        table::by_vr(vr)
+            .filter(|v| v.spec.var_type == ty)
+            .ok_or_else(|| ModelError::unknown_vr(ty, vr))
+    }
+}
+
+impl Run {
+    /// Hands the current inputs to the simulation (held until the next step).
+    fn apply_inputs(&mut self, values: &[Value]) {
+        match self.config.simulation.drive {
+            Drive::Speed => self.sim.set_input_speed(input_value(values, Input::Speed)),
+            Drive::Torque => self.sim.set_input_torque(input_value(values, Input::Torque)),
+        }
+        self.sim.set_load_torque(input_value(values, Input::LoadTorque));
+    }
+}
+
+// ----- FMU-state bytes -------------------------------------------------------------------
+
+fn put_value(b: &mut Vec<u8>, v: &Value) {
+    match v {
+        Value::Real(x) => {
+            b.push(0);
+            b.extend_from_slice(&x.to_le_bytes());
+        }
+        Value::Integer(i) => {
+            b.push(1);
+            b.extend_from_slice(&i.to_le_bytes());
+        }
+        Value::Boolean(x) => {
+            b.push(2);
+            b.push(u8::from(*x));
+        }
+        Value::String(s) => {
+            b.push(3);
+            b.extend_from_slice(&(s.len() as u32).to_le_bytes());
+            b.extend_from_slice(s.as_bytes());
+        }
+    }
+}
+
+/// A little-endian reader whose errors say what was short.
+struct Bytes<'a> {
+    b: &'a [u8],
+    at: usize,
+}
+
+impl<'a> Bytes<'a> {
+    fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], ModelError> {
+        let end = self.at.checked_add(n).filter(|&e| e <= self.b.len()).ok_or_else(|| {
+            ModelError::new(format!(
+                "gearbox state truncated: {what} needs {n} bytes at offset {}, {} left",
+                self.at,
+                self.b.len() - self.at
+            ))
+        })?;
+        let s = &self.b[self.at..end];
+        self.at = end;
+        Ok(s)
+    }
+    fn u32(&mut self, what: &str) -> Result<u32, ModelError> {
+        Ok(u32::from_le_bytes(self.take(4, what)?.try_into().expect("4 bytes")))
+    }
+    fn f64(&mut self, what: &str) -> Result<f64, ModelError> {
+        Ok(f64::from_le_bytes(self.take(8, what)?.try_into().expect("8 bytes")))
+    }
+    fn value(&mut self, what: &str) -> Result<Value, ModelError> {
+        Ok(match self.take(1, what)?[0] {
+            0 => Value::Real(self.f64(what)?),
+            1 => Value::Integer(self.u32(what)? as i32),
+            2 => Value::Boolean(self.take(1, what)?[0] != 0),
+            3 => {
+                let n = self.u32(what)? as usize;
+                let s = self.take(n, what)?;
+                Value::String(
+                    String::from_utf8(s.to_vec())
+                        .map_err(|_| ModelError::new(format!("gearbox state: {what} is not UTF-8")))?,
+                )
+            }
+            t => return Err(ModelError::new(format!("gearbox state: {what} has unknown type tag {t}"))),
+        })
+    }
+}
+
+impl CoSimModel for GearboxFmu {
+    const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
+    const GUID: &'static str = GUID;
+
+    fn variables() -> &'static [VariableSpec] {
+        &table::SPECS
+    }
+
+    fn new(resources: Option<&Path>) -> Result<Self, ModelError> {
+        Ok(GearboxFmu {
+            values: VARS.iter().map(|v| start_value(&v.spec)).collect(),
+            resources: resources.map(Path::to_path_buf),
+            run: None,
+        })
+    }
+
+    fn get_real(&self, vr: ValueRef) -> Result<f64, ModelError> {
+        let var = Self::entry(VarType::Real, vr)?;
+        Ok(match var.bind {
+            Bind::Output(o) => self.output(o),
+            _ => real_of(&self.values[vr as usize]),
+        })
+    }
+
+    fn set_real(&mut self, vr: ValueRef, value: f64, _phase: Phase) -> Result<(), ModelError> {
+        let var = Self::entry(VarType::Real, vr)?;
+        if matches!(var.bind, Bind::Output(_)) {
+            return Err(ModelError::new(format!("{} is an output", var.spec.label())));
+        }
+        self.values[vr as usize] = Value::Real(value);
+        Ok(())
+    }
+
+    fn get_integer(&self, vr: ValueRef) -> Result<i32, ModelError> {
+        Self::entry(VarType::Integer, vr)?;
+        match self.values[vr as usize] {
+            Value::Integer(i) => Ok(i),
+            _ => Err(ModelError::unknown_vr(VarType::Integer, vr)),
+        }
+    }
+
+    fn set_integer(&mut self, vr: ValueRef, value: i32, _phase: Phase) -> Result<(), ModelError> {
+        Self::entry(VarType::Integer, vr)?;
+        self.values[vr as usize] = Value::Integer(value);
+        Ok(())
+    }
+
+    fn get_boolean(&self, vr: ValueRef) -> Result<bool, ModelError> {
+        let var = Self::entry(VarType::Boolean, vr)?;
+        Ok(match (var.bind, &self.values[vr as usize]) {
+            (Bind::Output(o), _) => self.output(o) != 0.0,
+            (_, Value::Boolean(b)) => *b,
+            _ => return Err(ModelError::unknown_vr(VarType::Boolean, vr)),
+        })
+    }
+
+    fn set_boolean(&mut self, vr: ValueRef, value: bool, _phase: Phase) -> Result<(), ModelError> {
+        let var = Self::entry(VarType::Boolean, vr)?;
+        if matches!(var.bind, Bind::Output(_)) {
+            return Err(ModelError::new(format!("{} is an output", var.spec.label())));
+        }
+        self.values[vr as usize] = Value::Boolean(value);
+        Ok(())
+    }
+
+    fn get_string(&self, vr: ValueRef) -> Result<String, ModelError> {
+        Self::entry(VarType::String, vr)?;
+        Ok(string_of(&self.values[vr as usize]).to_string())
+    }
+
+    fn set_string(&mut self, vr: ValueRef, value: &str, _phase: Phase) -> Result<(), ModelError> {
+        Self::entry(VarType::String, vr)?;
+        self.values[vr as usize] = Value::String(value.to_string());
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self) -> Result<(), ModelError> {
+        let run = self.start_run(self.current_inputs())?;
+        self.run = Some(run);
+        Ok(())
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
+        let run = self
+            .run
+            .as_mut()
+            .ok_or_else(|| ModelError::new("no simulation (not initialised)"))?;
+        run.apply_inputs(&self.values);
+        run.sim
+            .advance(h)
+            .map_err(|e| ModelError::new(format!("gearbox simulation failed at t = {} s: {e}", run.sim.time())))
+    }
+
+    fn save_state(&self) -> Vec<u8> {
+        let mut b = Vec::with_capacity(4096);
+        b.extend_from_slice(&STATE_VERSION.to_le_bytes());
+        b.extend_from_slice(&(self.values.len() as u32).to_le_bytes());
+        for v in &self.values {
+            put_value(&mut b, v);
+        }
+        match &self.run {
+            None => b.push(0),
+            Some(run) => {
+                b.push(1);
+                for x in [run.init.speed, run.init.torque, run.init.load_torque] {
+                    b.extend_from_slice(&x.to_le_bytes());
+                }
+                let sim = run.sim.save_state();
+                b.extend_from_slice(&(sim.len() as u64).to_le_bytes());
+                b.extend_from_slice(&sim);
+            }
+        }
+        b
+    }
+
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        let mut r = Bytes { b: bytes, at: 0 };
+        let version = r.u32("version")?;
+        if version != STATE_VERSION {
+            return Err(ModelError::new(format!(
+                "gearbox state version {version}, this FMU reads version {STATE_VERSION}"
+            )));
+        }
+        let n = r.u32("variable count")? as usize;
+        if n != VARS.len() {
+            return Err(ModelError::new(format!(
+                "gearbox state holds {n} variables, this FMU has {}",
+                VARS.len()
+            )));
+        }
+        let mut values = Vec::with_capacity(n);
+        for var in VARS.iter() {
+            let v = r.value(var.spec.name)?;
+            if v.var_type() != var.spec.var_type {
+                return Err(ModelError::new(format!(
+                    "gearbox state: {} is stored as {}",
+                    var.spec.label(),
+                    v.var_type().name()
+                )));
+            }
+            values.push(v);
+        }
+        let has_run = r.take(1, "simulation flag")?[0] != 0;
+        let restored = if has_run {
+            let init = InitialInputs {
+                speed: r.f64("initial speed")?,
+                torque: r.f64("initial torque")?,
+                load_torque: r.f64("initial load torque")?,
+            };
+            let len = u64::from_le_bytes(r.take(8, "simulation size")?.try_into().expect("8 bytes"));
+            let sim_bytes = r.take(len as usize, "simulation state")?;
+            let previous = std::mem::replace(&mut self.values, values);
+            let config = build_config(&self.values, init, self.resources.as_deref());
+            let outcome = (|| -> Result<Run, ModelError> {
+                let config = config?;
+                let mut run = match self.run.take() {
+                    Some(run) if run.config == config && run.init == init => run,
+                    _ => self.start_run(init)?,
+                };
+                run.sim
+                    .restore_state(sim_bytes)
+                    .map_err(|e| ModelError::new(format!("simulation state not restored: {e}")))?;
+                Ok(run)
+            })();
+            match outcome {
+                Ok(run) => Some(run),
+                Err(e) => {
+                    self.values = previous;
+                    return Err(e);
+                }
+            }
+        } else {
+            self.values = values;
+            None
+        };
+        if r.at != bytes.len() {
+            return Err(ModelError::new(format!(
+                "gearbox state has {} trailing bytes",
+                bytes.len() - r.at
+            )));
+        }
+        self.run = restored;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn values() -> Vec<Value> {
+        VARS.iter().map(|v| start_value(&v.spec)).collect()
+    }
+
+    fn init() -> InitialInputs {
+        InitialInputs {
+            speed: table::DEFAULT_SPEED_RAD_S,
+            torque: 11.6,
+            load_torque: 100.0,
+        }
+    }
+
+    #[test]
+    fn start_values_give_the_paper_configuration() {
+        let c = build_config(&values(), init(), None).unwrap();
+        let mut paper = Config::default();
+        paper.boundary.torsion = crate::config::TorsionBoundary::InputHeld;
+        assert!((c.load.input_speed_rpm - 500.0).abs() < 1e-12);
+        paper.load.input_speed_rpm = c.load.input_speed_rpm;
+        assert_eq!(c, paper);
+    }
+
+    #[test]
+    fn bad_values_name_the_variable_value_and_rule() {
+        let mut v = values();
+        let i = table::by_name("shaft.input.length").unwrap().spec.vr as usize;
+        v[i] = Value::Real(-1.0);
+        let c = build_config(&v, init(), None).unwrap();
+        let e = model_error(Gearbox::new(&c).unwrap_err(), "x").to_string();
+        assert!(e.starts_with("shaft.input.length = -1") && e.contains("shaft.input.length_m"), "{e}");
+
+        let mut v = values();
+        let i = table::by_name("shaft.formulation").unwrap().spec.vr as usize;
+        v[i] = Value::String("euler".into());
+        let e = build_config(&v, init(), None).unwrap_err().to_string();
+        assert!(e.starts_with("shaft.formulation = \"euler\" rejected"), "{e}");
+
+        let mut v = values();
+        let i = table::by_name("boundary.torsion").unwrap().spec.vr as usize;
+        v[i] = Value::String("output_held".into());
+        let e = build_config(&v, init(), None).unwrap_err().to_string();
+        assert!(e.contains("boundary.torsion") && e.contains("input_held"), "{e}");
+    }
+
+    #[test]
+    fn te_harmonics_are_trimmed_and_kept() {
+        let mut v = values();
+        let i = table::by_name("stage2.te.amplitude[2]").unwrap().spec.vr as usize;
+        v[i] = Value::Real(1e-6);
+        let c = build_config(&v, init(), None).unwrap();
+        assert_eq!(c.mesh.stage1.te_amplitudes_m, vec![2e-6]);
+        assert_eq!(c.mesh.stage2.te_amplitudes_m, vec![2e-6, 1e-6]);
+        assert_eq!(c.mesh.stage2.te_phases_deg, vec![0.0, 0.0]);
+    }
+}
