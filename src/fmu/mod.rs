@@ -17,7 +17,6 @@
 //! last one shortened).
 
 pub mod description;
-mod engine;
 pub mod exports;
 pub mod table;
 
@@ -28,7 +27,7 @@ use crate::error::Error;
 use crate::fmi::variables::Value;
 use crate::fmi::{CoSimModel, ModelError, Phase, Start, ValueRef, VarType, VariableSpec};
 use crate::gearbox::Gearbox;
-pub use engine::{Outputs, Simulation};
+pub use crate::dynamics::{Outputs, Simulation};
 use table::{Bind, Input, Output, Var, VARS};
 
 /// `modelIdentifier`: the shared library is `binaries/linux64/TwoStageGearbox.so`.
