@@ -71,6 +71,9 @@ fn instantiate(guid: &str) -> (fmi2Component, Box<Log>) {
             fmi2False,
         )
     };
+    // The layer silences panic output process-wide on the first instantiation (an FMU must
+    // not print); give the test harness its messages back.
+    drop(std::panic::take_hook());
     (c, log)
 }
 
@@ -257,9 +260,11 @@ fn reset_repeats_the_first_run() {
     f.init();
     let first = f.run(0.0, 1e-3, 8);
     assert_eq!(unsafe { fmi2Reset(f.c) }, Status::OK);
+    expect_error(f.step(8e-3, 1e-3), &f, "illegal call sequence");
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Status::OK);
     assert_eq!(f.get("stage2.mesh.stiffness"), 2.4e8, "reset restores start values");
     assert_eq!(f.set("stage2.mesh.stiffness", 3e8), Status::OK);
-    f.init();
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, Status::OK);
     assert_eq!(f.run(0.0, 1e-3, 8), first);
 }
 
