@@ -40,7 +40,7 @@ pub const GUID: &str = "{5d2f7c1e-93a4-4b8e-a6f0-2c71e9b4d308}";
 
 /// FNV-1a 64 of the table's names, value references, types, causalities and variabilities
 /// ([`table_fingerprint`]) for which [`GUID`] was made.
-pub const TABLE_FINGERPRINT: u64 = 0;
+pub const TABLE_FINGERPRINT: u64 = 0x2151_a15a_73b4_44f6;
 
 /// FNV-1a 64 over what identifies the interface (see [`TABLE_FINGERPRINT`]).
 pub fn table_fingerprint() -> u64 {
