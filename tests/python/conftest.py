@@ -1,0 +1,40 @@
+"""Fixtures: the packaged FMU (GEARBOX_FMU, else <target>/fmu/TwoStageGearbox.fmu) and the CLI
+(GEARBOX_CLI, else <target>/debug/gearbox). tests/run_all.sh sets both."""
+import os
+import pathlib
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+
+
+@pytest.fixture(scope="session")
+def fmu_path():
+    p = pathlib.Path(os.environ.get("GEARBOX_FMU", TARGET / "fmu" / "TwoStageGearbox.fmu"))
+    assert p.exists(), f"{p} missing: build it with bash build/fmu.sh"
+    return str(p)
+
+
+@pytest.fixture(scope="session")
+def cli_path():
+    p = pathlib.Path(os.environ.get("GEARBOX_CLI", TARGET / "debug" / "gearbox"))
+    assert p.exists(), f"{p} missing: cargo build --bin gearbox"
+    return str(p)
+
+
+@pytest.fixture(scope="session")
+def md(fmu_path):
+    from fmpy import read_model_description
+    return read_model_description(fmu_path)
+
+
+@pytest.fixture(scope="session")
+def unzipdir(fmu_path, tmp_path_factory):
+    from fmpy import extract
+    return extract(fmu_path, unzipdir=str(tmp_path_factory.mktemp("fmu")))
+
+
+@pytest.fixture(scope="session")
+def vr(md):
+    return {v.name: v.valueReference for v in md.modelVariables}

@@ -1,0 +1,191 @@
+"""The packaged FMU in FMPy (validation, simulate_fmu against the Rust CLI, exact call
+sequences with FMU2Slave) and in libcosim (libcosimpy, stepping from a worker thread)."""
+import csv
+import math
+import subprocess
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.fmi2 import FMU2Slave
+from fmpy.util import read_csv
+from fmpy.validation import validate_fmu
+
+SPEED = 500.0 * math.pi / 30.0  # rad/s
+FORCES = ["stage1.meshForce", "stage2.meshForce"]
+WATCH = FORCES + ["stage1.transmissionError", "drive.inputTorque", "bearing[3].force.y",
+                  "bearing[6].acceleration.z", "shaft.output.angle"]
+
+
+def test_validate_fmu_reports_no_problem(fmu_path):
+    assert validate_fmu(fmu_path) == []
+
+
+def test_model_description_basics(md):
+    assert md.fmiVersion == "2.0"
+    assert md.coSimulation.modelIdentifier == "TwoStageGearbox"
+    assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
+    causality = [v.causality for v in md.modelVariables]
+    assert (causality.count("parameter"), causality.count("input"), causality.count("output")) == (99, 3, 38)
+    speed = next(v for v in md.modelVariables if v.name == "input.speed")
+    assert speed.unit == "rad/s" and speed.displayUnit == "rpm"
+
+
+def input_csv(path, stop):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["time", "input.speed", "input.torque", "output.loadTorque"])
+        w.writerow([0.0, SPEED, 11.6, 100.0])
+        w.writerow([stop, SPEED, 11.6, 100.0])
+    return read_csv(str(path))
+
+
+def test_simulate_fmu_matches_the_cli(fmu_path, cli_path, tmp_path):
+    stop = 0.05
+    inputs = input_csv(tmp_path / "in.csv", stop)
+    r = simulate_fmu(fmu_path, stop_time=stop, output_interval=1e-3, input=inputs, output=FORCES)
+    out = tmp_path / "cli.csv"
+    subprocess.run([cli_path, "simulate", "--set", "boundary.torsion=input_held", "--speed-rpm", "500",
+                    "--output-torque", "100", "--duration", str(stop), "--discard", "0",
+                    "--csv", str(out), "--json"], check=True, stdout=subprocess.DEVNULL)
+    cli = {}
+    with open(out) as f:
+        for row in csv.DictReader(f):
+            t = float(row["time_s"])
+            k = round(t * 1000)
+            if abs(t - k * 1e-3) < 1e-9:
+                cli[k] = (float(row["stage1_mesh_force_n"]), float(row["stage2_mesh_force_n"]))
+    compared = 0
+    for t, f1, f2 in zip(r["time"], r["stage1.meshForce"], r["stage2.meshForce"]):
+        k = round(t * 1000)
+        if k in cli:
+            c1, c2 = cli[k]
+            assert f1 == pytest.approx(c1, rel=1e-6, abs=1e-6), f"stage 1 at t = {t}"
+            assert f2 == pytest.approx(c2, rel=1e-6, abs=1e-6), f"stage 2 at t = {t}"
+            compared += 1
+    assert compared >= 45, f"only {compared} common samples"
+
+
+def test_steps_h_and_h_over_2_agree(fmu_path):
+    a = simulate_fmu(fmu_path, stop_time=0.02, output_interval=1e-3, output=FORCES)
+    b = simulate_fmu(fmu_path, stop_time=0.02, output_interval=5e-4, output=FORCES)
+    for name in FORCES:
+        np.testing.assert_allclose(b[name][::2], a[name], rtol=1e-8, atol=1e-6)
+
+
+class Slave:
+    """FMU2Slave with the set-up every test needs."""
+
+    def __init__(self, md, unzipdir, vr, name="gb", guid=None):
+        self.vr = vr
+        self.f = FMU2Slave(guid=guid or md.guid, unzipDirectory=unzipdir,
+                           modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        self.f.instantiate()
+
+    def init(self):
+        self.f.setupExperiment(startTime=0.0)
+        self.f.enterInitializationMode()
+        self.f.exitInitializationMode()
+
+    def run(self, t0, n, h=1e-3):
+        rows = []
+        refs = [self.vr[x] for x in WATCH]
+        for i in range(n):
+            t = t0 + i * h
+            self.f.setReal([self.vr["output.loadTorque"]], [100.0 + 200.0 * t])
+            self.f.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            rows.append(self.f.getReal(refs))
+        return rows
+
+    def close(self):
+        self.f.terminate()
+        self.f.freeInstance()
+
+
+def test_two_instances_in_one_process_agree(md, unzipdir, vr):
+    a, b = Slave(md, unzipdir, vr, "a"), Slave(md, unzipdir, vr, "b")
+    a.init()
+    b.init()
+    ra, rb = [], []
+    for i in range(10):
+        ra += a.run(i * 1e-3, 1)
+        rb += b.run(i * 1e-3, 1)
+    assert ra == rb
+    a.close()
+    b.close()
+
+
+def test_get_set_state_and_serialisation_replay(md, unzipdir, vr):
+    a = Slave(md, unzipdir, vr, "a")
+    a.init()
+    a.run(0.0, 5)
+    s = a.f.getFMUstate()
+    first = a.run(5e-3, 10)
+    a.f.setFMUstate(s)
+    assert a.run(5e-3, 10) == first
+    blob = a.f.serializeFMUstate(s)
+    a.f.freeFMUstate(s)
+    fresh = Slave(md, unzipdir, vr, "fresh")
+    s2 = fresh.f.deSerializeFMUstate(blob)
+    fresh.f.setFMUstate(s2)
+    fresh.f.freeFMUstate(s2)
+    assert fresh.run(5e-3, 10) == first
+    a.close()
+    fresh.close()
+
+
+def test_reset_repeats_the_run(md, unzipdir, vr):
+    a = Slave(md, unzipdir, vr)
+    a.init()
+    first = a.run(0.0, 10)
+    a.f.reset()
+    a.init()
+    assert a.run(0.0, 10) == first
+    a.close()
+
+
+def test_fixed_parameter_after_initialisation_is_refused(md, unzipdir, vr):
+    a = Slave(md, unzipdir, vr)
+    a.f.setReal([vr["stage1.mesh.stiffness"]], [3e8])
+    a.init()
+    with pytest.raises(Exception):
+        a.f.setReal([vr["stage1.mesh.stiffness"]], [2e8])
+    assert a.f.getReal([vr["stage1.mesh.stiffness"]]) == [3e8]
+    a.close()
+
+
+def test_wrong_communication_point_is_refused(md, unzipdir, vr):
+    a = Slave(md, unzipdir, vr)
+    a.init()
+    a.run(0.0, 2)
+    with pytest.raises(Exception):
+        a.f.doStep(currentCommunicationPoint=0.5, communicationStepSize=1e-3)
+    a.f.doStep(currentCommunicationPoint=2e-3, communicationStepSize=1e-3)
+    a.close()
+
+
+def test_wrong_guid_fails_instantiation(md, unzipdir, vr):
+    with pytest.raises(Exception):
+        Slave(md, unzipdir, vr, guid="{00000000-0000-0000-0000-000000000000}")
+
+
+def test_libcosim_runs_it_with_the_same_results(md, fmu_path, unzipdir, vr):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    n = 20
+    ex = CosimExecution.from_step_size(step_size=1_000_000)  # 1 ms in ns
+    idx = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=fmu_path, instance_name="gb"))
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(observer=obs)
+    assert ex.step(step_count=n)
+    got = obs.last_real_values(slave_index=idx, variable_references=[vr[x] for x in FORCES])
+
+    ref = Slave(md, unzipdir, vr)
+    ref.init()
+    for i in range(n):
+        ref.f.doStep(currentCommunicationPoint=i * 1e-3, communicationStepSize=1e-3)
+    want = ref.f.getReal([vr[x] for x in FORCES])
+    ref.close()
+    assert got == pytest.approx(want, rel=1e-9)
