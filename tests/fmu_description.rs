@@ -4,7 +4,9 @@
 
 use std::path::PathBuf;
 
-use gearbox::fmu::{description, table, table_fingerprint, GUID, MODEL_IDENTIFIER, TABLE_FINGERPRINT};
+use gearbox::fmu::{
+    description, table, table_fingerprint, GUID, MODEL_IDENTIFIER, TABLE_FINGERPRINT,
+};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -35,8 +37,14 @@ fn committed_model_description_is_the_generated_one() {
 fn readme_variable_table_is_the_generated_one() {
     let path = root().join("README.md");
     let text = std::fs::read_to_string(&path).unwrap();
-    let (begin, end) = ("<!-- fmu-variables:begin -->\n", "<!-- fmu-variables:end -->");
-    let i = text.find(begin).expect("README has the fmu-variables markers") + begin.len();
+    let (begin, end) = (
+        "<!-- fmu-variables:begin -->\n",
+        "<!-- fmu-variables:end -->",
+    );
+    let i = text
+        .find(begin)
+        .expect("README has the fmu-variables markers")
+        + begin.len();
     let j = text[i..].find(end).expect("end marker") + i;
     let generated = description::markdown_table();
     if bless() && text[i..j] != generated {
@@ -68,7 +76,10 @@ fn attr(xml: &str, tag: &str, name: &str) -> String {
             quick_xml::events::Event::Start(e) | quick_xml::events::Event::Empty(e)
                 if e.name().as_ref() == tag =>
             {
-                let a = e.try_get_attribute(name).unwrap().expect("attribute present");
+                let a = e
+                    .try_get_attribute(name)
+                    .unwrap()
+                    .expect("attribute present");
                 return a.value.to_string();
             }
             quick_xml::events::Event::Eof => panic!("no <{tag}>"),
@@ -82,10 +93,22 @@ fn model_description_content() {
     let xml = description::model_description();
     assert_eq!(attr(&xml, "fmiModelDescription", "guid"), GUID);
     assert_eq!(attr(&xml, "fmiModelDescription", "fmiVersion"), "2.0");
-    assert_eq!(attr(&xml, "fmiModelDescription", "variableNamingConvention"), "structured");
-    assert_eq!(attr(&xml, "fmiModelDescription", "numberOfEventIndicators"), "0");
-    assert_eq!(attr(&xml, "CoSimulation", "modelIdentifier"), MODEL_IDENTIFIER);
-    assert_eq!(attr(&xml, "CoSimulation", "canNotUseMemoryManagementFunctions"), "true");
+    assert_eq!(
+        attr(&xml, "fmiModelDescription", "variableNamingConvention"),
+        "structured"
+    );
+    assert_eq!(
+        attr(&xml, "fmiModelDescription", "numberOfEventIndicators"),
+        "0"
+    );
+    assert_eq!(
+        attr(&xml, "CoSimulation", "modelIdentifier"),
+        MODEL_IDENTIFIER
+    );
+    assert_eq!(
+        attr(&xml, "CoSimulation", "canNotUseMemoryManagementFunctions"),
+        "true"
+    );
     assert_eq!(attr(&xml, "DefaultExperiment", "stopTime"), "1.2");
     assert_eq!(attr(&xml, "DefaultExperiment", "stepSize"), "0.001");
     // rpm on rad/s.
@@ -94,7 +117,11 @@ fn model_description_content() {
     let defined: Vec<&str> = description::used_units().iter().map(|u| u.name).collect();
     for v in table::VARS.iter() {
         if let Some(u) = v.spec.unit {
-            assert!(defined.contains(&u), "unit {u} of {} is not defined", v.spec.name);
+            assert!(
+                defined.contains(&u),
+                "unit {u} of {} is not defined",
+                v.spec.name
+            );
             assert!(xml.contains(&format!(r#"<Unit name="{u}">"#)));
         }
     }
@@ -103,7 +130,13 @@ fn model_description_content() {
     let (p, i, o) = table::counts();
     assert_eq!((p, i, o), (99, 3, 38));
     let section = |tag: &str| {
-        xml.split(&format!("<{tag}>")).nth(1).unwrap().split(&format!("</{tag}>")).next().unwrap().to_string()
+        xml.split(&format!("<{tag}>"))
+            .nth(1)
+            .unwrap()
+            .split(&format!("</{tag}>"))
+            .next()
+            .unwrap()
+            .to_string()
     };
     assert_eq!(section("Outputs").matches("<Unknown ").count(), o);
     assert_eq!(section("InitialUnknowns").matches("<Unknown ").count(), o);
@@ -113,7 +146,11 @@ fn model_description_content() {
 fn documentation_lists_every_variable() {
     let html = description::documentation_html();
     for v in table::VARS.iter() {
-        assert!(html.contains(&format!("<code>{}</code>", v.spec.name)), "{}", v.spec.name);
+        assert!(
+            html.contains(&format!("<code>{}</code>", v.spec.name)),
+            "{}",
+            v.spec.name
+        );
     }
     assert!(html.contains("stop 1.2 s"));
 }

@@ -15,15 +15,40 @@ use gearbox::fmi::types::*;
 use gearbox::fmu::table::by_name;
 
 const NAMES: [&str; 34] = [
-    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate",
-    "fmi2FreeInstance", "fmi2SetupExperiment", "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset", "fmi2GetReal", "fmi2GetInteger",
-    "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean",
-    "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives", "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus",
-    "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
 ];
 
 /// The library to test, extracted when it comes from an .fmu.
@@ -42,10 +67,20 @@ fn library() -> PathBuf {
             ]
         );
         let mut xml = String::new();
-        zip.by_name("modelDescription.xml").unwrap().read_to_string(&mut xml).unwrap();
-        assert_eq!(xml, gearbox::fmu::description::model_description(), "packed XML is current");
+        zip.by_name("modelDescription.xml")
+            .unwrap()
+            .read_to_string(&mut xml)
+            .unwrap();
+        assert_eq!(
+            xml,
+            gearbox::fmu::description::model_description(),
+            "packed XML is current"
+        );
         let mut so = Vec::new();
-        zip.by_name("binaries/linux64/TwoStageGearbox.so").unwrap().read_to_end(&mut so).unwrap();
+        zip.by_name("binaries/linux64/TwoStageGearbox.so")
+            .unwrap()
+            .read_to_end(&mut so)
+            .unwrap();
         let dir = std::env::temp_dir().join(format!("gearbox_fmu_dlopen_{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("TwoStageGearbox.so");
@@ -55,7 +90,11 @@ fn library() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
     let profile_dir = exe.parent().unwrap().parent().unwrap();
     let so = profile_dir.join("libgearbox.so");
-    assert!(so.exists(), "{} missing (cargo builds the cdylib with the tests)", so.display());
+    assert!(
+        so.exists(),
+        "{} missing (cargo builds the cdylib with the tests)",
+        so.display()
+    );
     so
 }
 
@@ -67,7 +106,11 @@ fn exports_exactly_the_34_fmi2_functions() {
         .arg(&so)
         .output()
         .expect("nm (binutils) runs");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let mut defined: Vec<String> = String::from_utf8(out.stdout)
         .unwrap()
         .lines()
@@ -116,7 +159,8 @@ type GetReal = unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut f64) 
 type Free = unsafe extern "C" fn(fmi2Component);
 type Str = unsafe extern "C" fn() -> *const c_char;
 
-unsafe extern "C" fn quiet(_: *mut c_void, _: fmi2String, _: Status, _: fmi2String, _: fmi2String) {}
+unsafe extern "C" fn quiet(_: *mut c_void, _: fmi2String, _: Status, _: fmi2String, _: fmi2String) {
+}
 type VariadicLogger =
     unsafe extern "C" fn(*mut c_void, fmi2String, Status, fmi2String, fmi2String, ...);
 type FixedLogger = unsafe extern "C" fn(*mut c_void, fmi2String, Status, fmi2String, fmi2String);
@@ -159,10 +203,26 @@ fn dlopen_instantiate_with_the_xml_guid_and_step() {
             componentEnvironment: std::ptr::null_mut(),
         };
         let wrong = c"{00000000-0000-0000-0000-000000000000}";
-        let c = inst(c"x".as_ptr(), fmi2CoSimulation, wrong.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        let c = inst(
+            c"x".as_ptr(),
+            fmi2CoSimulation,
+            wrong.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(c.is_null(), "a wrong GUID is refused");
         let guid = CString::new(committed_guid()).unwrap();
-        let c = inst(c"x".as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        let c = inst(
+            c"x".as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(!c.is_null(), "the committed XML's GUID is the binary's");
         assert_eq!(setup(c, 0, 0.0, 0.0, 0, 0.0), Status::OK);
         assert_eq!(enter(c), Status::OK);

@@ -26,7 +26,9 @@ unsafe extern "C" fn record(
     message: fmi2String,
 ) {
     let log = unsafe { &*env.cast::<Log>() };
-    let text = unsafe { CStr::from_ptr(message) }.to_string_lossy().replace("%%", "%");
+    let text = unsafe { CStr::from_ptr(message) }
+        .to_string_lossy()
+        .replace("%%", "%");
     log.0.lock().unwrap().push(text);
 }
 
@@ -44,7 +46,10 @@ struct Fmu {
 unsafe impl Send for Fmu {}
 
 fn vr(name: &str) -> u32 {
-    by_name(name).unwrap_or_else(|| panic!("no variable {name}")).spec.vr
+    by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .spec
+        .vr
 }
 
 fn instantiate(guid: &str) -> (fmi2Component, Box<Log>) {
@@ -84,12 +89,31 @@ impl Fmu {
         Fmu { c, log }
     }
     fn last(&self) -> String {
-        self.log.0.lock().unwrap().last().cloned().unwrap_or_default()
+        self.log
+            .0
+            .lock()
+            .unwrap()
+            .last()
+            .cloned()
+            .unwrap_or_default()
     }
     fn init(&self) {
-        assert_eq!(unsafe { fmi2SetupExperiment(self.c, fmi2False, 0.0, 0.0, fmi2False, 0.0) }, Status::OK);
-        assert_eq!(unsafe { fmi2EnterInitializationMode(self.c) }, Status::OK, "{}", self.last());
-        assert_eq!(unsafe { fmi2ExitInitializationMode(self.c) }, Status::OK, "{}", self.last());
+        assert_eq!(
+            unsafe { fmi2SetupExperiment(self.c, fmi2False, 0.0, 0.0, fmi2False, 0.0) },
+            Status::OK
+        );
+        assert_eq!(
+            unsafe { fmi2EnterInitializationMode(self.c) },
+            Status::OK,
+            "{}",
+            self.last()
+        );
+        assert_eq!(
+            unsafe { fmi2ExitInitializationMode(self.c) },
+            Status::OK,
+            "{}",
+            self.last()
+        );
     }
     fn set(&self, name: &str, x: f64) -> Status {
         let r = vr(name);
@@ -108,13 +132,23 @@ impl Fmu {
     fn get(&self, name: &str) -> f64 {
         let r = vr(name);
         let mut x = f64::NAN;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &r, 1, &mut x) }, Status::OK, "{}", self.last());
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, &r, 1, &mut x) },
+            Status::OK,
+            "{}",
+            self.last()
+        );
         x
     }
     fn get_bool(&self, name: &str) -> bool {
         let r = vr(name);
         let mut b = -1;
-        assert_eq!(unsafe { fmi2GetBoolean(self.c, &r, 1, &mut b) }, Status::OK, "{}", self.last());
+        assert_eq!(
+            unsafe { fmi2GetBoolean(self.c, &r, 1, &mut b) },
+            Status::OK,
+            "{}",
+            self.last()
+        );
         b != 0
     }
     fn step(&self, t: f64, h: f64) -> Status {
@@ -136,7 +170,9 @@ impl Fmu {
                 assert_eq!(self.step(t, h), Status::OK, "{}", self.last());
                 let mut out = vec![0.0; outputs.len()];
                 assert_eq!(
-                    unsafe { fmi2GetReal(self.c, outputs.as_ptr(), outputs.len(), out.as_mut_ptr()) },
+                    unsafe {
+                        fmi2GetReal(self.c, outputs.as_ptr(), outputs.len(), out.as_mut_ptr())
+                    },
                     Status::OK
                 );
                 out.iter().map(|x| x.to_bits()).collect()
@@ -145,14 +181,25 @@ impl Fmu {
     }
     fn get_state(&self) -> fmi2FMUstate {
         let mut s: fmi2FMUstate = ptr::null_mut();
-        assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, Status::OK, "{}", self.last());
+        assert_eq!(
+            unsafe { fmi2GetFMUstate(self.c, &mut s) },
+            Status::OK,
+            "{}",
+            self.last()
+        );
         s
     }
     fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let mut n = 0usize;
-        assert_eq!(unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) }, Status::OK);
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) },
+            Status::OK
+        );
         let mut buf = vec![0u8; n];
-        assert_eq!(unsafe { fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr().cast(), n) }, Status::OK);
+        assert_eq!(
+            unsafe { fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr().cast(), n) },
+            Status::OK
+        );
         buf
     }
 }
@@ -164,8 +211,17 @@ impl Drop for Fmu {
 }
 
 fn expect_error(status: Status, fmu: &Fmu, needle: &str) {
-    assert_eq!(status, Status::Error, "expected fmi2Error; log: {}", fmu.last());
-    assert!(fmu.last().contains(needle), "log line {:?} lacks {needle:?}", fmu.last());
+    assert_eq!(
+        status,
+        Status::Error,
+        "expected fmi2Error; log: {}",
+        fmu.last()
+    );
+    assert!(
+        fmu.last().contains(needle),
+        "log line {:?} lacks {needle:?}",
+        fmu.last()
+    );
 }
 
 #[test]
@@ -173,7 +229,10 @@ fn paper_operating_point_runs_in_speed_drive() {
     let f = Fmu::new();
     f.init();
     let w = f.get("input.speed");
-    assert!((w * 30.0 / std::f64::consts::PI - 500.0).abs() < 1e-9, "500 rpm start");
+    assert!(
+        (w * 30.0 / std::f64::consts::PI - 500.0).abs() < 1e-9,
+        "500 rpm start"
+    );
     for i in 0..20 {
         assert_eq!(f.step(i as f64 * 1e-3, 1e-3), Status::OK, "{}", f.last());
     }
@@ -183,14 +242,22 @@ fn paper_operating_point_runs_in_speed_drive() {
     // Quasi-static level: input torque ~ 100 N m / ratio, mesh forces compressive, of the
     // order of the static ones (torque / base radius).
     let tin = f.get("drive.inputTorque");
-    assert!((tin - 100.0 / ratio).abs() < 0.5 * 100.0 / ratio, "input torque {tin}");
+    assert!(
+        (tin - 100.0 / ratio).abs() < 0.5 * 100.0 / ratio,
+        "input torque {tin}"
+    );
     let rb1 = 0.5 * 1.5e-3 * 36.0 * 20f64.to_radians().cos();
     let f1 = f.get("stage1.meshForce");
-    assert!(f1 > 0.3 * tin / rb1 && f1 < 3.0 * tin / rb1, "stage 1 force {f1}");
+    assert!(
+        f1 > 0.3 * tin / rb1 && f1 < 3.0 * tin / rb1,
+        "stage 1 force {f1}"
+    );
     assert!(f.get("stage2.meshForce") > f1, "stage 2 carries more force");
     assert!(f.get("stage1.meshStiffness") > 1e8);
     assert!(!f.get_bool("mesh.contactLoss"));
-    let b = f.get("bearing[1].force.y").hypot(f.get("bearing[1].force.z"));
+    let b = f
+        .get("bearing[1].force.y")
+        .hypot(f.get("bearing[1].force.z"));
     assert!(b > 0.0 && b.is_finite());
 }
 
@@ -203,7 +270,11 @@ fn parameters_are_fixed_after_initialisation_and_named_in_errors() {
     expect_error(f.set_int("shaft.input.elements", 10), &f, "fixed parameter");
     expect_error(f.set_str("drive", "torque"), &f, "fixed parameter");
     assert_eq!(f.get("stage1.mesh.stiffness"), 3e8, "unchanged");
-    assert_eq!(f.set("output.loadTorque", 80.0), Status::OK, "inputs stay settable");
+    assert_eq!(
+        f.set("output.loadTorque", 80.0),
+        Status::OK,
+        "inputs stay settable"
+    );
     // An output can never be set.
     expect_error(f.set("stage1.meshForce", 1.0), &f, "output");
 }
@@ -211,21 +282,37 @@ fn parameters_are_fixed_after_initialisation_and_named_in_errors() {
 #[test]
 fn invalid_configuration_fails_initialisation_naming_variable_value_and_rule() {
     let f = Fmu::new();
-    assert_eq!(f.set("shaft.input.length", 0.0), Status::OK, "min is inclusive");
+    assert_eq!(
+        f.set("shaft.input.length", 0.0),
+        Status::OK,
+        "min is inclusive"
+    );
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Status::OK);
-    expect_error(unsafe { fmi2ExitInitializationMode(f.c) }, &f, "shaft.input.length = 0");
+    expect_error(
+        unsafe { fmi2ExitInitializationMode(f.c) },
+        &f,
+        "shaft.input.length = 0",
+    );
     assert!(f.last().contains("> 0"), "{}", f.last());
 
     let f = Fmu::new();
     expect_error(f.set("mesh.phaseAngle", 10.0), &f, "below min");
     assert_eq!(f.set_str("boundary.torsion", "output_held"), Status::OK);
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Status::OK);
-    expect_error(unsafe { fmi2ExitInitializationMode(f.c) }, &f, "boundary.torsion = \"output_held\"");
+    expect_error(
+        unsafe { fmi2ExitInitializationMode(f.c) },
+        &f,
+        "boundary.torsion = \"output_held\"",
+    );
 
     let f = Fmu::new();
     assert_eq!(f.set_str("drive", "fast"), Status::OK);
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Status::OK);
-    expect_error(unsafe { fmi2ExitInitializationMode(f.c) }, &f, "drive = \"fast\"");
+    expect_error(
+        unsafe { fmi2ExitInitializationMode(f.c) },
+        &f,
+        "drive = \"fast\"",
+    );
 }
 
 #[test]
@@ -243,7 +330,11 @@ fn call_sequences_outside_the_state_table_are_refused() {
     expect_error(f.step(1e-3, 1e-3), &f, "illegal call sequence");
     assert_eq!(unsafe { fmi2Reset(f.c) }, Status::OK);
     f.init();
-    assert_eq!(f.step(0.0, 1e-3), Status::OK, "after reset the clock starts at 0");
+    assert_eq!(
+        f.step(0.0, 1e-3),
+        Status::OK,
+        "after reset the clock starts at 0"
+    );
 }
 
 #[test]
@@ -262,7 +353,11 @@ fn reset_repeats_the_first_run() {
     assert_eq!(unsafe { fmi2Reset(f.c) }, Status::OK);
     expect_error(f.step(8e-3, 1e-3), &f, "illegal call sequence");
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Status::OK);
-    assert_eq!(f.get("stage2.mesh.stiffness"), 2.4e8, "reset restores start values");
+    assert_eq!(
+        f.get("stage2.mesh.stiffness"),
+        2.4e8,
+        "reset restores start values"
+    );
     assert_eq!(f.set("stage2.mesh.stiffness", 3e8), Status::OK);
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, Status::OK);
     assert_eq!(f.run(0.0, 1e-3, 8), first);
@@ -276,7 +371,12 @@ fn fmu_state_replays_bit_for_bit_in_place_and_serialised() {
     let s = a.get_state();
     let bytes = a.serialize(s);
     let tail = a.run(3e-3, 1e-3, 5);
-    assert_eq!(unsafe { fmi2SetFMUstate(a.c, s) }, Status::OK, "{}", a.last());
+    assert_eq!(
+        unsafe { fmi2SetFMUstate(a.c, s) },
+        Status::OK,
+        "{}",
+        a.last()
+    );
     assert_eq!(a.run(3e-3, 1e-3, 5), tail, "get/set state replays");
 
     // Into a fresh instance straight after instantiation (no initialisation).
@@ -288,8 +388,17 @@ fn fmu_state_replays_bit_for_bit_in_place_and_serialised() {
         "{}",
         b.last()
     );
-    assert_eq!(unsafe { fmi2SetFMUstate(b.c, s2) }, Status::OK, "{}", b.last());
-    assert_eq!(b.run(3e-3, 1e-3, 5), tail, "serialised state replays in another instance");
+    assert_eq!(
+        unsafe { fmi2SetFMUstate(b.c, s2) },
+        Status::OK,
+        "{}",
+        b.last()
+    );
+    assert_eq!(
+        b.run(3e-3, 1e-3, 5),
+        tail,
+        "serialised state replays in another instance"
+    );
 
     // A damaged state is refused and changes nothing.
     let mut bad = bytes.clone();
@@ -320,7 +429,9 @@ fn two_instances_and_another_thread_give_identical_results() {
     // Instantiated here, stepped on a worker thread (as libcosim does).
     let c = Fmu::new();
     c.init();
-    let rc = std::thread::spawn(move || c.run(0.0, 1e-3, 6)).join().unwrap();
+    let rc = std::thread::spawn(move || c.run(0.0, 1e-3, 6))
+        .join()
+        .unwrap();
     assert_eq!(rc, ra);
 }
 
@@ -337,9 +448,17 @@ fn communication_steps_h_and_h_over_2_agree() {
         assert_eq!(b.step(t, h / 2.0), Status::OK);
         assert_eq!(b.step(t + h / 2.0, h / 2.0), Status::OK);
     }
-    for name in ["stage1.meshForce", "stage2.meshForce", "drive.inputTorque", "bearing[4].force.y"] {
+    for name in [
+        "stage1.meshForce",
+        "stage2.meshForce",
+        "drive.inputTorque",
+        "bearing[4].force.y",
+    ] {
         let (x, y) = (a.get(name), b.get(name));
-        assert!((x - y).abs() <= 1e-8 * x.abs().max(1.0), "{name}: {x} vs {y}");
+        assert!(
+            (x - y).abs() <= 1e-8 * x.abs().max(1.0),
+            "{name}: {x} vs {y}"
+        );
     }
     // A step that is not a multiple of the internal step: integrated exactly to t + h.
     assert_eq!(a.step(5.0 * h, 1.234e-4), Status::OK, "{}", a.last());
@@ -357,7 +476,10 @@ fn torque_drive_integrates_the_input_speed() {
     }
     assert_eq!(f.get("drive.inputTorque"), 11.6, "the applied input torque");
     let w = f.get("shaft.input.speed");
-    assert!((w - w0).abs() < 0.1 * w0, "balanced torques keep about the initial speed: {w}");
+    assert!(
+        (w - w0).abs() < 0.1 * w0,
+        "balanced torques keep about the initial speed: {w}"
+    );
     // More input torque accelerates the input shaft.
     assert_eq!(f.set("input.torque", 30.0), Status::OK);
     for i in 10..30 {

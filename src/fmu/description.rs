@@ -32,7 +32,14 @@ pub struct UnitDef {
 }
 
 const fn u(name: &'static str, kg: i32, m: i32, s: i32, rad: i32, factor: f64) -> UnitDef {
-    UnitDef { name, kg, m, s, rad, factor }
+    UnitDef {
+        name,
+        kg,
+        m,
+        s,
+        rad,
+        factor,
+    }
 }
 
 /// Every unit the table may use.
@@ -91,7 +98,10 @@ pub fn model_description() -> String {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     let written: io::Result<()> = (|| {
         w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-        let tool = format!("gearbox {} (Rust, generated from src/fmu/table.rs)", env!("CARGO_PKG_VERSION"));
+        let tool = format!(
+            "gearbox {} (Rust, generated from src/fmu/table.rs)",
+            env!("CARGO_PKG_VERSION")
+        );
         w.create_element("fmiModelDescription")
             .with_attribute(("fmiVersion", "2.0"))
             .with_attribute(("modelName", MODEL_IDENTIFIER))
@@ -116,36 +126,40 @@ pub fn model_description() -> String {
                     .with_attribute(("canSerializeFMUstate", "true"))
                     .with_attribute(("providesDirectionalDerivative", "false"))
                     .write_empty()?;
-                w.create_element("UnitDefinitions").write_inner_content(|w| {
-                    for d in used_units() {
-                        let mut base = Vec::new();
-                        for (k, x) in [("kg", d.kg), ("m", d.m), ("s", d.s), ("rad", d.rad)] {
-                            if x != 0 {
-                                base.push((k, x.to_string()));
+                w.create_element("UnitDefinitions")
+                    .write_inner_content(|w| {
+                        for d in used_units() {
+                            let mut base = Vec::new();
+                            for (k, x) in [("kg", d.kg), ("m", d.m), ("s", d.s), ("rad", d.rad)] {
+                                if x != 0 {
+                                    base.push((k, x.to_string()));
+                                }
                             }
+                            if d.factor != 1.0 {
+                                base.push(("factor", real_text(d.factor)));
+                            }
+                            w.create_element("Unit")
+                                .with_attribute(("name", d.name))
+                                .write_inner_content(|w| {
+                                    let mut e = w.create_element("BaseUnit");
+                                    for (k, x) in &base {
+                                        e = e.with_attribute((*k, x.as_str()));
+                                    }
+                                    e.write_empty()?;
+                                    if d.name == "rad/s" {
+                                        w.create_element("DisplayUnit")
+                                            .with_attribute(("name", "rpm"))
+                                            .with_attribute((
+                                                "factor",
+                                                real_text(RPM_PER_RAD_S).as_str(),
+                                            ))
+                                            .write_empty()?;
+                                    }
+                                    Ok(())
+                                })?;
                         }
-                        if d.factor != 1.0 {
-                            base.push(("factor", real_text(d.factor)));
-                        }
-                        w.create_element("Unit")
-                            .with_attribute(("name", d.name))
-                            .write_inner_content(|w| {
-                                let mut e = w.create_element("BaseUnit");
-                                for (k, x) in &base {
-                                    e = e.with_attribute((*k, x.as_str()));
-                                }
-                                e.write_empty()?;
-                                if d.name == "rad/s" {
-                                    w.create_element("DisplayUnit")
-                                        .with_attribute(("name", "rpm"))
-                                        .with_attribute(("factor", real_text(RPM_PER_RAD_S).as_str()))
-                                        .write_empty()?;
-                                }
-                                Ok(())
-                            })?;
-                    }
-                    Ok(())
-                })?;
+                        Ok(())
+                    })?;
                 embed(w, &xml::log_categories(&LOG_CATEGORIES))?;
                 w.create_element("DefaultExperiment")
                     .with_attribute(("startTime", real_text(DEFAULT_START_S).as_str()))
@@ -191,10 +205,12 @@ pub fn markdown_table() -> String {
             sp.causality.name(),
             sp.variability.name(),
             sp.var_type.name(),
-            sp.unit.map(|u| match sp.display_unit {
-                Some(d) => format!("{u} ({d})"),
-                None => u.to_string(),
-            }).unwrap_or_default(),
+            sp.unit
+                .map(|u| match sp.display_unit {
+                    Some(d) => format!("{u} ({d})"),
+                    None => u.to_string(),
+                })
+                .unwrap_or_default(),
             start_text(sp.start),
             bound_text(sp.min),
             bound_text(sp.max),
@@ -216,7 +232,9 @@ pub fn documentation_html() -> String {
     s.push_str(&format!("<title>{MODEL_IDENTIFIER} FMU</title>\n"));
     s.push_str("<style>body{font-family:sans-serif;max-width:80em;margin:auto}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;text-align:left}</style>\n");
     s.push_str("</head>\n<body>\n");
-    s.push_str(&format!("<h1>{MODEL_IDENTIFIER}: two-stage spur gear transmission (FMI 2.0 Co-Simulation)</h1>\n"));
+    s.push_str(&format!(
+        "<h1>{MODEL_IDENTIFIER}: two-stage spur gear transmission (FMI 2.0 Co-Simulation)</h1>\n"
+    ));
     s.push_str(&format!("<p>{}</p>\n", esc(MODEL_SUMMARY)));
     s.push_str(&format!(
         "<p>GUID <code>{GUID}</code>, version {}. {p} parameters (all fixed: they are written onto the \

@@ -23,11 +23,11 @@ pub mod table;
 use std::path::{Path, PathBuf};
 
 use crate::config::{Config, Drive};
+pub use crate::dynamics::{Outputs, Simulation};
 use crate::error::Error;
 use crate::fmi::variables::Value;
 use crate::fmi::{CoSimModel, ModelError, Phase, Start, ValueRef, VarType, VariableSpec};
 use crate::gearbox::Gearbox;
-pub use crate::dynamics::{Outputs, Simulation};
 use table::{Bind, Input, Output, Var, VARS};
 
 /// `modelIdentifier`: the shared library is `binaries/linux64/TwoStageGearbox.so`.
@@ -169,8 +169,11 @@ pub fn build_config(
     init: InitialInputs,
     resources: Option<&Path>,
 ) -> Result<Config, ModelError> {
+    // (`key=value` override, its variable, the value as the user gave it)
     let mut sets: Vec<(String, &'static Var, String)> = Vec::new();
-    let mut arrays: Vec<(&'static str, Vec<(usize, &'static Var, &Value)>)> = Vec::new();
+    // array key -> its (element index, variable, value)
+    type Elements<'v> = Vec<(usize, &'static Var, &'v Value)>;
+    let mut arrays: Vec<(&'static str, Elements)> = Vec::new();
     let mut boundary = "auto".to_string();
     for (var, value) in VARS.iter().zip(values) {
         match var.bind {
@@ -221,8 +224,16 @@ pub fn build_config(
         };
         let mut sorted = items.clone();
         sorted.sort_by_key(|(i, _, _)| *i);
-        let parts: Vec<String> = sorted.iter().take(len).map(|(_, _, v)| toml_text(v)).collect();
-        let shown: Vec<String> = sorted.iter().take(len).map(|(_, _, v)| v.to_string()).collect();
+        let parts: Vec<String> = sorted
+            .iter()
+            .take(len)
+            .map(|(_, _, v)| toml_text(v))
+            .collect();
+        let shown: Vec<String> = sorted
+            .iter()
+            .take(len)
+            .map(|(_, _, v)| v.to_string())
+            .collect();
         sets.push((
             format!("{key}=[{}]", parts.join(", ")),
             sorted[0].1,
@@ -261,12 +272,28 @@ pub fn build_config(
             ))
         }
     };
-    let var_boundary = VARS.iter().find(|v| v.bind == Bind::Boundary).expect("in the table");
-    sets.push((format!("boundary.torsion=\"{torsion}\""), var_boundary, format!("{boundary:?}")));
-    let speed_var = VARS.iter().find(|v| v.bind == Bind::Input(Input::Speed)).expect("in the table");
-    let load_var = VARS.iter().find(|v| v.bind == Bind::Input(Input::LoadTorque)).expect("in the table");
+    let var_boundary = VARS
+        .iter()
+        .find(|v| v.bind == Bind::Boundary)
+        .expect("in the table");
     sets.push((
-        format!("load.input_speed_rpm={:?}", init.speed * 30.0 / std::f64::consts::PI),
+        format!("boundary.torsion=\"{torsion}\""),
+        var_boundary,
+        format!("{boundary:?}"),
+    ));
+    let speed_var = VARS
+        .iter()
+        .find(|v| v.bind == Bind::Input(Input::Speed))
+        .expect("in the table");
+    let load_var = VARS
+        .iter()
+        .find(|v| v.bind == Bind::Input(Input::LoadTorque))
+        .expect("in the table");
+    sets.push((
+        format!(
+            "load.input_speed_rpm={:?}",
+            init.speed * 30.0 / std::f64::consts::PI
+        ),
         speed_var,
         init.speed.to_string(),
     ));
@@ -295,7 +322,11 @@ pub fn build_config(
 impl GearboxFmu {
     /// The configuration the current parameter and input values describe.
     pub fn config(&self) -> Result<Config, ModelError> {
-        build_config(&self.values, self.current_inputs(), self.resources.as_deref())
+        build_config(
+            &self.values,
+            self.current_inputs(),
+            self.resources.as_deref(),
+        )
     }
 
     fn current_inputs(&self) -> InitialInputs {
@@ -343,9 +374,12 @@ impl Run {
     fn apply_inputs(&mut self, values: &[Value]) {
         match self.config.simulation.drive {
             Drive::Speed => self.sim.set_input_speed(input_value(values, Input::Speed)),
-            Drive::Torque => self.sim.set_input_torque(input_value(values, Input::Torque)),
+            Drive::Torque => self
+                .sim
+                .set_input_torque(input_value(values, Input::Torque)),
         }
-        self.sim.set_load_torque(input_value(values, Input::LoadTorque));
+        self.sim
+            .set_load_torque(input_value(values, Input::LoadTorque));
     }
 }
 
@@ -381,22 +415,30 @@ struct Bytes<'a> {
 
 impl<'a> Bytes<'a> {
     fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], ModelError> {
-        let end = self.at.checked_add(n).filter(|&e| e <= self.b.len()).ok_or_else(|| {
-            ModelError::new(format!(
-                "gearbox state truncated: {what} needs {n} bytes at offset {}, {} left",
-                self.at,
-                self.b.len() - self.at
-            ))
-        })?;
+        let end = self
+            .at
+            .checked_add(n)
+            .filter(|&e| e <= self.b.len())
+            .ok_or_else(|| {
+                ModelError::new(format!(
+                    "gearbox state truncated: {what} needs {n} bytes at offset {}, {} left",
+                    self.at,
+                    self.b.len() - self.at
+                ))
+            })?;
         let s = &self.b[self.at..end];
         self.at = end;
         Ok(s)
     }
     fn u32(&mut self, what: &str) -> Result<u32, ModelError> {
-        Ok(u32::from_le_bytes(self.take(4, what)?.try_into().expect("4 bytes")))
+        Ok(u32::from_le_bytes(
+            self.take(4, what)?.try_into().expect("4 bytes"),
+        ))
     }
     fn f64(&mut self, what: &str) -> Result<f64, ModelError> {
-        Ok(f64::from_le_bytes(self.take(8, what)?.try_into().expect("8 bytes")))
+        Ok(f64::from_le_bytes(
+            self.take(8, what)?.try_into().expect("8 bytes"),
+        ))
     }
     fn value(&mut self, what: &str) -> Result<Value, ModelError> {
         Ok(match self.take(1, what)?[0] {
@@ -407,11 +449,16 @@ impl<'a> Bytes<'a> {
                 let n = self.u32(what)? as usize;
                 let s = self.take(n, what)?;
                 Value::String(
-                    String::from_utf8(s.to_vec())
-                        .map_err(|_| ModelError::new(format!("gearbox state: {what} is not UTF-8")))?,
+                    String::from_utf8(s.to_vec()).map_err(|_| {
+                        ModelError::new(format!("gearbox state: {what} is not UTF-8"))
+                    })?,
                 )
             }
-            t => return Err(ModelError::new(format!("gearbox state: {what} has unknown type tag {t}"))),
+            t => {
+                return Err(ModelError::new(format!(
+                    "gearbox state: {what} has unknown type tag {t}"
+                )))
+            }
         })
     }
 }
@@ -443,7 +490,10 @@ impl CoSimModel for GearboxFmu {
     fn set_real(&mut self, vr: ValueRef, value: f64, _phase: Phase) -> Result<(), ModelError> {
         let var = Self::entry(VarType::Real, vr)?;
         if matches!(var.bind, Bind::Output(_)) {
-            return Err(ModelError::new(format!("{} is an output", var.spec.label())));
+            return Err(ModelError::new(format!(
+                "{} is an output",
+                var.spec.label()
+            )));
         }
         self.values[vr as usize] = Value::Real(value);
         Ok(())
@@ -475,7 +525,10 @@ impl CoSimModel for GearboxFmu {
     fn set_boolean(&mut self, vr: ValueRef, value: bool, _phase: Phase) -> Result<(), ModelError> {
         let var = Self::entry(VarType::Boolean, vr)?;
         if matches!(var.bind, Bind::Output(_)) {
-            return Err(ModelError::new(format!("{} is an output", var.spec.label())));
+            return Err(ModelError::new(format!(
+                "{} is an output",
+                var.spec.label()
+            )));
         }
         self.values[vr as usize] = Value::Boolean(value);
         Ok(())
@@ -504,9 +557,12 @@ impl CoSimModel for GearboxFmu {
             .as_mut()
             .ok_or_else(|| ModelError::new("no simulation (not initialised)"))?;
         run.apply_inputs(&self.values);
-        run.sim
-            .advance(h)
-            .map_err(|e| ModelError::new(format!("gearbox simulation failed at t = {} s: {e}", run.sim.time())))
+        run.sim.advance(h).map_err(|e| {
+            ModelError::new(format!(
+                "gearbox simulation failed at t = {} s: {e}",
+                run.sim.time()
+            ))
+        })
     }
 
     fn save_state(&self) -> Vec<u8> {
@@ -565,7 +621,8 @@ impl CoSimModel for GearboxFmu {
                 torque: r.f64("initial torque")?,
                 load_torque: r.f64("initial load torque")?,
             };
-            let len = u64::from_le_bytes(r.take(8, "simulation size")?.try_into().expect("8 bytes"));
+            let len =
+                u64::from_le_bytes(r.take(8, "simulation size")?.try_into().expect("8 bytes"));
             let sim_bytes = r.take(len as usize, "simulation state")?;
             let previous = std::mem::replace(&mut self.values, values);
             let config = build_config(&self.values, init, self.resources.as_deref());
@@ -635,19 +692,28 @@ mod tests {
         v[i] = Value::Real(-1.0);
         let c = build_config(&v, init(), None).unwrap();
         let e = model_error(Gearbox::new(&c).unwrap_err(), "x").to_string();
-        assert!(e.starts_with("shaft.input.length = -1") && e.contains("shaft.input.length_m"), "{e}");
+        assert!(
+            e.starts_with("shaft.input.length = -1") && e.contains("shaft.input.length_m"),
+            "{e}"
+        );
 
         let mut v = values();
         let i = table::by_name("shaft.formulation").unwrap().spec.vr as usize;
         v[i] = Value::String("euler".into());
         let e = build_config(&v, init(), None).unwrap_err().to_string();
-        assert!(e.starts_with("shaft.formulation = \"euler\" rejected"), "{e}");
+        assert!(
+            e.starts_with("shaft.formulation = \"euler\" rejected"),
+            "{e}"
+        );
 
         let mut v = values();
         let i = table::by_name("boundary.torsion").unwrap().spec.vr as usize;
         v[i] = Value::String("output_held".into());
         let e = build_config(&v, init(), None).unwrap_err().to_string();
-        assert!(e.contains("boundary.torsion") && e.contains("input_held"), "{e}");
+        assert!(
+            e.contains("boundary.torsion") && e.contains("input_held"),
+            "{e}"
+        );
     }
 
     #[test]

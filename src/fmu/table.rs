@@ -71,9 +71,18 @@ impl Var {
 }
 
 /// Fixed Real parameter with a unit, bound to a configuration key.
-const fn real(name: &'static str, key: &'static str, unit: &'static str, start: f64, d: &'static str) -> Var {
+const fn real(
+    name: &'static str,
+    key: &'static str,
+    unit: &'static str,
+    start: f64,
+    d: &'static str,
+) -> Var {
     Var {
-        spec: VariableSpec::real(0, name, d).parameter().start_real(start).unit(unit),
+        spec: VariableSpec::real(0, name, d)
+            .parameter()
+            .start_real(start)
+            .unit(unit),
         bind: Bind::Config(key),
     }
 }
@@ -89,44 +98,82 @@ const fn ratio(name: &'static str, key: &'static str, start: f64, d: &'static st
 /// Fixed Integer parameter (counts and node numbers).
 const fn count(name: &'static str, key: &'static str, start: i32, d: &'static str) -> Var {
     Var {
-        spec: VariableSpec::integer(0, name, d).parameter().start_integer(start),
+        spec: VariableSpec::integer(0, name, d)
+            .parameter()
+            .start_integer(start),
         bind: Bind::Config(key),
     }
 }
 
 /// Fixed Integer parameter that is one element of a configuration array.
-const fn count_at(name: &'static str, key: &'static str, i: usize, start: i32, d: &'static str) -> Var {
+const fn count_at(
+    name: &'static str,
+    key: &'static str,
+    i: usize,
+    start: i32,
+    d: &'static str,
+) -> Var {
     Var {
-        spec: VariableSpec::integer(0, name, d).parameter().start_integer(start),
+        spec: VariableSpec::integer(0, name, d)
+            .parameter()
+            .start_integer(start),
         bind: Bind::ConfigArray(key, i),
     }
 }
 
 /// Fixed Real parameter that is one element of a configuration array.
-const fn real_at(name: &'static str, key: &'static str, i: usize, unit: &'static str, start: f64, d: &'static str) -> Var {
+const fn real_at(
+    name: &'static str,
+    key: &'static str,
+    i: usize,
+    unit: &'static str,
+    start: f64,
+    d: &'static str,
+) -> Var {
     Var {
-        spec: VariableSpec::real(0, name, d).parameter().start_real(start).unit(unit),
+        spec: VariableSpec::real(0, name, d)
+            .parameter()
+            .start_real(start)
+            .unit(unit),
         bind: Bind::ConfigArray(key, i),
     }
 }
 
 const fn flag(name: &'static str, key: &'static str, start: bool, d: &'static str) -> Var {
     Var {
-        spec: VariableSpec::boolean(0, name, d).parameter().start_boolean(start),
+        spec: VariableSpec::boolean(0, name, d)
+            .parameter()
+            .start_boolean(start),
         bind: Bind::Config(key),
     }
 }
 
-const fn choice(name: &'static str, key: &'static str, start: &'static str, d: &'static str) -> Var {
+const fn choice(
+    name: &'static str,
+    key: &'static str,
+    start: &'static str,
+    d: &'static str,
+) -> Var {
     Var {
-        spec: VariableSpec::string(0, name, d).parameter().start_string(start),
+        spec: VariableSpec::string(0, name, d)
+            .parameter()
+            .start_string(start),
         bind: Bind::Config(key),
     }
 }
 
-const fn input(name: &'static str, which: Input, unit: &'static str, start: f64, d: &'static str) -> Var {
+const fn input(
+    name: &'static str,
+    which: Input,
+    unit: &'static str,
+    start: f64,
+    d: &'static str,
+) -> Var {
     Var {
-        spec: VariableSpec::real(0, name, d).input().start_real(start).unit(unit),
+        spec: VariableSpec::real(0, name, d)
+            .input()
+            .start_real(start)
+            .unit(unit),
         bind: Bind::Input(which),
     }
 }
@@ -161,16 +208,54 @@ const fn specs<const N: usize>(vars: [Var; N]) -> [VariableSpec; N] {
 macro_rules! shaft {
     ($s:literal, $len:expr, $elems:expr, $b2:expr, $what:literal) => {
         [
-            real(concat!("shaft.", $s, ".length"), concat!("shaft.", $s, ".length_m"), "m", $len,
-                concat!($what, " shaft length")).min(0.0),
-            real(concat!("shaft.", $s, ".radius"), concat!("shaft.", $s, ".radius_m"), "m", 0.0125,
-                concat!($what, " shaft radius")).min(0.0),
-            count(concat!("shaft.", $s, ".elements"), concat!("shaft.", $s, ".elements"), $elems,
-                concat!("Number of equal finite elements of the ", $what, " shaft")).min(1.0).max(10000.0),
-            count_at(concat!("shaft.", $s, ".bearingNode[1]"), concat!("shaft.", $s, ".bearing_nodes"), 0, 1,
-                concat!("Local 1-based node of the first bearing of the ", $what, " shaft")).min(1.0),
-            count_at(concat!("shaft.", $s, ".bearingNode[2]"), concat!("shaft.", $s, ".bearing_nodes"), 1, $b2,
-                concat!("Local 1-based node of the second bearing of the ", $what, " shaft")).min(1.0),
+            real(
+                concat!("shaft.", $s, ".length"),
+                concat!("shaft.", $s, ".length_m"),
+                "m",
+                $len,
+                concat!($what, " shaft length"),
+            )
+            .min(0.0),
+            real(
+                concat!("shaft.", $s, ".radius"),
+                concat!("shaft.", $s, ".radius_m"),
+                "m",
+                0.0125,
+                concat!($what, " shaft radius"),
+            )
+            .min(0.0),
+            count(
+                concat!("shaft.", $s, ".elements"),
+                concat!("shaft.", $s, ".elements"),
+                $elems,
+                concat!("Number of equal finite elements of the ", $what, " shaft"),
+            )
+            .min(1.0)
+            .max(10000.0),
+            count_at(
+                concat!("shaft.", $s, ".bearingNode[1]"),
+                concat!("shaft.", $s, ".bearing_nodes"),
+                0,
+                1,
+                concat!(
+                    "Local 1-based node of the first bearing of the ",
+                    $what,
+                    " shaft"
+                ),
+            )
+            .min(1.0),
+            count_at(
+                concat!("shaft.", $s, ".bearingNode[2]"),
+                concat!("shaft.", $s, ".bearing_nodes"),
+                1,
+                $b2,
+                concat!(
+                    "Local 1-based node of the second bearing of the ",
+                    $what,
+                    " shaft"
+                ),
+            )
+            .min(1.0),
         ]
     };
 }
@@ -178,16 +263,48 @@ macro_rules! shaft {
 macro_rules! gear {
     ($g:literal, $teeth:expr, $mass:expr, $jp:expr, $node:expr, $what:literal) => {
         [
-            count(concat!("gear.", $g, ".teeth"), concat!("gear.", $g, ".teeth"), $teeth,
-                concat!("Number of teeth of the ", $what)).min(5.0),
-            real(concat!("gear.", $g, ".mass"), concat!("gear.", $g, ".mass_kg"), "kg", $mass,
-                concat!("Mass of the ", $what)).min(0.0),
-            real(concat!("gear.", $g, ".polarInertia"), concat!("gear.", $g, ".polar_inertia_kg_m2"), "kg.m2", $jp,
-                concat!("Polar moment of inertia of the ", $what)).min(0.0),
-            real(concat!("gear.", $g, ".diametralInertia"), concat!("gear.", $g, ".diametral_inertia_kg_m2"), "kg.m2", $jp / 2.0,
-                concat!("Diametral moment of inertia of the ", $what, " (Timoshenko shafts only)")).min(0.0),
-            count(concat!("gear.", $g, ".node"), concat!("gear.", $g, ".node"), $node,
-                concat!("Local 1-based node of the ", $what, " on its shaft")).min(1.0),
+            count(
+                concat!("gear.", $g, ".teeth"),
+                concat!("gear.", $g, ".teeth"),
+                $teeth,
+                concat!("Number of teeth of the ", $what),
+            )
+            .min(5.0),
+            real(
+                concat!("gear.", $g, ".mass"),
+                concat!("gear.", $g, ".mass_kg"),
+                "kg",
+                $mass,
+                concat!("Mass of the ", $what),
+            )
+            .min(0.0),
+            real(
+                concat!("gear.", $g, ".polarInertia"),
+                concat!("gear.", $g, ".polar_inertia_kg_m2"),
+                "kg.m2",
+                $jp,
+                concat!("Polar moment of inertia of the ", $what),
+            )
+            .min(0.0),
+            real(
+                concat!("gear.", $g, ".diametralInertia"),
+                concat!("gear.", $g, ".diametral_inertia_kg_m2"),
+                "kg.m2",
+                $jp / 2.0,
+                concat!(
+                    "Diametral moment of inertia of the ",
+                    $what,
+                    " (Timoshenko shafts only)"
+                ),
+            )
+            .min(0.0),
+            count(
+                concat!("gear.", $g, ".node"),
+                concat!("gear.", $g, ".node"),
+                $node,
+                concat!("Local 1-based node of the ", $what, " on its shaft"),
+            )
+            .min(1.0),
         ]
     };
 }
@@ -195,32 +312,151 @@ macro_rules! gear {
 macro_rules! stage {
     ($n:literal) => {
         [
-            choice(concat!("stage", $n, ".mesh.model"), concat!("mesh.stage", $n, ".model"), "rectangular",
-                concat!("Mesh stiffness model of stage ", $n, ": constant, rectangular, iso6336, potential_energy or table")),
-            real(concat!("stage", $n, ".mesh.stiffness"), concat!("mesh.stage", $n, ".stiffness_n_per_m"), "N/m", 2.4e8,
-                concat!("Mean mesh stiffness of stage ", $n, " (constant and rectangular models)")).min(0.0),
-            ratio(concat!("stage", $n, ".mesh.stiffnessRatio"), concat!("mesh.stage", $n, ".stiffness_ratio"), 1.8,
-                concat!("Double-contact / single-contact stiffness ratio of stage ", $n, " (rectangular model)")).min(1.0),
-            ratio(concat!("stage", $n, ".mesh.contactRatio"), concat!("mesh.stage", $n, ".contact_ratio"), 0.0,
-                concat!("Contact ratio of stage ", $n, "; 0 = from the gear geometry")).min(0.0),
-            choice(concat!("stage", $n, ".mesh.tableFile"), concat!("mesh.stage", $n, ".table_file"), "",
-                concat!("CSV file of the table mesh stiffness model of stage ", $n, " (relative paths: in the FMU's resources)")),
-            ratio(concat!("stage", $n, ".mesh.phase"), concat!("mesh.stage", $n, ".phase_cycles"), 0.0,
-                concat!("Mesh phase of stage ", $n, ": position in the mesh cycle at zero pinion angle (fraction of a cycle)")),
-            ratio(concat!("stage", $n, ".mesh.dampingRatio"), concat!("mesh.stage", $n, ".damping_ratio"), 0.0,
-                concat!("Mesh damping ratio of stage ", $n, " (torsional mesh mode of the pair); 0 = none")).min(0.0).max(1.0),
-            real_at(concat!("stage", $n, ".te.amplitude[1]"), concat!("mesh.stage", $n, ".te_amplitudes_m"), 0, "m", 2e-6,
-                concat!("Transmission error amplitude of the first mesh harmonic, stage ", $n)).min(0.0),
-            real_at(concat!("stage", $n, ".te.amplitude[2]"), concat!("mesh.stage", $n, ".te_amplitudes_m"), 1, "m", 0.0,
-                concat!("Transmission error amplitude of the second mesh harmonic, stage ", $n)).min(0.0),
-            real_at(concat!("stage", $n, ".te.amplitude[3]"), concat!("mesh.stage", $n, ".te_amplitudes_m"), 2, "m", 0.0,
-                concat!("Transmission error amplitude of the third mesh harmonic, stage ", $n)).min(0.0),
-            real_at(concat!("stage", $n, ".te.phase[1]"), concat!("mesh.stage", $n, ".te_phases_deg"), 0, "deg", 0.0,
-                concat!("Transmission error phase of the first mesh harmonic, stage ", $n)),
-            real_at(concat!("stage", $n, ".te.phase[2]"), concat!("mesh.stage", $n, ".te_phases_deg"), 1, "deg", 0.0,
-                concat!("Transmission error phase of the second mesh harmonic, stage ", $n)),
-            real_at(concat!("stage", $n, ".te.phase[3]"), concat!("mesh.stage", $n, ".te_phases_deg"), 2, "deg", 0.0,
-                concat!("Transmission error phase of the third mesh harmonic, stage ", $n)),
+            choice(
+                concat!("stage", $n, ".mesh.model"),
+                concat!("mesh.stage", $n, ".model"),
+                "rectangular",
+                concat!(
+                    "Mesh stiffness model of stage ",
+                    $n,
+                    ": constant, rectangular, iso6336, potential_energy or table"
+                ),
+            ),
+            real(
+                concat!("stage", $n, ".mesh.stiffness"),
+                concat!("mesh.stage", $n, ".stiffness_n_per_m"),
+                "N/m",
+                2.4e8,
+                concat!(
+                    "Mean mesh stiffness of stage ",
+                    $n,
+                    " (constant and rectangular models)"
+                ),
+            )
+            .min(0.0),
+            ratio(
+                concat!("stage", $n, ".mesh.stiffnessRatio"),
+                concat!("mesh.stage", $n, ".stiffness_ratio"),
+                1.8,
+                concat!(
+                    "Double-contact / single-contact stiffness ratio of stage ",
+                    $n,
+                    " (rectangular model)"
+                ),
+            )
+            .min(1.0),
+            ratio(
+                concat!("stage", $n, ".mesh.contactRatio"),
+                concat!("mesh.stage", $n, ".contact_ratio"),
+                0.0,
+                concat!(
+                    "Contact ratio of stage ",
+                    $n,
+                    "; 0 = from the gear geometry"
+                ),
+            )
+            .min(0.0),
+            choice(
+                concat!("stage", $n, ".mesh.tableFile"),
+                concat!("mesh.stage", $n, ".table_file"),
+                "",
+                concat!(
+                    "CSV file of the table mesh stiffness model of stage ",
+                    $n,
+                    " (relative paths: in the FMU's resources)"
+                ),
+            ),
+            ratio(
+                concat!("stage", $n, ".mesh.phase"),
+                concat!("mesh.stage", $n, ".phase_cycles"),
+                0.0,
+                concat!(
+                    "Mesh phase of stage ",
+                    $n,
+                    ": position in the mesh cycle at zero pinion angle (fraction of a cycle)"
+                ),
+            ),
+            ratio(
+                concat!("stage", $n, ".mesh.dampingRatio"),
+                concat!("mesh.stage", $n, ".damping_ratio"),
+                0.0,
+                concat!(
+                    "Mesh damping ratio of stage ",
+                    $n,
+                    " (torsional mesh mode of the pair); 0 = none"
+                ),
+            )
+            .min(0.0)
+            .max(1.0),
+            real_at(
+                concat!("stage", $n, ".te.amplitude[1]"),
+                concat!("mesh.stage", $n, ".te_amplitudes_m"),
+                0,
+                "m",
+                2e-6,
+                concat!(
+                    "Transmission error amplitude of the first mesh harmonic, stage ",
+                    $n
+                ),
+            )
+            .min(0.0),
+            real_at(
+                concat!("stage", $n, ".te.amplitude[2]"),
+                concat!("mesh.stage", $n, ".te_amplitudes_m"),
+                1,
+                "m",
+                0.0,
+                concat!(
+                    "Transmission error amplitude of the second mesh harmonic, stage ",
+                    $n
+                ),
+            )
+            .min(0.0),
+            real_at(
+                concat!("stage", $n, ".te.amplitude[3]"),
+                concat!("mesh.stage", $n, ".te_amplitudes_m"),
+                2,
+                "m",
+                0.0,
+                concat!(
+                    "Transmission error amplitude of the third mesh harmonic, stage ",
+                    $n
+                ),
+            )
+            .min(0.0),
+            real_at(
+                concat!("stage", $n, ".te.phase[1]"),
+                concat!("mesh.stage", $n, ".te_phases_deg"),
+                0,
+                "deg",
+                0.0,
+                concat!(
+                    "Transmission error phase of the first mesh harmonic, stage ",
+                    $n
+                ),
+            ),
+            real_at(
+                concat!("stage", $n, ".te.phase[2]"),
+                concat!("mesh.stage", $n, ".te_phases_deg"),
+                1,
+                "deg",
+                0.0,
+                concat!(
+                    "Transmission error phase of the second mesh harmonic, stage ",
+                    $n
+                ),
+            ),
+            real_at(
+                concat!("stage", $n, ".te.phase[3]"),
+                concat!("mesh.stage", $n, ".te_phases_deg"),
+                2,
+                "deg",
+                0.0,
+                concat!(
+                    "Transmission error phase of the third mesh harmonic, stage ",
+                    $n
+                ),
+            ),
         ]
     };
 }
@@ -228,12 +464,33 @@ macro_rules! stage {
 macro_rules! stage_outputs {
     ($n:literal, $i:expr) => {
         [
-            output(concat!("stage", $n, ".meshForce"), Output::MeshForce($i), "N",
-                concat!("Dynamic mesh force of stage ", $n, " along its line of action (positive = compressive)")),
-            output(concat!("stage", $n, ".transmissionError"), Output::TransmissionError($i), "m",
-                concat!("Dynamic transmission error of stage ", $n, " (mesh deflection along the line of action)")),
-            output(concat!("stage", $n, ".meshStiffness"), Output::MeshStiffness($i), "N/m",
-                concat!("Current mesh stiffness of stage ", $n)).min(0.0),
+            output(
+                concat!("stage", $n, ".meshForce"),
+                Output::MeshForce($i),
+                "N",
+                concat!(
+                    "Dynamic mesh force of stage ",
+                    $n,
+                    " along its line of action (positive = compressive)"
+                ),
+            ),
+            output(
+                concat!("stage", $n, ".transmissionError"),
+                Output::TransmissionError($i),
+                "m",
+                concat!(
+                    "Dynamic transmission error of stage ",
+                    $n,
+                    " (mesh deflection along the line of action)"
+                ),
+            ),
+            output(
+                concat!("stage", $n, ".meshStiffness"),
+                Output::MeshStiffness($i),
+                "N/m",
+                concat!("Current mesh stiffness of stage ", $n),
+            )
+            .min(0.0),
         ]
     };
 }
@@ -241,14 +498,38 @@ macro_rules! stage_outputs {
 macro_rules! bearing_outputs {
     ($n:literal, $i:expr) => {
         [
-            output(concat!("bearing[", $n, "].force.y"), Output::BearingForce($i, 0), "N",
-                concat!("Force of bearing ", $n, " on its shaft, y (v) component")),
-            output(concat!("bearing[", $n, "].force.z"), Output::BearingForce($i, 1), "N",
-                concat!("Force of bearing ", $n, " on its shaft, z (w) component")),
-            output(concat!("bearing[", $n, "].acceleration.y"), Output::BearingAcceleration($i, 0), "m/s2",
-                concat!("Acceleration of the shaft node at bearing ", $n, ", y (v) component")),
-            output(concat!("bearing[", $n, "].acceleration.z"), Output::BearingAcceleration($i, 1), "m/s2",
-                concat!("Acceleration of the shaft node at bearing ", $n, ", z (w) component")),
+            output(
+                concat!("bearing[", $n, "].force.y"),
+                Output::BearingForce($i, 0),
+                "N",
+                concat!("Force of bearing ", $n, " on its shaft, y (v) component"),
+            ),
+            output(
+                concat!("bearing[", $n, "].force.z"),
+                Output::BearingForce($i, 1),
+                "N",
+                concat!("Force of bearing ", $n, " on its shaft, z (w) component"),
+            ),
+            output(
+                concat!("bearing[", $n, "].acceleration.y"),
+                Output::BearingAcceleration($i, 0),
+                "m/s2",
+                concat!(
+                    "Acceleration of the shaft node at bearing ",
+                    $n,
+                    ", y (v) component"
+                ),
+            ),
+            output(
+                concat!("bearing[", $n, "].acceleration.z"),
+                Output::BearingAcceleration($i, 1),
+                "m/s2",
+                concat!(
+                    "Acceleration of the shaft node at bearing ",
+                    $n,
+                    ", z (w) component"
+                ),
+            ),
         ]
     };
 }
@@ -256,10 +537,23 @@ macro_rules! bearing_outputs {
 macro_rules! shaft_outputs {
     ($s:literal, $i:expr, $what:literal) => {
         [
-            output(concat!("shaft.", $s, ".speed"), Output::ShaftSpeed($i), "rad/s",
-                concat!("Rotational speed of the ", $what, " shaft (magnitude sense of the drive)")).display_unit("rpm"),
-            output(concat!("shaft.", $s, ".angle"), Output::ShaftAngle($i), "rad",
-                concat!("Rotation angle of the ", $what, " shaft since the start")),
+            output(
+                concat!("shaft.", $s, ".speed"),
+                Output::ShaftSpeed($i),
+                "rad/s",
+                concat!(
+                    "Rotational speed of the ",
+                    $what,
+                    " shaft (magnitude sense of the drive)"
+                ),
+            )
+            .display_unit("rpm"),
+            output(
+                concat!("shaft.", $s, ".angle"),
+                Output::ShaftAngle($i),
+                "rad",
+                concat!("Rotation angle of the ", $what, " shaft since the start"),
+            ),
         ]
     };
 }
@@ -298,6 +592,8 @@ macro_rules! cat {
     }};
 }
 
+// A const (not a static) so that both statics below can be computed from it at compile time.
+#[allow(clippy::large_const_arrays)]
 const ALL: [Var; N] = numbered(cat![
     [
         input("input.speed", Input::Speed, "rad/s", DEFAULT_SPEED_RAD_S,
@@ -432,7 +728,11 @@ pub fn by_name(name: &str) -> Option<&'static Var> {
 /// Counts by causality: (parameters, inputs, outputs).
 pub fn counts() -> (usize, usize, usize) {
     let n = |c| VARS.iter().filter(|v| v.spec.causality == c).count();
-    (n(Causality::Parameter), n(Causality::Input), n(Causality::Output))
+    (
+        n(Causality::Parameter),
+        n(Causality::Input),
+        n(Causality::Output),
+    )
 }
 
 #[cfg(test)]
@@ -448,7 +748,12 @@ mod tests {
             assert_eq!(v.spec, SPECS[i]);
             assert!(!v.spec.description.is_empty(), "{}", v.spec.name);
             let is_out = matches!(v.bind, Bind::Output(_));
-            assert_eq!(is_out, v.spec.causality == Causality::Output, "{}", v.spec.name);
+            assert_eq!(
+                is_out,
+                v.spec.causality == Causality::Output,
+                "{}",
+                v.spec.name
+            );
         }
         assert_eq!(counts(), (99, 3, 38));
     }
