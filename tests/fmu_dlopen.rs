@@ -51,8 +51,14 @@ const NAMES: [&str; 34] = [
     "fmi2GetStringStatus",
 ];
 
-/// The library to test, extracted when it comes from an .fmu.
+/// The library to test, extracted (once per process: the tests run in parallel) when it comes
+/// from an .fmu.
 fn library() -> PathBuf {
+    static PATH: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    PATH.get_or_init(find_library).clone()
+}
+
+fn find_library() -> PathBuf {
     if let Some(fmu) = std::env::var_os("GEARBOX_FMU") {
         let file = std::fs::File::open(&fmu).unwrap_or_else(|e| panic!("{fmu:?}: {e}"));
         let mut zip = zip::ZipArchive::new(file).unwrap();
