@@ -16,6 +16,7 @@ pub mod dynamics;
 pub mod error;
 pub mod excitation;
 pub mod fmi;
+pub mod fmu;
 pub mod gearbox;
 pub mod model;
 pub mod paper;
