@@ -226,3 +226,27 @@ fn readme_configuration_reference_is_the_printed_default() {
         "README's configuration reference differs from `gearbox config`: regenerate it"
     );
 }
+
+#[test]
+fn rectangular_stiffness_from_single_and_double_values() {
+    use gearbox::excitation::MeshStiffnessModel;
+    let c = Config::default()
+        .with_overrides(&[
+            "mesh.stage1.single_stiffness_n_per_m=1.5e8",
+            "mesh.stage1.double_stiffness_n_per_m=2.7e8",
+        ])
+        .unwrap();
+    let g = Gearbox::new(&c).unwrap();
+    let eps = c.stage_geometry(0).unwrap().contact_ratio;
+    let mean = 1.5e8 * (2.0 - eps) + 2.7e8 * (eps - 1.0);
+    assert!((g.mesh_stiffness[0].mean() / mean - 1.0).abs() < 1e-12);
+    assert!(
+        (g.assembly.meshes[0].k_mean / mean - 1.0).abs() < 1e-12,
+        "K uses the model's mean"
+    );
+    let e = err_of(&["mesh.stage2.single_stiffness_n_per_m=1e8"]);
+    assert!(
+        e.contains("mesh.stage2.single_stiffness_n_per_m") && e.contains("both"),
+        "{e}"
+    );
+}

@@ -161,11 +161,19 @@ impl Config {
                 MeshStiffness::Constant(ConstantStiffness::new(st.stiffness_n_per_m).map_err(wrap)?)
             }
             MeshModel::Rectangular => MeshStiffness::Rectangular(
-                RectangularStiffness::from_mean_ratio(
-                    eps,
-                    st.stiffness_n_per_m,
-                    st.stiffness_ratio,
-                )
+                match (st.single_stiffness_n_per_m, st.double_stiffness_n_per_m) {
+                    (ks, kd) if ks == 0.0 && kd == 0.0 => {
+                        RectangularStiffness::from_mean_ratio(eps, st.stiffness_n_per_m, st.stiffness_ratio)
+                    }
+                    (ks, kd) if ks > 0.0 && kd > 0.0 => RectangularStiffness::from_values(eps, ks, kd),
+                    (ks, kd) => {
+                        return Err(Error::invalid(
+                            format!("{ctx}.single_stiffness_n_per_m"),
+                            format!("{ks} (double {kd})"),
+                            "single and double contact stiffness must both be 0 (use mean and ratio) or both > 0",
+                        ))
+                    }
+                }
                 .map_err(wrap)?,
             ),
             MeshModel::Iso6336 => {

@@ -225,6 +225,11 @@ pub struct StageConfig {
     pub stiffness_n_per_m: f64,
     /// Double-contact / single-contact stiffness ratio (rectangular model).
     pub stiffness_ratio: f64,
+    /// Single-contact stiffness (N/m), rectangular model; with `double_stiffness_n_per_m`
+    /// both > 0 they replace the mean and ratio; 0 = from mean and ratio.
+    pub single_stiffness_n_per_m: f64,
+    /// Double-contact stiffness (N/m), rectangular model; 0 = from mean and ratio.
+    pub double_stiffness_n_per_m: f64,
     /// Contact ratio; 0 = from the gear geometry.
     pub contact_ratio: f64,
     /// CSV file of the table model (columns `s,k_n_per_m` or `pinion_angle_rad,k_n_per_m`).
@@ -245,6 +250,8 @@ impl Default for StageConfig {
             model: MeshModel::Rectangular,
             stiffness_n_per_m: 2.4e8,
             stiffness_ratio: 1.8,
+            single_stiffness_n_per_m: 0.0,
+            double_stiffness_n_per_m: 0.0,
             contact_ratio: 0.0,
             table_file: String::new(),
             phase_cycles: 0.0,
