@@ -1102,12 +1102,10 @@ fn panic_in_do_step_is_caught() {
         &fmu,
         "illegal call sequence (state: Error)",
     );
+    // The FMI 2.0 CS table allows taking a state in Error (not for recovery); it is freed again.
     let mut s: fmi2FMUstate = ptr::null_mut();
-    expect_error(
-        unsafe { fmi2GetFMUstate(fmu.c, &mut s) },
-        &fmu,
-        "fmi2GetFMUstate: illegal call sequence (state: Error)",
-    );
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut s) }, Status::OK);
+    assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut s) }, Status::OK);
     // Reset recovers.
     assert_eq!(unsafe { fmi2Reset(fmu.c) }, Status::OK);
     fmu.init();

@@ -144,17 +144,9 @@ const TABLE: [(&str, [E; 5]); 31] = [
 /// Cells where the layer disagrees with the spec's table: (function, state, what the layer
 /// does, why). The layer is not changed by this test; the observed outcome is asserted
 /// instead, so that a fix shows up as a failure here and the entry can be removed.
-const KNOWN_DEVIATIONS: [(&str, St, E, &str); 1] = [(
-    "fmi2GetFMUstate",
-    St::Error,
-    E::Illegal,
-    // The FMI 2.0 CS table marks fmi2GetFMUstate as callable in state Error (same column as
-    // fmi2SetFMUstate / fmi2FreeFMUstate; the Reference FMUs use the fmi2FreeInstance mask for
-    // it). The layer (machine.rs, STATE_TAKEABLE) refuses it there, reading section 2.1.3
-    // ("fmi2GetFMUstate was called before in non-erroneous state") as a prohibition; the spec
-    // only says such a state cannot be used for recovery.
-    "spec allows fmi2GetFMUstate in Error; the layer refuses it as an illegal call sequence",
-)];
+/// Cells where the layer knowingly departs from the spec table (none: fmi2GetFMUstate in
+/// Error, refused at first, is allowed now as the FMI 2.0 CS table says).
+const KNOWN_DEVIATIONS: [(&str, St, E, &str); 0] = [];
 
 fn expected(func: &str, s: St) -> E {
     if let Some(d) = KNOWN_DEVIATIONS

@@ -841,10 +841,8 @@ mod tests {
         );
         assert!(rec.lines().last().unwrap().2.contains("overflow"));
         assert_eq!(i.machine(), MachineState::Error);
-        assert_eq!(
-            i.call(Function::GetFMUstate, |i| i.snapshot()).unwrap_err(),
-            Status::Error
-        );
+        // the FMI 2.0 CS table allows fmi2GetFMUstate in Error (such a state is not for recovery)
+        assert!(i.call(Function::GetFMUstate, |i| i.snapshot()).is_ok());
         i.call(Function::Reset, |i| i.reset()).unwrap();
         assert_eq!(i.machine(), MachineState::Instantiated);
     }

@@ -101,8 +101,8 @@ const FATAL: u16 = 1 << 7;
 const ALL_BUT_FATAL: u16 = INST | INIT | DONE | FAILED | CANCELED | TERM | ERR;
 /// Where variable values may be read (in Error for debugging only).
 const READABLE: u16 = INIT | DONE | FAILED | CANCELED | TERM | ERR;
-/// Where a state may be taken: not in Error (the spec restores "a formerly stored FMU state
-/// ... called before in non-erroneous state").
+/// Where a state may be taken or restored (fmi2GetFMUstate and fmi2SetFMUstate add Error, as
+/// the FMI 2.0 CS table does; only states taken outside Error are meant for recovery).
 const STATE_TAKEABLE: u16 = INST | INIT | DONE | FAILED | CANCELED | TERM;
 
 impl Function {
@@ -153,7 +153,7 @@ impl Function {
             Terminate => DONE | FAILED,
             GetReal | GetInteger | GetBoolean | GetString => READABLE,
             SetReal | SetInteger | SetBoolean | SetString => INST | INIT | DONE,
-            GetFMUstate => STATE_TAKEABLE,
+            GetFMUstate => STATE_TAKEABLE | ERR,
             SetFMUstate => STATE_TAKEABLE | ERR,
             FreeFMUstate => ALL_BUT_FATAL | FATAL,
             SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate => ALL_BUT_FATAL,
@@ -226,7 +226,7 @@ mod tests {
         }
         assert!(!Function::GetReal.allowed_in(S::Instantiated));
         assert!(Function::GetReal.allowed_in(S::Error));
-        assert!(!Function::GetFMUstate.allowed_in(S::Error));
+        assert!(Function::GetFMUstate.allowed_in(S::Error), "FMI 2.0 CS table: allowed in error");
         assert!(Function::SetFMUstate.allowed_in(S::Error));
         assert!(Function::Reset.allowed_in(S::Error) && !Function::Reset.allowed_in(S::Fatal));
         assert!(Function::FreeFMUstate.allowed_in(S::Fatal));
