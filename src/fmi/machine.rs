@@ -226,7 +226,10 @@ mod tests {
         }
         assert!(!Function::GetReal.allowed_in(S::Instantiated));
         assert!(Function::GetReal.allowed_in(S::Error));
-        assert!(Function::GetFMUstate.allowed_in(S::Error), "FMI 2.0 CS table: allowed in error");
+        assert!(
+            Function::GetFMUstate.allowed_in(S::Error),
+            "FMI 2.0 CS table: allowed in error"
+        );
         assert!(Function::SetFMUstate.allowed_in(S::Error));
         assert!(Function::Reset.allowed_in(S::Error) && !Function::Reset.allowed_in(S::Fatal));
         assert!(Function::FreeFMUstate.allowed_in(S::Fatal));
