@@ -487,3 +487,42 @@ fn torque_drive_integrates_the_input_speed() {
     }
     assert!(f.get("shaft.input.speed") > w, "accelerates");
 }
+
+#[test]
+fn eight_instances_on_eight_threads_match_sequential_runs_bit_for_bit() {
+    // each instance its own operating point (output load torque), created on this thread and
+    // stepped concurrently on its own worker thread; then the same runs one after the other
+    let torque = |k: usize| 40.0 + 10.0 * k as f64;
+    let run_one = |f: &Fmu, k: usize| -> Vec<Vec<u64>> {
+        assert_eq!(f.set("output.loadTorque", torque(k)), Status::OK);
+        f.run(0.0, 1e-3, 12)
+    };
+    let instances: Vec<Fmu> = (0..8)
+        .map(|_| {
+            let f = Fmu::new();
+            f.init();
+            f
+        })
+        .collect();
+    let concurrent: Vec<Vec<Vec<u64>>> = std::thread::scope(|s| {
+        let handles: Vec<_> = instances
+            .into_iter()
+            .enumerate()
+            .map(|(k, f)| s.spawn(move || run_one(&f, k)))
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    for (k, got) in concurrent.iter().enumerate() {
+        let f = Fmu::new();
+        f.init();
+        assert_eq!(
+            *got,
+            run_one(&f, k),
+            "instance {k}: concurrent and sequential runs differ"
+        );
+    }
+    assert_ne!(
+        concurrent[0], concurrent[7],
+        "different loads give different results"
+    );
+}
