@@ -495,20 +495,19 @@ impl Simulation {
         let output_dof = theta_at(2, sys.shafts[2].elements);
         let input_reaction = if input_dof.is_none() {
             let h = d.full(0, DofKind::Theta).unwrap();
-            let row = |m: &Mat<f64>| -> Vec<(usize, f64)> {
+            // row h of M, C = alpha M + beta K and K over the free DOFs (only that row is
+            // needed: no full damping matrix is formed)
+            let (a, b) = (sys.rayleigh_alpha_per_s, sys.rayleigh_beta_s);
+            let row = |f: &dyn Fn(usize) -> f64| -> Vec<(usize, f64)> {
                 (0..n)
-                    .map(|j| (j, m[(h, d.full_of_reduced(j))]))
+                    .map(|j| (j, f(d.full_of_reduced(j))))
                     .filter(|&(_, v)| v != 0.0)
                     .collect()
             };
-            let (a, b) = (sys.rayleigh_alpha_per_s, sys.rayleigh_beta_s);
-            let cf = Mat::from_fn(d.n_full(), d.n_full(), |i, j| {
-                a * asm.m_full[(i, j)] + b * asm.k_full[(i, j)]
-            });
             Some(ReactionRow {
-                m: row(&asm.m_full),
-                c: row(&cf),
-                k: row(&asm.k_full),
+                m: row(&|j| asm.m_full[(h, j)]),
+                c: row(&|j| a * asm.m_full[(h, j)] + b * asm.k_full[(h, j)]),
+                k: row(&|j| asm.k_full[(h, j)]),
             })
         } else {
             None
