@@ -165,6 +165,16 @@ enum Command {
         /// Write SVG plots (mesh forces, spectra) into this directory.
         #[arg(long, value_name = "DIR")]
         plot: Option<PathBuf>,
+        /// Drive the run by input signals from this CSV (time in s; input.speed in rad/s,
+        /// input.torque and output.loadTorque in N m, by FMU name or as input_speed_rad_s,
+        /// input_torque_n_m, load_torque_n_m), sampled every --hold seconds and held, as a
+        /// co-simulation master drives the FMU; records every --hold from t = 0, statistics
+        /// over the whole run.
+        #[arg(long, value_name = "FILE")]
+        inputs: Option<PathBuf>,
+        /// Communication step (s) of --inputs: inputs sampled and outputs recorded at k hold.
+        #[arg(long, value_name = "S", default_value_t = 1e-3, requires = "inputs")]
+        hold: f64,
     },
     /// Windowed amplitude spectrum of one output, largest peaks named (k f_m, f_b, sidebands).
     Spectrum {
@@ -348,15 +358,35 @@ fn run(cli: Cli) -> Result<()> {
             run,
             csv,
             plot,
+            inputs,
+            hold,
         } => {
-            let g = Gearbox::new(&run.apply(load(&model)?))?;
+            let mut cfg = run.apply(load(&model)?);
+            let schedule = match &inputs {
+                Some(p) => {
+                    let s = gearbox::dynamics::InputSchedule::load(p)?;
+                    s.apply_initial(&mut cfg);
+                    Some(s)
+                }
+                None => None,
+            };
+            let g = Gearbox::new(&cfg)?;
             let bar = report::progress_bar(!model.json, "simulate");
             let tick = |f: f64| bar.set_position((f * 100.0) as u64);
-            let r = gearbox::dynamics::run(
-                &g,
-                &gearbox::dynamics::RunOptions::from_config(&g),
-                Some(&tick),
-            )?;
+            let r = match &schedule {
+                Some(s) => gearbox::dynamics::run_scheduled(
+                    &g,
+                    s,
+                    hold,
+                    cfg.simulation.duration_s,
+                    Some(&tick),
+                )?,
+                None => gearbox::dynamics::run(
+                    &g,
+                    &gearbox::dynamics::RunOptions::from_config(&g),
+                    Some(&tick),
+                )?,
+            };
             bar.finish_and_clear();
             if let Some(p) = csv {
                 let names: Vec<String> =

@@ -4,10 +4,14 @@
 //! springs as a low-rank correction.
 //!
 //! - [`simulation`]: the allocation-free time stepper of one gearbox ([`Simulation`]);
-//! - [`run`]: a whole run with recorded histories, statistics and contact-loss report.
+//! - [`run`]: a whole run with recorded histories, statistics and contact-loss report;
+//! - [`schedule`]: a run driven by input signals from a table, sampled and held per
+//!   communication step like a co-simulation master drives the FMU.
 
 pub mod run;
+pub mod schedule;
 pub mod simulation;
 
 pub use run::{run, RunOptions, RunResult, SignalStats};
+pub use schedule::{run_scheduled, InputSchedule};
 pub use simulation::{Integrator, Outputs, Simulation};

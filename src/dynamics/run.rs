@@ -128,7 +128,7 @@ pub struct Histories {
 }
 
 impl Histories {
-    fn with_capacity(n: usize) -> Histories {
+    pub(super) fn with_capacity(n: usize) -> Histories {
         let v = || Vec::with_capacity(n);
         Histories {
             time_s: v(),
@@ -143,7 +143,7 @@ impl Histories {
         }
     }
 
-    fn push(&mut self, o: &Outputs) {
+    pub(super) fn push(&mut self, o: &Outputs) {
         self.time_s.push(o.time_s);
         for i in 0..2 {
             self.mesh_force_n[i].push(o.mesh_force_n[i]);
@@ -264,6 +264,18 @@ pub fn run(gb: &Gearbox, opt: &RunOptions, progress: Option<&dyn Fn(f64)>) -> Re
             }
         }
     }
+    summarise(gb, &sim, h, opt.duration_s, opt.discard_s)
+}
+
+/// Statistics of the recorded histories `h` of the run `sim` of `gb`.
+pub(super) fn summarise(
+    gb: &Gearbox,
+    sim: &Simulation,
+    h: Histories,
+    duration_s: f64,
+    discard_s: f64,
+) -> Result<RunResult> {
+    let dt = sim.time_step();
     let statics = gb.statics()?;
     let stages = (0..2)
         .map(|i| {
@@ -321,8 +333,8 @@ pub fn run(gb: &Gearbox, opt: &RunOptions, progress: Option<&dyn Fn(f64)>) -> Re
         steps: sim.steps(),
         factorisations: sim.factorisations(),
         time_step_s: dt,
-        duration_s: opt.duration_s,
-        discard_s: opt.discard_s,
+        duration_s,
+        discard_s,
         histories: h,
     })
 }

@@ -1,0 +1,281 @@
+//! A run driven by input signals the way a co-simulation master drives the FMU, without the
+//! FMI layer: a table of input speed (rad/s), input torque (N m) and load torque (N m) over
+//! time (s), read from CSV, linearly interpolated, sampled at every communication point
+//! t_k = k h and held over [t_k, t_k + h) (at a discontinuity, two rows with the same time, the
+//! value after it). This is what FMPy's `simulate_fmu` does with an input file, so the
+//! histories of [`run_scheduled`] are the reference an FMU re-simulation is checked against.
+
+use super::run::{summarise, Histories, RunResult};
+use super::simulation::Simulation;
+use crate::config::{Config, Drive};
+use crate::error::{Error, Result};
+use crate::gearbox::Gearbox;
+
+/// One input of the gearbox a schedule can drive.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Input {
+    /// Input shaft speed (rad/s): prescribed in speed drive, ignored in torque drive.
+    Speed,
+    /// Input torque (N m): applied in torque drive, ignored in speed drive.
+    Torque,
+    /// Output load torque (N m).
+    LoadTorque,
+}
+
+impl Input {
+    /// The input a CSV column names: the FMU variable name or the unit-suffixed name.
+    fn from_column(name: &str) -> Option<Input> {
+        match name {
+            "input.speed" | "input_speed_rad_s" => Some(Input::Speed),
+            "input.torque" | "input_torque_n_m" => Some(Input::Torque),
+            "output.loadTorque" | "load_torque_n_m" => Some(Input::LoadTorque),
+            _ => None,
+        }
+    }
+}
+
+/// Piecewise-linear input signals over time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputSchedule {
+    /// Sample times (s), non-decreasing; a repeated time is a discontinuity.
+    time_s: Vec<f64>,
+    /// The scheduled inputs and their samples (rad/s or N m).
+    columns: Vec<(Input, Vec<f64>)>,
+}
+
+impl InputSchedule {
+    /// Parses CSV text: a header with `time` (or `time_s`) first, then any of `input.speed` /
+    /// `input_speed_rad_s` (rad/s), `input.torque` / `input_torque_n_m` (N m),
+    /// `output.loadTorque` / `load_torque_n_m` (N m); names may be double-quoted. `what` names
+    /// the source in errors.
+    pub fn parse(text: &str, what: &str) -> Result<InputSchedule> {
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty());
+        let (_, header) = lines
+            .next()
+            .ok_or_else(|| Error::invalid(what, "(empty)", "must have a header line"))?;
+        let names: Vec<String> = header
+            .split(',')
+            .map(|s| s.trim().trim_matches('"').to_string())
+            .collect();
+        if !matches!(names[0].as_str(), "time" | "time_s") {
+            return Err(Error::invalid(
+                format!("{what}: first column"),
+                &names[0],
+                "must be time (s), named \"time\" or \"time_s\"",
+            ));
+        }
+        let mut columns = Vec::new();
+        for n in &names[1..] {
+            let input = Input::from_column(n).ok_or_else(|| {
+                Error::invalid(
+                    format!("{what}: column"),
+                    n,
+                    "must be one of input.speed, input.torque, output.loadTorque \
+                     (or input_speed_rad_s, input_torque_n_m, load_torque_n_m)",
+                )
+            })?;
+            if columns.iter().any(|(i, _)| *i == input) {
+                return Err(Error::invalid(
+                    format!("{what}: column"),
+                    n,
+                    "names an input a second time",
+                ));
+            }
+            columns.push((input, Vec::new()));
+        }
+        let mut time_s: Vec<f64> = Vec::new();
+        for (no, line) in lines {
+            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+            if cells.len() != names.len() {
+                return Err(Error::invalid(
+                    format!("{what}: line {}", no + 1),
+                    line,
+                    format!("must have {} values like the header", names.len()),
+                ));
+            }
+            let mut row = Vec::with_capacity(cells.len());
+            for (c, name) in cells.iter().zip(&names) {
+                let v: f64 = c.parse().map_err(|_| {
+                    Error::invalid(
+                        format!("{what}: line {}, {name}", no + 1),
+                        c,
+                        "must be a number",
+                    )
+                })?;
+                if !v.is_finite() {
+                    return Err(Error::invalid(
+                        format!("{what}: line {}, {name}", no + 1),
+                        c,
+                        "must be finite",
+                    ));
+                }
+                row.push(v);
+            }
+            if let Some(&last) = time_s.last() {
+                if row[0] < last {
+                    return Err(Error::invalid(
+                        format!("{what}: line {}, time", no + 1),
+                        row[0],
+                        format!("must not be before the previous row's {last} s"),
+                    ));
+                }
+            }
+            time_s.push(row[0]);
+            for (j, (_, col)) in columns.iter_mut().enumerate() {
+                col.push(row[j + 1]);
+            }
+        }
+        if time_s.is_empty() {
+            return Err(Error::invalid(what, "(no rows)", "must have at least one row"));
+        }
+        Ok(InputSchedule { time_s, columns })
+    }
+
+    /// Reads and parses a CSV file.
+    pub fn load(path: &std::path::Path) -> Result<InputSchedule> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| Error::invalid("--inputs", path.display(), format!("unreadable: {e}")))?;
+        InputSchedule::parse(&text, &path.display().to_string())
+    }
+
+    /// The scheduled inputs, in column order.
+    pub fn inputs(&self) -> Vec<Input> {
+        self.columns.iter().map(|(i, _)| *i).collect()
+    }
+
+    /// Value of `input` at `t` (s), or None when the schedule has no such column: linear
+    /// between samples, the first / last value held outside, the value after a discontinuity
+    /// at it (times within 1e-9 relative count as equal).
+    pub fn value(&self, input: Input, t: f64) -> Option<f64> {
+        let (_, y) = self.columns.iter().find(|(i, _)| *i == input)?;
+        let ts = &self.time_s;
+        let eps = 1e-9 * t.abs().max(1e-9);
+        // Rows at or before t: the last of them is the value after any event at t.
+        let n = ts.partition_point(|&x| x <= t + eps);
+        Some(if n == 0 {
+            y[0]
+        } else if n == ts.len() {
+            y[n - 1]
+        } else {
+            let (t0, t1) = (ts[n - 1], ts[n]);
+            y[n - 1] + (y[n] - y[n - 1]) * (t - t0) / (t1 - t0)
+        })
+    }
+
+    /// Writes the values at t = 0 onto the configuration (`load.input_speed_rpm`,
+    /// `load.output_torque_n_m`), so that the static start matches the first inputs.
+    pub fn apply_initial(&self, c: &mut Config) {
+        if let Some(w) = self.value(Input::Speed, 0.0) {
+            c.load.input_speed_rpm = w * 30.0 / std::f64::consts::PI;
+        }
+        if let Some(t) = self.value(Input::LoadTorque, 0.0) {
+            c.load.output_torque_n_m = t;
+        }
+    }
+
+    fn apply(&self, sim: &mut Simulation, drive: Drive, t: f64) {
+        match drive {
+            Drive::Speed => {
+                if let Some(w) = self.value(Input::Speed, t) {
+                    sim.set_input_speed(w);
+                }
+            }
+            Drive::Torque => {
+                if let Some(m) = self.value(Input::Torque, t) {
+                    sim.set_input_torque(m);
+                }
+            }
+        }
+        if let Some(m) = self.value(Input::LoadTorque, t) {
+            sim.set_load_torque(m);
+        }
+    }
+}
+
+/// Runs `gb` from 0 to `duration_s` in communication steps of `hold_s`, the inputs of
+/// `schedule` sampled at each step's start and held over it; records the outputs at t = 0 and
+/// after every step (times written as k hold_s), statistics over the whole run.
+/// `progress(fraction)` is called about a hundred times.
+pub fn run_scheduled(
+    gb: &Gearbox,
+    schedule: &InputSchedule,
+    hold_s: f64,
+    duration_s: f64,
+    progress: Option<&dyn Fn(f64)>,
+) -> Result<RunResult> {
+    if !(hold_s.is_finite() && hold_s > 0.0) {
+        return Err(Error::invalid("--hold", hold_s, "must be finite and > 0 (s)"));
+    }
+    if !(duration_s.is_finite() && duration_s > 0.0) {
+        return Err(Error::invalid(
+            "--duration",
+            duration_s,
+            "must be finite and > 0 (s)",
+        ));
+    }
+    let steps = (duration_s / hold_s).round() as u64;
+    if steps == 0 || ((steps as f64) * hold_s - duration_s).abs() > 1e-9 * duration_s {
+        return Err(Error::invalid(
+            "--hold",
+            hold_s,
+            format!("must divide the duration {duration_s} s into whole steps"),
+        ));
+    }
+    let drive = gb.config.simulation.drive;
+    let mut sim = Simulation::new(gb)?;
+    let mut h = Histories::with_capacity(steps as usize + 1);
+    schedule.apply(&mut sim, drive, 0.0);
+    h.push(sim.outputs());
+    let tick = (steps / 100).max(1);
+    for k in 0..steps {
+        let t = k as f64 * hold_s;
+        schedule.apply(&mut sim, drive, t);
+        sim.advance(hold_s)?;
+        h.push(sim.outputs());
+        *h.time_s.last_mut().expect("pushed") = (k + 1) as f64 * hold_s;
+        if let Some(p) = progress {
+            if (k + 1) % tick == 0 {
+                p((k + 1) as f64 / steps as f64);
+            }
+        }
+    }
+    h.time_s[0] = 0.0;
+    summarise(gb, &sim, h, duration_s, 0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const CSV: &str = "\"time\",\"input.speed\",\"output.loadTorque\"\n0,50,100\n0.3,50,100\n0.5,60,150\n0.7,60,150\n0.7,60,120\n1,60,120\n";
+
+    #[test]
+    fn interpolates_holds_and_takes_the_value_after_an_event() {
+        let s = InputSchedule::parse(CSV, "in.csv").unwrap();
+        assert_eq!(s.inputs(), vec![Input::Speed, Input::LoadTorque]);
+        assert_eq!(s.value(Input::LoadTorque, -1.0), Some(100.0));
+        assert!((s.value(Input::LoadTorque, 0.4).unwrap() - 125.0).abs() < 1e-12);
+        assert_eq!(s.value(Input::LoadTorque, 0.7), Some(120.0));
+        assert_eq!(s.value(Input::LoadTorque, 700.0 * 1e-3), Some(120.0));
+        assert_eq!(s.value(Input::LoadTorque, 0.69), Some(150.0));
+        assert_eq!(s.value(Input::LoadTorque, 2.0), Some(120.0));
+        assert!((s.value(Input::Speed, 0.4).unwrap() - 55.0).abs() < 1e-12);
+        assert_eq!(s.value(Input::Torque, 0.4), None);
+    }
+
+    #[test]
+    fn bad_tables_name_the_column_line_and_rule() {
+        let e = InputSchedule::parse("time,speed\n0,1\n", "in.csv").unwrap_err();
+        assert!(e.to_string().contains("speed"), "{e}");
+        assert!(e.to_string().contains("must be one of"), "{e}");
+        let e = InputSchedule::parse("time,input.speed\n0,1\n1,x\n", "in.csv").unwrap_err();
+        assert!(e.to_string().contains("line 3"), "{e}");
+        let e = InputSchedule::parse("time,input.speed\n1,1\n0,1\n", "in.csv").unwrap_err();
+        assert!(e.to_string().contains("must not be before"), "{e}");
+        let e = InputSchedule::parse("t,input.speed\n0,1\n", "in.csv").unwrap_err();
+        assert!(e.to_string().contains("first column"), "{e}");
+    }
+}
