@@ -62,35 +62,42 @@ def gearbox_reference(model, in_csv, work, cli):
 
 
 SPEED_500_RPM = 500.0 * math.pi / 30.0  # rad/s
+
+
+def gearbox_inputs(t, speed, load):
+    return (t, {"input.speed": speed, "input.torque": 11.6, "output.loadTorque": load})
+
+
 GEARBOX = Model(
     name="TwoStageGearbox",
     default_fmu=TARGET / "fmu" / "TwoStageGearbox.fmu",
-    # 500 rpm throughout; load torque 100 N m, ramp to 150 N m over 0.3-0.5 s, step down to
-    # 120 N m at 0.7 s (a discontinuity: two rows at 0.7 s). input.torque is unused in the
-    # default speed drive and written for completeness (11.6 N m = 100 N m / 8.6207).
-    inputs=[(0.0, {"input.speed": SPEED_500_RPM, "input.torque": 11.6, "output.loadTorque": 100.0}),
-            (0.3, {"input.speed": SPEED_500_RPM, "input.torque": 11.6, "output.loadTorque": 100.0}),
-            (0.5, {"input.speed": SPEED_500_RPM, "input.torque": 11.6, "output.loadTorque": 150.0}),
-            (0.7, {"input.speed": SPEED_500_RPM, "input.torque": 11.6, "output.loadTorque": 150.0}),
-            (0.7, {"input.speed": SPEED_500_RPM, "input.torque": 11.6, "output.loadTorque": 120.0}),
-            (1.0, {"input.speed": SPEED_500_RPM, "input.torque": 11.6, "output.loadTorque": 120.0})],
+    # A run-up: at rest under 100 N m for 0.1 s, then the input speed ramps to 500 rpm while
+    # the load torque ramps to 150 N m (0.1-0.6 s), then steady to 1 s. input.torque is unused
+    # in the default speed drive and written for completeness (11.6 N m = 100 N m / 8.6207).
+    inputs=[gearbox_inputs(0.0, 0.0, 100.0), gearbox_inputs(0.1, 0.0, 100.0),
+            gearbox_inputs(0.6, SPEED_500_RPM, 150.0), gearbox_inputs(1.0, SPEED_500_RPM, 150.0)],
+    # Nine outputs whose 1 ms samples the validate_result tube follows (in the reference against
+    # itself at most 2.4% of the samples fall outside it, stage 1 mesh force; the limit is 10%):
+    # stage 1's transmission error (4%) and the other bearings are left out.
     outputs={"stage1.meshForce": "stage1_mesh_force_n",
              "stage2.meshForce": "stage2_mesh_force_n",
-             "stage1.transmissionError": "stage1_dte_m",
              "stage2.transmissionError": "stage2_dte_m",
              "drive.inputTorque": "input_torque_n_m",
              "shaft.intermediate.speed": "intermediate_speed_rad_s",
              "shaft.output.speed": "output_speed_rad_s",
              "bearing[4].force.y": "intermediate_b_force_v_n",
+             "bearing[4].force.z": "intermediate_b_force_w_n",
              "bearing[6].force.y": "output_b_force_v_n"},
     start_s=0.0, stop_s=1.0, step_s=1e-3,
     reference=gearbox_reference,
-    summary="The paper's gearbox at 500 rpm (speed drive, all parameters at their defaults: "
+    summary="A run-up of the paper's gearbox (speed drive, every parameter at its default: "
             "rectangular mesh stiffness, 2 um transmission error, bearing stiffness fluctuation, "
-            "2% Rayleigh damping) under a load torque that ramps from 100 to 150 N m over "
-            "0.3-0.5 s and steps down to 120 N m at 0.7 s. Outputs: both mesh forces and "
-            "transmission errors, the input torque the drive needs, the intermediate and output "
-            "shaft speeds and two bearing forces.",
+            "2% Rayleigh damping): at rest under a 100 N m load for 0.1 s, then the input speed "
+            "ramps to 500 rpm while the load torque ramps to 150 N m (0.1-0.6 s), then steady "
+            "to 1 s; the mesh frequencies sweep through the first torsional modes on the way. "
+            "Outputs: both mesh forces, the second-stage transmission error, the input torque "
+            "the drive needs, the intermediate and output shaft speeds and three bearing force "
+            "components.",
 )
 
 MODELS = [GEARBOX]

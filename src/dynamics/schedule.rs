@@ -129,7 +129,11 @@ impl InputSchedule {
             }
         }
         if time_s.is_empty() {
-            return Err(Error::invalid(what, "(no rows)", "must have at least one row"));
+            return Err(Error::invalid(
+                what,
+                "(no rows)",
+                "must have at least one row",
+            ));
         }
         Ok(InputSchedule { time_s, columns })
     }
@@ -207,7 +211,11 @@ pub fn run_scheduled(
     progress: Option<&dyn Fn(f64)>,
 ) -> Result<RunResult> {
     if !(hold_s.is_finite() && hold_s > 0.0) {
-        return Err(Error::invalid("--hold", hold_s, "must be finite and > 0 (s)"));
+        return Err(Error::invalid(
+            "--hold",
+            hold_s,
+            "must be finite and > 0 (s)",
+        ));
     }
     if !(duration_s.is_finite() && duration_s > 0.0) {
         return Err(Error::invalid(
