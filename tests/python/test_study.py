@@ -1,0 +1,106 @@
+"""The Dask parameter-study driver (tools/study.py): a 2 x 2 x 2 grid (speed x load x mesh
+phase angle) on a LocalCluster of two worker processes equals the serial loop in this process
+bit for bit (the same FMU binary and the same call sequence on every point, fmi2Reset between
+points); instances are reused; the table, Parquet file and plot are written; bad parameter
+names and values give errors that name them."""
+import math
+import pathlib
+import sys
+
+import pytest
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "tools"))
+import study  # noqa: E402
+
+SHORT = dict(transient_s=0.02, cycles=5.0, step_s=1e-4, time_step_s=1e-5)
+PROVENANCE = {"wall_s", "worker", "instance_run"}  # differ between runs by nature
+STATIC_N_AT_100_N_M = (457.20, 1418.90)  # static mesh forces at 100 N m (README validation)
+
+
+@pytest.fixture(scope="module")
+def grid(fmu_path):
+    points, units = study.build_grid(fmu_path, [500.0, 1000.0], [50.0, 100.0], [90.0, 180.0])
+    return points, study._setup(units, **SHORT)
+
+
+@pytest.fixture(scope="module")
+def serial(fmu_path, grid):
+    points, setup = grid
+    return study.run_serial(fmu_path, points, setup, progress=False)
+
+
+def science(rows):
+    return [{k: v for k, v in r.items() if k not in PROVENANCE} for r in rows]
+
+
+def test_grid_is_the_product_in_order(grid):
+    points, setup = grid
+    assert len(points) == 8
+    assert [(p["input_speed_rpm"], p["load_torque_n_m"], p["params"]["mesh.phaseAngle"]) for p in points][:3] == [
+        (500.0, 50.0, 90.0), (500.0, 50.0, 180.0), (500.0, 100.0, 90.0)]
+    assert setup["units"] == {"mesh.phaseAngle": "deg"}
+
+
+def test_serial_rows_are_physical(serial):
+    assert len(serial) == 8
+    for r in serial:
+        # The window is whole stage-2 mesh cycles: 5 / f_m2, f_m2 = n/60 * 36/90 * 29.
+        f2 = r["input_speed_rpm"] / 60 * 36 / 90 * 29
+        assert r["stage2_mesh_frequency_hz"] == pytest.approx(f2)
+        assert r["window_s"] == pytest.approx(5 / f2, abs=1e-4)
+        for i, s in enumerate(("stage1", "stage2")):
+            static = STATIC_N_AT_100_N_M[i] * r["load_torque_n_m"] / 100.0
+            assert r[f"{s}_mesh_force_mean_n"] == pytest.approx(static, rel=0.02), s
+            assert r[f"{s}_mesh_force_min_n"] < r[f"{s}_mesh_force_mean_n"] < r[f"{s}_mesh_force_max_n"]
+            assert r[f"{s}_mesh_force_rms_n"] >= abs(r[f"{s}_mesh_force_mean_n"])
+            assert r[f"{s}_dynamic_load_factor"] > 1.05
+        assert 1 <= r["bearing_radial_force_max_bearing"] <= 6
+        assert r["bearing_radial_force_max_n"] > 0
+        assert r["contact_loss"] == (min(r["stage1_mesh_force_min_n"], r["stage2_mesh_force_min_n"]) < 0)
+    # One instance, reset between points.
+    assert [r["instance_run"] for r in serial] == list(range(1, 9))
+    # The phase angle changes the response (the grid axis reaches the FMU).
+    assert serial[0]["stage1_mesh_force_max_n"] != serial[1]["stage1_mesh_force_max_n"]
+
+
+def test_two_dask_workers_equal_the_serial_loop_bit_for_bit(fmu_path, grid, serial):
+    points, setup = grid
+    rows = study.run_dask(fmu_path, points, setup, workers=2, progress=False)
+    assert science(rows) == science(serial)
+    workers = {r["worker"] for r in rows}
+    assert len(workers) == 2, workers
+    # Each worker kept its instance: per worker the run counter goes 1, 2, ...
+    for w in workers:
+        runs = sorted(r["instance_run"] for r in rows if r["worker"] == w)
+        assert runs == list(range(1, len(runs) + 1))
+    assert max(r["instance_run"] for r in rows) > 1
+
+
+def test_results_written_as_csv_parquet_and_plot(serial, tmp_path):
+    import pandas as pd
+    written = study.write_results(serial, tmp_path)
+    assert [p.name for p in written] == ["study.csv", "study.parquet", "study_max_mesh_force.png"]
+    csv = pd.read_csv(tmp_path / "study.csv")
+    assert list(csv["stage2_mesh_force_max_n"]) == [r["stage2_mesh_force_max_n"] for r in serial]
+    assert "mesh.phaseAngle [deg]" in csv.columns
+    pq = pd.read_parquet(tmp_path / "study.parquet")
+    assert pq.equals(pd.DataFrame(serial))
+    assert (tmp_path / "study_max_mesh_force.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_bad_parameter_name_is_refused_with_its_name(fmu_path, capsys):
+    with pytest.raises(study.StudyError, match=r"stage1\.mesh\.stifness: not a parameter of the FMU"):
+        study.build_grid(fmu_path, [500.0], [100.0], grid={"stage1.mesh.stifness": ["3e8"]})
+    with pytest.raises(study.StudyError, match=r"stage1\.mesh\.stiffness = 'abc': must be a Real"):
+        study.build_grid(fmu_path, [500.0], [100.0], fixed={"stage1.mesh.stiffness": "abc"})
+    with pytest.raises(study.StudyError, match=r"drive: cannot be set"):
+        study.build_grid(fmu_path, [500.0], [100.0], fixed={"drive": "torque"})
+    rc = study.main(["--fmu", fmu_path, "--serial", "--speeds", "500", "--grid", "no.such.parameter=1,2"])
+    assert rc == 2
+    assert "no.such.parameter: not a parameter of the FMU" in capsys.readouterr().err
+
+
+def test_bad_parameter_value_names_the_fmus_rule(fmu_path):
+    points, units = study.build_grid(fmu_path, [500.0], [100.0], fixed={"stage1.mesh.stiffness": "-1"})
+    with pytest.raises(RuntimeError, match=r"stage1\.mesh\.stiffness.*-1 is below min = 0"):
+        study.run_serial(fmu_path, points, study._setup(units, **SHORT), progress=False)
