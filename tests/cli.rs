@@ -163,3 +163,68 @@ fn simulate_writes_csv_and_plots() {
     assert!(svg.starts_with("<svg") && svg.contains("f_m1"));
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+#[test]
+fn simulate_with_inputs_follows_the_table_per_hold_step() {
+    let dir = std::env::temp_dir().join(format!("gearbox-inputs-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let inputs = dir.join("in.csv");
+    // 500 rpm; load torque 100 N m, stepping to 200 N m at 0.02 s.
+    std::fs::write(
+        &inputs,
+        "\"time\",\"input.speed\",\"output.loadTorque\"\n0,52.35987755982988,100\n0.02,52.35987755982988,100\n0.02,52.35987755982988,200\n0.04,52.35987755982988,200\n",
+    )
+    .unwrap();
+    let csv = dir.join("h.csv");
+    let (code, _, err) = gearbox(&[
+        "simulate",
+        "--set",
+        "boundary.torsion=input_held",
+        "--inputs",
+        inputs.to_str().unwrap(),
+        "--hold",
+        "1e-3",
+        "--duration",
+        "0.04",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 41, "t = 0 and every 1 ms to 40 ms");
+    assert_eq!(rows[0][0], 0.0);
+    assert!((rows[40][0] - 0.04).abs() < 1e-12);
+    // At t = 0 the static input torque of 100 N m: 100 / 8.6207 N m.
+    let col = text
+        .lines()
+        .next()
+        .unwrap()
+        .split(',')
+        .position(|h| h == "input_torque_n_m")
+        .unwrap();
+    assert!((rows[0][col] - 11.6).abs() < 0.01, "{}", rows[0][col]);
+    let mean = |a: usize, b: usize| rows[a..b].iter().map(|r| r[col]).sum::<f64>() / (b - a) as f64;
+    let (before, after) = (mean(10, 21), mean(30, 41));
+    assert!(after > 1.5 * before, "input torque {before} -> {after} N m");
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn simulate_with_a_bad_input_table_names_the_column() {
+    let dir = std::env::temp_dir().join(format!("gearbox-badinputs-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let inputs = dir.join("in.csv");
+    std::fs::write(&inputs, "time,speed\n0,1\n").unwrap();
+    let (code, _, err) = gearbox(&["simulate", "--inputs", inputs.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("column = speed") && err.contains("must be one of"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}
