@@ -374,9 +374,13 @@ def run_dask(fmu, points, setup, workers=2, scheduler=None, progress=True):
     else:
         if not (isinstance(workers, int) and workers >= 1):
             raise StudyError(f"--workers = {workers}: must be an integer >= 1")
+        t0 = time.perf_counter()
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                dashboard_address=None, silence_logs=logging.ERROR)
         client = Client(cluster)
+        if progress:
+            print(f"study: LocalCluster of {workers} worker(s) up in {time.perf_counter() - t0:.1f} s",
+                  file=sys.stderr)
     try:
         blob = client.scatter(data, broadcast=True)
         futures = [client.submit(simulate_point, blob, digest, p, setup, pure=False) for p in points]
