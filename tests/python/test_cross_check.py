@@ -29,6 +29,8 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "build"))
 import cross_check  # noqa: E402
 
 NAMES = [m.name for m in cross_check.MODELS]
+# FMPy's cross-check module imports scipy.ndimage.filters, deprecated in SciPy 1.17.
+pytestmark = pytest.mark.filterwarnings("ignore:Please import:DeprecationWarning")
 REJECT = 0.1  # outlier fraction above which FMPy's cross-check rejects a variable
 NUMBER = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
 
