@@ -33,7 +33,7 @@ DEFAULT_FMU = pathlib.Path(os.environ.get("GEARBOX_FMU", TARGET / "fmu" / "TwoSt
 PHASE = "mesh.phaseAngle"  # FMU parameter of the two-stage phase angle (deg)
 # Parameters the driver sets itself or that would change what the inputs mean.
 RESERVED = {"drive": "the study prescribes the input speed (speed drive)",
-            "solver.timeStep": None}
+            "solver.timeStep": "set by --time-step"}
 STAGES = ("stage1", "stage2")
 BEARINGS = 6
 
@@ -80,7 +80,7 @@ def convert(name, kind, text):
 
 def check_name(name, params):
     if name in RESERVED:
-        raise StudyError(f"{name}: cannot be set by the study: {RESERVED[name] or 'set by --step'}")
+        raise StudyError(f"{name}: cannot be set by the study: {RESERVED[name]}")
     if name not in params:
         near = sorted(p for p in params if p.split(".")[0] == name.split(".")[0])[:8]
         hint = f"; parameters starting with {name.split('.')[0]!r}: {', '.join(near)}" if near else ""
@@ -382,15 +382,21 @@ def run_dask(fmu, points, setup, workers=2, scheduler=None, progress=True):
             print(f"study: LocalCluster of {workers} worker(s) up in {time.perf_counter() - t0:.1f} s",
                   file=sys.stderr)
     try:
+        if __name__ != "__main__":
+            # Imported (not run as a script, whose functions travel by value): the scheduler
+            # and the workers import this module to unpickle the tasks, so send it to them.
+            client.upload_file(__file__)
         blob = client.scatter(data, broadcast=True)
         futures = [client.submit(simulate_point, blob, digest, p, setup, pure=False) for p in points]
         bar = Progress(len(points), progress)
         for _ in as_completed(futures):
             bar.tick()
-        rows = client.gather(futures)
-        client.run(close_instances)
-        return rows
+        return client.gather(futures)
     finally:
+        try:
+            client.run(close_instances)
+        except Exception:  # a worker gone: its process took its instance along
+            pass
         client.close()
         if cluster is not None:
             cluster.close()
