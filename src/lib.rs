@@ -15,7 +15,9 @@ pub mod config;
 pub mod dynamics;
 pub mod error;
 pub mod excitation;
-pub mod fmi;
+/// The generic FMI 2.0 Co-Simulation layer (workspace crate `fmi2/`).
+pub use fmi2 as fmi;
+pub use fmi2::export_fmi2;
 pub mod fmu;
 pub mod gearbox;
 pub mod model;

@@ -1,5 +1,6 @@
 //! Generic FMI 2.0 Co-Simulation layer: turns a [`CoSimModel`] into the 34 C functions of an
-//! FMU binary.
+//! FMU binary. Its own crate (`fmi2`), so that every FMU of the workspace (the gearbox, the
+//! drive) builds its cdylib on it; the gearbox crate re-exports it as `gearbox::fmi`.
 //!
 //! ```text
 //! importer ──C ABI──> export_fmi2!(Model)   #[no_mangle] extern "C" fn fmi2DoStep ...
@@ -18,7 +19,7 @@
 //! Usage, in the crate that builds the FMU's shared library:
 //!
 //! ```ignore
-//! gearbox::export_fmi2!(MyModel);
+//! fmi2::export_fmi2!(MyModel);
 //! ```
 //!
 //! Behaviour that importers rely on (see `docs/FMI.md`):
@@ -97,9 +98,9 @@ macro_rules! __export_fmi2_items {
         $(
             $crate::__fmi2_fn! { $mode;
             #[allow(non_snake_case, clippy::missing_safety_doc)]
-            pub unsafe extern "C" fn $cname(c: $crate::fmi::types::fmi2Component) -> $crate::fmi::types::fmi2Status {
+            pub unsafe extern "C" fn $cname(c: $crate::types::fmi2Component) -> $crate::types::fmi2Status {
                 // SAFETY: see above.
-                unsafe { $crate::fmi::ffi::$fname::<$model>(c) }
+                unsafe { $crate::ffi::$fname::<$model>(c) }
             } }
         )*
     };
@@ -109,13 +110,13 @@ macro_rules! __export_fmi2_items {
             $crate::__fmi2_fn! { $mode;
             #[allow(non_snake_case, clippy::missing_safety_doc)]
             pub unsafe extern "C" fn $cname(
-                c: $crate::fmi::types::fmi2Component,
-                vr: *const $crate::fmi::types::fmi2ValueReference,
+                c: $crate::types::fmi2Component,
+                vr: *const $crate::types::fmi2ValueReference,
                 nvr: usize,
                 value: $vt,
-            ) -> $crate::fmi::types::fmi2Status {
+            ) -> $crate::types::fmi2Status {
                 // SAFETY: see above.
-                unsafe { $crate::fmi::ffi::$fname::<$model>(c, vr, nvr, value) }
+                unsafe { $crate::ffi::$fname::<$model>(c, vr, nvr, value) }
             } }
         )*
     };
@@ -125,62 +126,62 @@ macro_rules! __export_fmi2_items {
             $crate::__fmi2_fn! { $mode;
             #[allow(non_snake_case, clippy::missing_safety_doc)]
             pub unsafe extern "C" fn $cname(
-                c: $crate::fmi::types::fmi2Component,
-                kind: $crate::fmi::types::fmi2StatusKind,
+                c: $crate::types::fmi2Component,
+                kind: $crate::types::fmi2StatusKind,
                 value: *mut $vt,
-            ) -> $crate::fmi::types::fmi2Status {
+            ) -> $crate::types::fmi2Status {
                 // SAFETY: see above.
-                unsafe { $crate::fmi::ffi::$fname::<$model>(c, kind, value) }
+                unsafe { $crate::ffi::$fname::<$model>(c, kind, value) }
             } }
         )*
     };
 
     ($model:ty; $mode:ident) => {
         // SAFETY (all functions below): the arguments come from the importer, bound by the FMI
-        // 2.0 calling contract; the generic functions in `gearbox::fmi::ffi` check NULL
+        // 2.0 calling contract; the generic functions in `fmi2::ffi` check NULL
         // pointers, counts and the state machine before using anything.
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const ::std::os::raw::c_char {
-            $crate::fmi::ffi::get_types_platform()
+            $crate::ffi::get_types_platform()
         } }
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2GetVersion() -> *const ::std::os::raw::c_char {
-            $crate::fmi::ffi::get_version()
+            $crate::ffi::get_version()
         } }
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2SetDebugLogging(
-            c: $crate::fmi::types::fmi2Component,
-            logging_on: $crate::fmi::types::fmi2Boolean,
+            c: $crate::types::fmi2Component,
+            logging_on: $crate::types::fmi2Boolean,
             n_categories: usize,
-            categories: *const $crate::fmi::types::fmi2String,
-        ) -> $crate::fmi::types::fmi2Status {
+            categories: *const $crate::types::fmi2String,
+        ) -> $crate::types::fmi2Status {
             // SAFETY: see above.
-            unsafe { $crate::fmi::ffi::set_debug_logging::<$model>(c, logging_on, n_categories, categories) }
+            unsafe { $crate::ffi::set_debug_logging::<$model>(c, logging_on, n_categories, categories) }
         } }
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2Instantiate(
-            instance_name: $crate::fmi::types::fmi2String,
-            fmu_type: $crate::fmi::types::fmi2Type,
-            guid: $crate::fmi::types::fmi2String,
-            resource_location: $crate::fmi::types::fmi2String,
-            functions: *const $crate::fmi::types::fmi2CallbackFunctions,
-            visible: $crate::fmi::types::fmi2Boolean,
-            logging_on: $crate::fmi::types::fmi2Boolean,
-        ) -> $crate::fmi::types::fmi2Component {
+            instance_name: $crate::types::fmi2String,
+            fmu_type: $crate::types::fmi2Type,
+            guid: $crate::types::fmi2String,
+            resource_location: $crate::types::fmi2String,
+            functions: *const $crate::types::fmi2CallbackFunctions,
+            visible: $crate::types::fmi2Boolean,
+            logging_on: $crate::types::fmi2Boolean,
+        ) -> $crate::types::fmi2Component {
             if !cfg!(test) {
-                $crate::fmi::ffi::silence_panic_output();
+                $crate::ffi::silence_panic_output();
             }
             // SAFETY: see above.
             unsafe {
-                $crate::fmi::ffi::instantiate::<$model>(
+                $crate::ffi::instantiate::<$model>(
                     instance_name, fmu_type, guid, resource_location, functions, visible, logging_on,
                 )
             }
@@ -188,24 +189,24 @@ macro_rules! __export_fmi2_items {
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2FreeInstance(c: $crate::fmi::types::fmi2Component) {
+        pub unsafe extern "C" fn fmi2FreeInstance(c: $crate::types::fmi2Component) {
             // SAFETY: see above.
-            unsafe { $crate::fmi::ffi::free_instance::<$model>(c) }
+            unsafe { $crate::ffi::free_instance::<$model>(c) }
         } }
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2SetupExperiment(
-            c: $crate::fmi::types::fmi2Component,
-            tolerance_defined: $crate::fmi::types::fmi2Boolean,
+            c: $crate::types::fmi2Component,
+            tolerance_defined: $crate::types::fmi2Boolean,
             tolerance: f64,
             start_time: f64,
-            stop_time_defined: $crate::fmi::types::fmi2Boolean,
+            stop_time_defined: $crate::types::fmi2Boolean,
             stop_time: f64,
-        ) -> $crate::fmi::types::fmi2Status {
+        ) -> $crate::types::fmi2Status {
             // SAFETY: see above.
             unsafe {
-                $crate::fmi::ffi::setup_experiment::<$model>(
+                $crate::ffi::setup_experiment::<$model>(
                     c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time,
                 )
             }
@@ -221,140 +222,140 @@ macro_rules! __export_fmi2_items {
 
         $crate::__export_fmi2_items!(@array $model; $mode;
             fmi2GetReal => get_real(*mut f64),
-            fmi2GetInteger => get_integer(*mut $crate::fmi::types::fmi2Integer),
-            fmi2GetBoolean => get_boolean(*mut $crate::fmi::types::fmi2Boolean),
-            fmi2GetString => get_string(*mut $crate::fmi::types::fmi2String),
+            fmi2GetInteger => get_integer(*mut $crate::types::fmi2Integer),
+            fmi2GetBoolean => get_boolean(*mut $crate::types::fmi2Boolean),
+            fmi2GetString => get_string(*mut $crate::types::fmi2String),
             fmi2SetReal => set_real(*const f64),
-            fmi2SetInteger => set_integer(*const $crate::fmi::types::fmi2Integer),
-            fmi2SetBoolean => set_boolean(*const $crate::fmi::types::fmi2Boolean),
-            fmi2SetString => set_string(*const $crate::fmi::types::fmi2String),
+            fmi2SetInteger => set_integer(*const $crate::types::fmi2Integer),
+            fmi2SetBoolean => set_boolean(*const $crate::types::fmi2Boolean),
+            fmi2SetString => set_string(*const $crate::types::fmi2String),
         );
 
         $crate::__export_fmi2_items!(@status $model; $mode;
-            fmi2GetStatus => get_status($crate::fmi::types::fmi2Status),
+            fmi2GetStatus => get_status($crate::types::fmi2Status),
             fmi2GetRealStatus => get_real_status(f64),
-            fmi2GetIntegerStatus => get_integer_status($crate::fmi::types::fmi2Integer),
-            fmi2GetBooleanStatus => get_boolean_status($crate::fmi::types::fmi2Boolean),
-            fmi2GetStringStatus => get_string_status($crate::fmi::types::fmi2String),
+            fmi2GetIntegerStatus => get_integer_status($crate::types::fmi2Integer),
+            fmi2GetBooleanStatus => get_boolean_status($crate::types::fmi2Boolean),
+            fmi2GetStringStatus => get_string_status($crate::types::fmi2String),
         );
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2GetFMUstate(
-            c: $crate::fmi::types::fmi2Component,
-            state: *mut $crate::fmi::types::fmi2FMUstate,
-        ) -> $crate::fmi::types::fmi2Status {
+            c: $crate::types::fmi2Component,
+            state: *mut $crate::types::fmi2FMUstate,
+        ) -> $crate::types::fmi2Status {
             // SAFETY: see above.
-            unsafe { $crate::fmi::ffi::get_fmu_state::<$model>(c, state) }
+            unsafe { $crate::ffi::get_fmu_state::<$model>(c, state) }
         } }
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2SetFMUstate(
-            c: $crate::fmi::types::fmi2Component,
-            state: $crate::fmi::types::fmi2FMUstate,
-        ) -> $crate::fmi::types::fmi2Status {
+            c: $crate::types::fmi2Component,
+            state: $crate::types::fmi2FMUstate,
+        ) -> $crate::types::fmi2Status {
             // SAFETY: see above.
-            unsafe { $crate::fmi::ffi::set_fmu_state::<$model>(c, state) }
+            unsafe { $crate::ffi::set_fmu_state::<$model>(c, state) }
         } }
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2FreeFMUstate(
-            c: $crate::fmi::types::fmi2Component,
-            state: *mut $crate::fmi::types::fmi2FMUstate,
-        ) -> $crate::fmi::types::fmi2Status {
+            c: $crate::types::fmi2Component,
+            state: *mut $crate::types::fmi2FMUstate,
+        ) -> $crate::types::fmi2Status {
             // SAFETY: see above.
-            unsafe { $crate::fmi::ffi::free_fmu_state::<$model>(c, state) }
+            unsafe { $crate::ffi::free_fmu_state::<$model>(c, state) }
         } }
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-            c: $crate::fmi::types::fmi2Component,
-            state: $crate::fmi::types::fmi2FMUstate,
+            c: $crate::types::fmi2Component,
+            state: $crate::types::fmi2FMUstate,
             size: *mut usize,
-        ) -> $crate::fmi::types::fmi2Status {
+        ) -> $crate::types::fmi2Status {
             // SAFETY: see above.
-            unsafe { $crate::fmi::ffi::serialized_fmu_state_size::<$model>(c, state, size) }
+            unsafe { $crate::ffi::serialized_fmu_state_size::<$model>(c, state, size) }
         } }
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2SerializeFMUstate(
-            c: $crate::fmi::types::fmi2Component,
-            state: $crate::fmi::types::fmi2FMUstate,
-            serialized_state: *mut $crate::fmi::types::fmi2Byte,
+            c: $crate::types::fmi2Component,
+            state: $crate::types::fmi2FMUstate,
+            serialized_state: *mut $crate::types::fmi2Byte,
             size: usize,
-        ) -> $crate::fmi::types::fmi2Status {
+        ) -> $crate::types::fmi2Status {
             // SAFETY: see above.
-            unsafe { $crate::fmi::ffi::serialize_fmu_state::<$model>(c, state, serialized_state, size) }
+            unsafe { $crate::ffi::serialize_fmu_state::<$model>(c, state, serialized_state, size) }
         } }
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-            c: $crate::fmi::types::fmi2Component,
-            serialized_state: *const $crate::fmi::types::fmi2Byte,
+            c: $crate::types::fmi2Component,
+            serialized_state: *const $crate::types::fmi2Byte,
             size: usize,
-            state: *mut $crate::fmi::types::fmi2FMUstate,
-        ) -> $crate::fmi::types::fmi2Status {
+            state: *mut $crate::types::fmi2FMUstate,
+        ) -> $crate::types::fmi2Status {
             // SAFETY: see above.
-            unsafe { $crate::fmi::ffi::deserialize_fmu_state::<$model>(c, serialized_state, size, state) }
+            unsafe { $crate::ffi::deserialize_fmu_state::<$model>(c, serialized_state, size, state) }
         } }
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-            c: $crate::fmi::types::fmi2Component,
-            _unknown_refs: *const $crate::fmi::types::fmi2ValueReference,
+            c: $crate::types::fmi2Component,
+            _unknown_refs: *const $crate::types::fmi2ValueReference,
             _n_unknown: usize,
-            _known_refs: *const $crate::fmi::types::fmi2ValueReference,
+            _known_refs: *const $crate::types::fmi2ValueReference,
             _n_known: usize,
             _dv_known: *const f64,
             _dv_unknown: *mut f64,
-        ) -> $crate::fmi::types::fmi2Status {
+        ) -> $crate::types::fmi2Status {
             // SAFETY: see above.
-            unsafe { $crate::fmi::ffi::get_directional_derivative::<$model>(c) }
+            unsafe { $crate::ffi::get_directional_derivative::<$model>(c) }
         } }
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-            c: $crate::fmi::types::fmi2Component,
-            _vr: *const $crate::fmi::types::fmi2ValueReference,
+            c: $crate::types::fmi2Component,
+            _vr: *const $crate::types::fmi2ValueReference,
             _nvr: usize,
-            _order: *const $crate::fmi::types::fmi2Integer,
+            _order: *const $crate::types::fmi2Integer,
             _value: *const f64,
-        ) -> $crate::fmi::types::fmi2Status {
+        ) -> $crate::types::fmi2Status {
             // SAFETY: see above.
-            unsafe { $crate::fmi::ffi::set_real_input_derivatives::<$model>(c) }
+            unsafe { $crate::ffi::set_real_input_derivatives::<$model>(c) }
         } }
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-            c: $crate::fmi::types::fmi2Component,
-            _vr: *const $crate::fmi::types::fmi2ValueReference,
+            c: $crate::types::fmi2Component,
+            _vr: *const $crate::types::fmi2ValueReference,
             _nvr: usize,
-            _order: *const $crate::fmi::types::fmi2Integer,
+            _order: *const $crate::types::fmi2Integer,
             _value: *mut f64,
-        ) -> $crate::fmi::types::fmi2Status {
+        ) -> $crate::types::fmi2Status {
             // SAFETY: see above.
-            unsafe { $crate::fmi::ffi::get_real_output_derivatives::<$model>(c) }
+            unsafe { $crate::ffi::get_real_output_derivatives::<$model>(c) }
         } }
 
         $crate::__fmi2_fn! { $mode;
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub unsafe extern "C" fn fmi2DoStep(
-            c: $crate::fmi::types::fmi2Component,
+            c: $crate::types::fmi2Component,
             current_communication_point: f64,
             communication_step_size: f64,
-            no_set_fmu_state_prior_to_current_point: $crate::fmi::types::fmi2Boolean,
-        ) -> $crate::fmi::types::fmi2Status {
+            no_set_fmu_state_prior_to_current_point: $crate::types::fmi2Boolean,
+        ) -> $crate::types::fmi2Status {
             // SAFETY: see above.
             unsafe {
-                $crate::fmi::ffi::do_step::<$model>(
+                $crate::ffi::do_step::<$model>(
                     c, current_communication_point, communication_step_size,
                     no_set_fmu_state_prior_to_current_point,
                 )

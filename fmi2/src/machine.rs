@@ -174,7 +174,7 @@ impl Function {
     }
 }
 
-/// Why a call did not succeed. [`crate::fmi::instance::Instance::call`] turns it into the
+/// Why a call did not succeed. [`crate::instance::Instance::call`] turns it into the
 /// returned status, the log line and the state transition (the one place of escalation).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Failure {

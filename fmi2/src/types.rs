@@ -5,11 +5,11 @@
 
 use std::os::raw::{c_char, c_int, c_uint, c_void};
 
-/// Opaque pointer to one FMU instance (a boxed [`crate::fmi::instance::Instance`]).
+/// Opaque pointer to one FMU instance (a boxed [`crate::instance::Instance`]).
 pub type fmi2Component = *mut c_void;
 /// Opaque pointer the importer passes in `fmi2CallbackFunctions` and gets back in callbacks.
 pub type fmi2ComponentEnvironment = *mut c_void;
-/// Opaque pointer to a saved FMU state (a boxed [`crate::fmi::state::FmuState`]).
+/// Opaque pointer to a saved FMU state (a boxed [`crate::state::FmuState`]).
 pub type fmi2FMUstate = *mut c_void;
 pub type fmi2ValueReference = c_uint;
 pub type fmi2Real = f64;
