@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Builds the FMU: <target>/fmu/TwoStageGearbox.fmu (target = $CARGO_TARGET_DIR or ./target)
-# from the release cdylib, and prints its path on the last line.
+# Builds both FMUs from the release cdylibs: <target>/fmu/TwoStageGearbox.fmu and
+# <target>/fmu/DcMotorDrive.fmu (target = $CARGO_TARGET_DIR or ./target), and prints their
+# paths on the last two lines (gearbox, then drive). Arguments go to the gearbox's packer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --lib --bin package-fmu >&2
+cargo build --release -p dc-motor-drive --lib --bin package-drive-fmu >&2
 cargo run --quiet --release --bin package-fmu -- "$@"
+cargo run --quiet --release -p dc-motor-drive --bin package-drive-fmu

@@ -1,0 +1,21 @@
+//! DC motor drive with a PI speed controller, as an FMI 2.0 Co-Simulation FMU
+//! (`DcMotorDrive.fmu`) on the workspace's generic FMI layer [`fmi2`].
+//!
+//! ```text
+//! motor.rs        the physics: DC motor, speed PI with anti-windup and torque limit, current
+//!                 loop with supply-voltage limit; exact sub-steps; energies
+//! table.rs        the one variable table (value references, XML, docs, README)
+//! fmu.rs          DriveFmu: parameters -> Params at initialisation, do_step, FMU-state bytes
+//! description.rs  modelDescription.xml, documentation/index.html, README table
+//! exports.rs      export_fmi2!(DriveFmu): the 34 C symbols
+//! ```
+//!
+//! Its shaft port is the gearbox's torque-driven mode: output `shaft.torque` -> gearbox
+//! `input.torque`, gearbox `shaft.input.speed` -> input `shaft.speed`. The rotor inertia is
+//! the gearbox's `boundary.motorInertia` (see [`motor`]). SI units inside.
+
+pub mod description;
+pub mod exports;
+pub mod fmu;
+pub mod motor;
+pub mod table;

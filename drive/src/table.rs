@@ -1,0 +1,220 @@
+//! The drive FMU's one variable table: every FMI variable with its [`VariableSpec`] (what
+//! `modelDescription.xml` says) and its [`Bind`] (a motor/controller parameter, an input, an
+//! output). Value references are the table positions; get/set, the XML, the HTML
+//! documentation and the README table are generated from [`VARS`].
+
+use fmi2::{Causality, VariableSpec};
+
+/// The parameters (fields of [`crate::motor::Params`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Param {
+    Resistance,
+    Inductance,
+    TorqueConstant,
+    Inertia,
+    ViscousLoss,
+    SupplyVoltage,
+    Kp,
+    Ki,
+    TorqueLimit,
+    CurrentGain,
+    AntiWindup,
+    TimeStep,
+}
+
+/// The inputs, held over each communication step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    /// Speed set-point (rad/s).
+    Setpoint,
+    /// Measured shaft speed (rad/s): the gearbox's `shaft.input.speed`.
+    ShaftSpeed,
+}
+
+/// The outputs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Output {
+    ShaftTorque,
+    AirGapTorque,
+    Current,
+    Voltage,
+    TorqueReference,
+    SpeedError,
+    TorqueLimited,
+    VoltageLimited,
+    ElectricalEnergy,
+    ShaftEnergy,
+    CopperLoss,
+    ViscousLoss,
+}
+
+/// Where a variable's value lives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Bind {
+    Param(Param),
+    Input(Input),
+    Output(Output),
+}
+
+/// One FMI variable.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Var {
+    pub spec: VariableSpec,
+    pub bind: Bind,
+}
+
+impl Var {
+    const fn min(mut self, x: f64) -> Var {
+        self.spec = self.spec.min(x);
+        self
+    }
+}
+
+const fn param(name: &'static str, p: Param, unit: &'static str, start: f64, d: &'static str) -> Var {
+    Var {
+        spec: VariableSpec::real(0, name, d).parameter().start_real(start).unit(unit),
+        bind: Bind::Param(p),
+    }
+}
+
+const fn input(name: &'static str, i: Input, d: &'static str) -> Var {
+    Var {
+        spec: VariableSpec::real(0, name, d)
+            .input()
+            .start_real(0.0)
+            .unit("rad/s")
+            .display_unit("rpm"),
+        bind: Bind::Input(i),
+    }
+}
+
+const fn output(name: &'static str, o: Output, unit: &'static str, d: &'static str) -> Var {
+    Var {
+        spec: VariableSpec::real(0, name, d).output().unit(unit),
+        bind: Bind::Output(o),
+    }
+}
+
+const fn flag_output(name: &'static str, o: Output, d: &'static str) -> Var {
+    Var {
+        spec: VariableSpec::boolean(0, name, d).output(),
+        bind: Bind::Output(o),
+    }
+}
+
+const fn numbered<const N: usize>(mut vars: [Var; N]) -> [Var; N] {
+    let mut i = 0;
+    while i < N {
+        vars[i].spec.vr = i as u32;
+        i += 1;
+    }
+    vars
+}
+
+const fn specs<const N: usize>(vars: [Var; N]) -> [VariableSpec; N] {
+    let mut out = [vars[0].spec; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = vars[i].spec;
+        i += 1;
+    }
+    out
+}
+
+/// Number of variables.
+pub const N: usize = 26;
+
+#[rustfmt::skip]
+const ALL: [Var; N] = numbered([
+    input("speed.setpoint", Input::Setpoint, "Speed set-point of the speed controller"),
+    input("shaft.speed", Input::ShaftSpeed, "Measured shaft speed: connect the gearbox's shaft.input.speed"),
+    param("motor.resistance", Param::Resistance, "Ohm", 0.2, "Armature resistance R").min(0.0),
+    param("motor.inductance", Param::Inductance, "H", 5e-4, "Armature inductance L").min(0.0),
+    param("motor.torqueConstant", Param::TorqueConstant, "N.m/A", 0.5,
+        "Torque constant k_t, equal to the back-emf constant in V.s/rad").min(0.0),
+    param("motor.inertia", Param::Inertia, "kg.m2", 5e-3,
+        "Rotor inertia: NOT integrated by the drive; set the gearbox's boundary.motorInertia to it (counted once, there)").min(0.0),
+    param("motor.viscousLoss", Param::ViscousLoss, "N.m.s/rad", 1e-3,
+        "Viscous loss coefficient b: shaft.torque = k_t i - b w").min(0.0),
+    param("supply.voltage", Param::SupplyVoltage, "V", 48.0, "Supply voltage limit of the armature voltage (+-)").min(0.0),
+    param("control.kp", Param::Kp, "N.m.s/rad", 0.6, "Proportional gain of the speed PI controller (torque per speed error)").min(0.0),
+    param("control.ki", Param::Ki, "N.m/rad", 6.0, "Integral gain of the speed PI controller").min(0.0),
+    param("control.torqueLimit", Param::TorqueLimit, "N.m", 30.0,
+        "Limit (+-) of the torque reference (current limit torqueLimit / k_t)").min(0.0),
+    param("control.currentGain", Param::CurrentGain, "Ohm", 2.0,
+        "Proportional gain of the current controller (V per A of current error), with R and back-emf feed-forward").min(0.0),
+    Var {
+        spec: VariableSpec::boolean(0, "control.antiWindup",
+            "Anti-windup: the speed integrator is frozen while the torque reference is limited and the error drives it further")
+            .parameter()
+            .start_boolean(true),
+        bind: Bind::Param(Param::AntiWindup),
+    },
+    param("control.timeStep", Param::TimeStep, "s", 1e-5,
+        "Largest internal sub-step: each communication step is split into ceil(h / timeStep) equal exact sub-steps").min(0.0),
+    output("shaft.torque", Output::ShaftTorque, "N.m",
+        "Shaft torque k_t i - b w: connect to the gearbox's input.torque"),
+    output("motor.airGapTorque", Output::AirGapTorque, "N.m", "Air-gap torque k_t i"),
+    output("motor.current", Output::Current, "A", "Armature current i"),
+    output("motor.voltage", Output::Voltage, "V", "Armature terminal voltage u (after the supply limit)"),
+    output("control.torqueReference", Output::TorqueReference, "N.m", "Torque reference of the speed controller (after the limit)"),
+    output("control.speedError", Output::SpeedError, "rad/s", "Speed error: speed.setpoint - shaft.speed"),
+    flag_output("control.torqueLimited", Output::TorqueLimited, "True while the torque reference is at control.torqueLimit"),
+    flag_output("control.voltageLimited", Output::VoltageLimited, "True while the armature voltage is at supply.voltage"),
+    output("energy.electrical", Output::ElectricalEnergy, "J", "Electrical energy drawn from the supply since the start, integral of u i dt"),
+    output("energy.shaft", Output::ShaftEnergy, "J",
+        "Mechanical energy delivered at the shaft since the start, integral of shaft.torque times shaft.speed dt (speed held per step)"),
+    output("energy.copperLoss", Output::CopperLoss, "J", "Copper loss since the start, integral of R i^2 dt"),
+    output("energy.viscousLoss", Output::ViscousLoss, "J", "Viscous loss since the start, integral of b w^2 dt"),
+]);
+
+/// The table. Value reference of `VARS[i]` = `i`.
+pub static VARS: [Var; N] = ALL;
+
+/// The specs alone, in table order (what [`fmi2::CoSimModel::variables`] returns).
+pub static SPECS: [VariableSpec; N] = specs(ALL);
+
+/// The entry with value reference `vr`.
+pub fn by_vr(vr: u32) -> Option<&'static Var> {
+    VARS.get(vr as usize)
+}
+
+/// The entry named `name`.
+pub fn by_name(name: &str) -> Option<&'static Var> {
+    VARS.iter().find(|v| v.spec.name == name)
+}
+
+/// The table entry bound to `b`.
+pub fn vr_of(b: Bind) -> u32 {
+    VARS.iter()
+        .position(|v| v.bind == b)
+        .expect("every binding is in the table") as u32
+}
+
+/// Counts by causality: (parameters, inputs, outputs).
+pub fn counts() -> (usize, usize, usize) {
+    let n = |c| VARS.iter().filter(|v| v.spec.causality == c).count();
+    (n(Causality::Parameter), n(Causality::Input), n(Causality::Output))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2::variables::validate_table;
+
+    #[test]
+    fn table_is_valid_and_numbered() {
+        validate_table(&SPECS).unwrap();
+        for (i, v) in VARS.iter().enumerate() {
+            assert_eq!(v.spec.vr as usize, i);
+            assert!(!v.spec.description.is_empty(), "{}", v.spec.name);
+            assert_eq!(
+                matches!(v.bind, Bind::Output(_)),
+                v.spec.causality == Causality::Output,
+                "{}",
+                v.spec.name
+            );
+        }
+        assert_eq!(counts(), (12, 2, 12));
+    }
+}
