@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageGearbox" guid="{5d2f7c1e-93a4-4b8e-a6f0-2c71e9b4d308}" description="Finite-element dynamic model of the two-stage spur gear transmission of &apos;Finite Element Modeling of Two-Stage Spur Gear Transmission Systems&apos;: three shafts, four spur gears, two time-varying gear meshes with transmission error, six ball bearings with varying stiffness, Rayleigh damping, Newmark time integration. Speed drive: input.speed prescribed, drive.inputTorque the torque needed; torque drive: input.torque applied, shaft.input.speed integrated. output.loadTorque acts at the output in both." version="0.1.0" license="MIT" generationTool="gearbox 0.1.0 (Rust, generated from src/fmu/table.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageGearbox" guid="{a41c9e27-6b3d-4f85-9e12-d07b58c3f6a9}" description="Finite-element dynamic model of the two-stage spur gear transmission of &apos;Finite Element Modeling of Two-Stage Spur Gear Transmission Systems&apos;: three shafts, four spur gears, two time-varying gear meshes with transmission error, six ball bearings with varying stiffness, Rayleigh damping, Newmark time integration. Speed drive: input.speed prescribed, drive.inputTorque the torque needed; torque drive: input.torque applied, shaft.input.speed integrated. output.loadTorque acts at the output in both." version="0.1.0" license="MIT" generationTool="gearbox 0.1.0 (Rust, generated from src/fmu/table.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -47,6 +47,12 @@
     </Unit>
     <Unit name="deg">
       <BaseUnit rad="1" factor="0.017453292519943295"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -618,6 +624,38 @@
     <ScalarVariable name="mesh.contactLoss" valueReference="139" description="True when a mesh of either stage lost contact (zero force, opening deflection) at the end of the last step" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="energy.input" valueReference="140" description="Work of input.torque on the input end since the start (torque drive; 0 in speed drive)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="energy.output" valueReference="141" description="Work delivered against output.loadTorque at the output end since the start (torque drive)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="energy.damping" valueReference="142" description="Energy dissipated by Rayleigh and mesh damping since the start (torque drive)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="energy.excitation" valueReference="143" description="Work of the internal excitation (transmission-error forces, time-varying mesh and bearing stiffness) since the start (torque drive)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="energy.kinetic" valueReference="144" description="Kinetic energy now, rigid rotation and boundary inertias included (torque drive)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="energy.potential" valueReference="145" description="Strain energy of shafts, meshes and bearings now (torque drive); input - output - damping + excitation = change of kinetic + potential" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="power.input" valueReference="146" description="Input power: input.torque times the input-end speed (torque drive)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="power.output" valueReference="147" description="Output power: output.loadTorque times the output-end speed (torque drive)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -659,6 +697,14 @@
       <Unknown index="138"/>
       <Unknown index="139"/>
       <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="103"/>
@@ -699,6 +745,14 @@
       <Unknown index="138"/>
       <Unknown index="139"/>
       <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -26,18 +26,54 @@ struct UnitDef {
 }
 
 const UNITS: [UnitDef; 12] = [
-    UnitDef { name: "rad/s", exp: [0, 0, -1, 0, 1] },
-    UnitDef { name: "Ohm", exp: [1, 2, -3, -2, 0] },
-    UnitDef { name: "H", exp: [1, 2, -2, -2, 0] },
-    UnitDef { name: "N.m/A", exp: [1, 2, -2, -1, 0] },
-    UnitDef { name: "kg.m2", exp: [1, 2, 0, 0, 0] },
-    UnitDef { name: "N.m.s/rad", exp: [1, 2, -1, 0, -1] },
-    UnitDef { name: "V", exp: [1, 2, -3, -1, 0] },
-    UnitDef { name: "N.m/rad", exp: [1, 2, -2, 0, -1] },
-    UnitDef { name: "N.m", exp: [1, 2, -2, 0, 0] },
-    UnitDef { name: "s", exp: [0, 0, 1, 0, 0] },
-    UnitDef { name: "A", exp: [0, 0, 0, 1, 0] },
-    UnitDef { name: "J", exp: [1, 2, -2, 0, 0] },
+    UnitDef {
+        name: "rad/s",
+        exp: [0, 0, -1, 0, 1],
+    },
+    UnitDef {
+        name: "Ohm",
+        exp: [1, 2, -3, -2, 0],
+    },
+    UnitDef {
+        name: "H",
+        exp: [1, 2, -2, -2, 0],
+    },
+    UnitDef {
+        name: "N.m/A",
+        exp: [1, 2, -2, -1, 0],
+    },
+    UnitDef {
+        name: "kg.m2",
+        exp: [1, 2, 0, 0, 0],
+    },
+    UnitDef {
+        name: "N.m.s/rad",
+        exp: [1, 2, -1, 0, -1],
+    },
+    UnitDef {
+        name: "V",
+        exp: [1, 2, -3, -1, 0],
+    },
+    UnitDef {
+        name: "N.m/rad",
+        exp: [1, 2, -2, 0, -1],
+    },
+    UnitDef {
+        name: "N.m",
+        exp: [1, 2, -2, 0, 0],
+    },
+    UnitDef {
+        name: "s",
+        exp: [0, 0, 1, 0, 0],
+    },
+    UnitDef {
+        name: "A",
+        exp: [0, 0, 0, 1, 0],
+    },
+    UnitDef {
+        name: "J",
+        exp: [1, 2, -2, 0, 0],
+    },
 ];
 
 /// One-paragraph description of the model.
@@ -95,33 +131,40 @@ pub fn model_description() -> String {
                     .with_attribute(("canSerializeFMUstate", "true"))
                     .with_attribute(("providesDirectionalDerivative", "false"))
                     .write_empty()?;
-                w.create_element("UnitDefinitions").write_inner_content(|w| {
-                    for d in UNITS.iter().filter(|d| VARS.iter().any(|v| v.spec.unit == Some(d.name))) {
-                        w.create_element("Unit")
-                            .with_attribute(("name", d.name))
-                            .write_inner_content(|w| {
-                                let mut e = w.create_element("BaseUnit");
-                                let texts: Vec<(&str, String)> = ["kg", "m", "s", "A", "rad"]
-                                    .iter()
-                                    .zip(d.exp)
-                                    .filter(|(_, x)| *x != 0)
-                                    .map(|(k, x)| (*k, x.to_string()))
-                                    .collect();
-                                for (k, x) in &texts {
-                                    e = e.with_attribute((*k, x.as_str()));
-                                }
-                                e.write_empty()?;
-                                if d.name == "rad/s" {
-                                    w.create_element("DisplayUnit")
-                                        .with_attribute(("name", "rpm"))
-                                        .with_attribute(("factor", real_text(RPM_PER_RAD_S).as_str()))
-                                        .write_empty()?;
-                                }
-                                Ok(())
-                            })?;
-                    }
-                    Ok(())
-                })?;
+                w.create_element("UnitDefinitions")
+                    .write_inner_content(|w| {
+                        for d in UNITS
+                            .iter()
+                            .filter(|d| VARS.iter().any(|v| v.spec.unit == Some(d.name)))
+                        {
+                            w.create_element("Unit")
+                                .with_attribute(("name", d.name))
+                                .write_inner_content(|w| {
+                                    let mut e = w.create_element("BaseUnit");
+                                    let texts: Vec<(&str, String)> = ["kg", "m", "s", "A", "rad"]
+                                        .iter()
+                                        .zip(d.exp)
+                                        .filter(|(_, x)| *x != 0)
+                                        .map(|(k, x)| (*k, x.to_string()))
+                                        .collect();
+                                    for (k, x) in &texts {
+                                        e = e.with_attribute((*k, x.as_str()));
+                                    }
+                                    e.write_empty()?;
+                                    if d.name == "rad/s" {
+                                        w.create_element("DisplayUnit")
+                                            .with_attribute(("name", "rpm"))
+                                            .with_attribute((
+                                                "factor",
+                                                real_text(RPM_PER_RAD_S).as_str(),
+                                            ))
+                                            .write_empty()?;
+                                    }
+                                    Ok(())
+                                })?;
+                        }
+                        Ok(())
+                    })?;
                 embed(w, &xml::log_categories(&LOG_CATEGORIES))?;
                 w.create_element("DefaultExperiment")
                     .with_attribute(("startTime", real_text(DEFAULT_START_S).as_str()))
@@ -187,8 +230,11 @@ fn esc(s: &str) -> String {
 /// `documentation/index.html`.
 pub fn documentation_html() -> String {
     let (p, i, o) = counts();
-    let mut s = String::from("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
-    s.push_str(&format!("<title>{MODEL_IDENTIFIER} FMU</title>\n</head>\n<body>\n"));
+    let mut s =
+        String::from("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
+    s.push_str(&format!(
+        "<title>{MODEL_IDENTIFIER} FMU</title>\n</head>\n<body>\n"
+    ));
     s.push_str(&format!("<h1>{MODEL_IDENTIFIER}: DC motor drive with PI speed control (FMI 2.0 Co-Simulation)</h1>\n"));
     s.push_str(&format!("<p>{}</p>\n", esc(MODEL_SUMMARY)));
     s.push_str(&format!(

@@ -77,7 +77,9 @@ fn real_of(v: &Value) -> f64 {
 pub fn params_of(values: &[Value]) -> Result<Params, ModelError> {
     let mut p = Params::default();
     for (var, value) in VARS.iter().zip(values) {
-        let Bind::Param(which) = var.bind else { continue };
+        let Bind::Param(which) = var.bind else {
+            continue;
+        };
         let x = real_of(value);
         match which {
             Param::Resistance => p.resistance_ohm = x,
@@ -140,7 +142,10 @@ impl DriveFmu {
 
     fn settable(var: &table::Var) -> Result<(), ModelError> {
         if matches!(var.bind, Bind::Output(_)) {
-            return Err(ModelError::new(format!("{} is an output", var.spec.label())));
+            return Err(ModelError::new(format!(
+                "{} is an output",
+                var.spec.label()
+            )));
         }
         Ok(())
     }
@@ -195,7 +200,8 @@ impl CoSimModel for DriveFmu {
 
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
         let p = params_of(&self.values)?;
-        self.drive = Some(Drive::new(p).map_err(|e| ModelError::invalid_value(e.name, e.value, e.rule))?);
+        self.drive =
+            Some(Drive::new(p).map_err(|e| ModelError::invalid_value(e.name, e.value, e.rule))?);
         self.apply_inputs();
         Ok(())
     }
@@ -251,9 +257,12 @@ impl CoSimModel for DriveFmu {
         let n = VARS.len();
         let head = 8 + 8 * n + 1;
         if bytes.len() < head || &bytes[..8] != STATE_MAGIC {
-            return Err(ModelError::new("drive state rejected: unknown format or version"));
+            return Err(ModelError::new(
+                "drive state rejected: unknown format or version",
+            ));
         }
-        let word = |k: usize| -> [u8; 8] { bytes[8 + 8 * k..16 + 8 * k].try_into().expect("8 bytes") };
+        let word =
+            |k: usize| -> [u8; 8] { bytes[8 + 8 * k..16 + 8 * k].try_into().expect("8 bytes") };
         let mut values = Vec::with_capacity(n);
         for (k, var) in VARS.iter().enumerate() {
             let x = f64::from_le_bytes(word(k));
@@ -271,9 +280,16 @@ impl CoSimModel for DriveFmu {
             )));
         }
         let drive = if has_drive {
-            let f = |k: usize| f64::from_le_bytes(bytes[head + 8 * k..head + 8 * k + 8].try_into().expect("8 bytes"));
+            let f = |k: usize| {
+                f64::from_le_bytes(
+                    bytes[head + 8 * k..head + 8 * k + 8]
+                        .try_into()
+                        .expect("8 bytes"),
+                )
+            };
             let p = params_of(&values)?;
-            let mut d = Drive::new(p).map_err(|e| ModelError::invalid_value(e.name, e.value, e.rule))?;
+            let mut d =
+                Drive::new(p).map_err(|e| ModelError::invalid_value(e.name, e.value, e.rule))?;
             d.state = State {
                 current_a: f(0),
                 integral_n_m: f(1),

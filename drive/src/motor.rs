@@ -89,17 +89,72 @@ impl Params {
     /// Checks every rule; the first violation names the FMU variable.
     pub fn validate(&self) -> Result<(), Invalid> {
         let checks: [(&'static str, f64, bool, &'static str); 11] = [
-            ("motor.resistance", self.resistance_ohm, self.resistance_ohm > 0.0, "must be finite and > 0"),
-            ("motor.inductance", self.inductance_h, self.inductance_h > 0.0, "must be finite and > 0"),
-            ("motor.torqueConstant", self.torque_constant_n_m_per_a, self.torque_constant_n_m_per_a > 0.0, "must be finite and > 0"),
-            ("motor.inertia", self.inertia_kg_m2, self.inertia_kg_m2 >= 0.0, "must be finite and >= 0"),
-            ("motor.viscousLoss", self.viscous_n_m_s_per_rad, self.viscous_n_m_s_per_rad >= 0.0, "must be finite and >= 0"),
-            ("supply.voltage", self.supply_voltage_v, self.supply_voltage_v > 0.0, "must be finite and > 0"),
-            ("control.kp", self.kp_n_m_s_per_rad, self.kp_n_m_s_per_rad >= 0.0, "must be finite and >= 0"),
-            ("control.ki", self.ki_n_m_per_rad, self.ki_n_m_per_rad >= 0.0, "must be finite and >= 0"),
-            ("control.torqueLimit", self.torque_limit_n_m, self.torque_limit_n_m > 0.0, "must be finite and > 0"),
-            ("control.currentGain", self.current_gain_ohm, self.current_gain_ohm >= 0.0, "must be finite and >= 0"),
-            ("control.timeStep", self.time_step_s, self.time_step_s > 0.0, "must be finite and > 0"),
+            (
+                "motor.resistance",
+                self.resistance_ohm,
+                self.resistance_ohm > 0.0,
+                "must be finite and > 0",
+            ),
+            (
+                "motor.inductance",
+                self.inductance_h,
+                self.inductance_h > 0.0,
+                "must be finite and > 0",
+            ),
+            (
+                "motor.torqueConstant",
+                self.torque_constant_n_m_per_a,
+                self.torque_constant_n_m_per_a > 0.0,
+                "must be finite and > 0",
+            ),
+            (
+                "motor.inertia",
+                self.inertia_kg_m2,
+                self.inertia_kg_m2 >= 0.0,
+                "must be finite and >= 0",
+            ),
+            (
+                "motor.viscousLoss",
+                self.viscous_n_m_s_per_rad,
+                self.viscous_n_m_s_per_rad >= 0.0,
+                "must be finite and >= 0",
+            ),
+            (
+                "supply.voltage",
+                self.supply_voltage_v,
+                self.supply_voltage_v > 0.0,
+                "must be finite and > 0",
+            ),
+            (
+                "control.kp",
+                self.kp_n_m_s_per_rad,
+                self.kp_n_m_s_per_rad >= 0.0,
+                "must be finite and >= 0",
+            ),
+            (
+                "control.ki",
+                self.ki_n_m_per_rad,
+                self.ki_n_m_per_rad >= 0.0,
+                "must be finite and >= 0",
+            ),
+            (
+                "control.torqueLimit",
+                self.torque_limit_n_m,
+                self.torque_limit_n_m > 0.0,
+                "must be finite and > 0",
+            ),
+            (
+                "control.currentGain",
+                self.current_gain_ohm,
+                self.current_gain_ohm >= 0.0,
+                "must be finite and >= 0",
+            ),
+            (
+                "control.timeStep",
+                self.time_step_s,
+                self.time_step_s > 0.0,
+                "must be finite and > 0",
+            ),
         ];
         for (name, value, ok, rule) in checks {
             if !(ok && value.is_finite()) {
@@ -250,7 +305,11 @@ impl Drive {
                 (i_ref, decay_c, p.current_loop_time_constant_s())
             } else {
                 let u = u_cmd.clamp(-p.supply_voltage_v, p.supply_voltage_v);
-                ((u - kt * w) / p.resistance_ohm, decay_r, p.electrical_time_constant_s())
+                (
+                    (u - kt * w) / p.resistance_ohm,
+                    decay_r,
+                    p.electrical_time_constant_s(),
+                )
             };
             let i1 = i_inf + (i0 - i_inf) * decay;
             // exact integrals over the sub-step: int i dt and int i^2 dt

@@ -70,9 +70,18 @@ impl Var {
     }
 }
 
-const fn param(name: &'static str, p: Param, unit: &'static str, start: f64, d: &'static str) -> Var {
+const fn param(
+    name: &'static str,
+    p: Param,
+    unit: &'static str,
+    start: f64,
+    d: &'static str,
+) -> Var {
     Var {
-        spec: VariableSpec::real(0, name, d).parameter().start_real(start).unit(unit),
+        spec: VariableSpec::real(0, name, d)
+            .parameter()
+            .start_real(start)
+            .unit(unit),
         bind: Bind::Param(p),
     }
 }
@@ -194,7 +203,11 @@ pub fn vr_of(b: Bind) -> u32 {
 /// Counts by causality: (parameters, inputs, outputs).
 pub fn counts() -> (usize, usize, usize) {
     let n = |c| VARS.iter().filter(|v| v.spec.causality == c).count();
-    (n(Causality::Parameter), n(Causality::Input), n(Causality::Output))
+    (
+        n(Causality::Parameter),
+        n(Causality::Input),
+        n(Causality::Output),
+    )
 }
 
 #[cfg(test)]

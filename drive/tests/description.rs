@@ -13,7 +13,8 @@ fn bless() -> bool {
 
 #[test]
 fn committed_model_description_is_the_generated_one() {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml");
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml");
     let generated = description::model_description();
     if bless() {
         std::fs::write(&path, &generated).unwrap();
@@ -32,8 +33,14 @@ fn committed_model_description_is_the_generated_one() {
 fn readme_variable_table_is_the_generated_one() {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../README.md");
     let text = std::fs::read_to_string(&path).unwrap();
-    let (begin, end) = ("<!-- drive-variables:begin -->\n", "<!-- drive-variables:end -->");
-    let i = text.find(begin).expect("README has the drive-variables markers") + begin.len();
+    let (begin, end) = (
+        "<!-- drive-variables:begin -->\n",
+        "<!-- drive-variables:end -->",
+    );
+    let i = text
+        .find(begin)
+        .expect("README has the drive-variables markers")
+        + begin.len();
     let j = text[i..].find(end).expect("end marker") + i;
     let generated = description::markdown_table();
     if bless() && text[i..j] != generated {

@@ -16,10 +16,20 @@ fn library() -> PathBuf {
         if let Some(fmu) = std::env::var_os("DRIVE_FMU") {
             let mut zip = zip::ZipArchive::new(std::fs::File::open(&fmu).unwrap()).unwrap();
             let mut xml = String::new();
-            zip.by_name("modelDescription.xml").unwrap().read_to_string(&mut xml).unwrap();
-            assert_eq!(xml, dc_motor_drive::description::model_description(), "packed XML is current");
+            zip.by_name("modelDescription.xml")
+                .unwrap()
+                .read_to_string(&mut xml)
+                .unwrap();
+            assert_eq!(
+                xml,
+                dc_motor_drive::description::model_description(),
+                "packed XML is current"
+            );
             let mut so = Vec::new();
-            zip.by_name("binaries/linux64/DcMotorDrive.so").unwrap().read_to_end(&mut so).unwrap();
+            zip.by_name("binaries/linux64/DcMotorDrive.so")
+                .unwrap()
+                .read_to_end(&mut so)
+                .unwrap();
             let dir = std::env::temp_dir().join(format!("drive_fmu_dlopen_{}", std::process::id()));
             std::fs::create_dir_all(&dir).unwrap();
             let path = dir.join("DcMotorDrive.so");
@@ -27,7 +37,12 @@ fn library() -> PathBuf {
             return path;
         }
         let exe = std::env::current_exe().unwrap();
-        let so = exe.parent().unwrap().parent().unwrap().join("libdc_motor_drive.so");
+        let so = exe
+            .parent()
+            .unwrap()
+            .parent()
+            .unwrap()
+            .join("libdc_motor_drive.so");
         assert!(so.exists(), "{} missing", so.display());
         so
     })
@@ -51,13 +66,21 @@ fn exports_exactly_the_34_fmi2_functions() {
     defined.dedup();
     assert_eq!(defined.len(), 34, "{defined:?}");
     assert!(defined.iter().all(|s| s.starts_with("fmi2")), "{defined:?}");
-    for s in ["fmi2Instantiate", "fmi2DoStep", "fmi2GetReal", "fmi2SetReal", "fmi2GetStringStatus"] {
+    for s in [
+        "fmi2Instantiate",
+        "fmi2DoStep",
+        "fmi2GetReal",
+        "fmi2SetReal",
+        "fmi2GetStringStatus",
+    ] {
         assert!(defined.iter().any(|d| d == s), "{s}");
     }
 }
 
-unsafe extern "C" fn quiet(_: *mut c_void, _: fmi2String, _: Status, _: fmi2String, _: fmi2String) {}
-type VariadicLogger = unsafe extern "C" fn(*mut c_void, fmi2String, Status, fmi2String, fmi2String, ...);
+unsafe extern "C" fn quiet(_: *mut c_void, _: fmi2String, _: Status, _: fmi2String, _: fmi2String) {
+}
+type VariadicLogger =
+    unsafe extern "C" fn(*mut c_void, fmi2String, Status, fmi2String, fmi2String, ...);
 type FixedLogger = unsafe extern "C" fn(*mut c_void, fmi2String, Status, fmi2String, fmi2String);
 type Instantiate = unsafe extern "C" fn(
     fmi2String,
@@ -78,7 +101,10 @@ type Free = unsafe extern "C" fn(fmi2Component);
 #[test]
 fn dlopen_instantiate_set_point_and_step() {
     let path = CString::new(library().to_str().unwrap()).unwrap();
-    let xml = std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml")).unwrap();
+    let xml = std::fs::read_to_string(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml"),
+    )
+    .unwrap();
     let i = xml.find("guid=\"").unwrap() + 6;
     let guid = CString::new(&xml[i..i + xml[i..].find('"').unwrap()]).unwrap();
     // SAFETY (all calls below): symbols of the FMI 2.0 API with their C signatures, arguments
@@ -109,8 +135,25 @@ fn dlopen_instantiate_set_point_and_step() {
             componentEnvironment: std::ptr::null_mut(),
         };
         let wrong = c"{00000000-0000-0000-0000-000000000000}";
-        assert!(inst(c"d".as_ptr(), fmi2CoSimulation, wrong.as_ptr(), std::ptr::null(), &cb, 0, 0).is_null());
-        let c = inst(c"d".as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        assert!(inst(
+            c"d".as_ptr(),
+            fmi2CoSimulation,
+            wrong.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0
+        )
+        .is_null());
+        let c = inst(
+            c"d".as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(!c.is_null());
         assert_eq!(setup(c, 0, 0.0, 0.0, 0, 0.0), Status::OK);
         assert_eq!(enter(c), Status::OK);

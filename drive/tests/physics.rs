@@ -36,22 +36,36 @@ fn saturating() -> Params {
 #[test]
 fn locked_rotor_current_is_v_over_r_with_time_constant_l_over_r() {
     let p = saturating();
-    let (v, r, tau) = (p.supply_voltage_v, p.resistance_ohm, p.electrical_time_constant_s());
+    let (v, r, tau) = (
+        p.supply_voltage_v,
+        p.resistance_ohm,
+        p.electrical_time_constant_s(),
+    );
     let mut d = Drive::new(p).unwrap();
     d.setpoint_rad_s = 1e4;
     d.speed_rad_s = 0.0;
     // one communication step of exactly tau, then many small ones: the exponential is exact
     d.advance(tau);
     let i1 = d.state.current_a;
-    assert!((i1 / (v / r) - (1.0 - (-1.0f64).exp())).abs() < 1e-12, "{i1}");
+    assert!(
+        (i1 / (v / r) - (1.0 - (-1.0f64).exp())).abs() < 1e-12,
+        "{i1}"
+    );
     assert!(d.outputs().voltage_limited);
     for _ in 0..200 {
         d.advance(tau / 10.0);
     }
     // 21 tau: e^-21 = 7.6e-10
-    assert!((d.state.current_a / (v / r) - 1.0).abs() < 1e-9, "{}", d.state.current_a);
+    assert!(
+        (d.state.current_a / (v / r) - 1.0).abs() < 1e-9,
+        "{}",
+        d.state.current_a
+    );
     // the step count is ceil(h / time_step) per step
-    assert_eq!(d.state.steps, (tau / p.time_step_s).ceil() as u64 + 200 * (tau / 10.0 / p.time_step_s).ceil() as u64);
+    assert_eq!(
+        d.state.steps,
+        (tau / p.time_step_s).ceil() as u64 + 200 * (tau / 10.0 / p.time_step_s).ceil() as u64
+    );
 }
 
 #[test]
@@ -112,7 +126,11 @@ fn torque_limit_gives_constant_acceleration_and_anti_windup_limits_overshoot() {
     // saturated run-up: w = T_max t / J after the current build-up (~1 ms)
     let t = 0.2;
     let w_t = w_on[(t / 1e-4) as usize];
-    assert!((w_t / (2.0 * t / j) - 1.0).abs() < 0.01, "{w_t} vs {}", 2.0 * t / j);
+    assert!(
+        (w_t / (2.0 * t / j) - 1.0).abs() < 0.01,
+        "{w_t} vs {}",
+        2.0 * t / j
+    );
     let mut d = Drive::new(Params {
         anti_windup: false,
         ..base
@@ -122,7 +140,10 @@ fn torque_limit_gives_constant_acceleration_and_anti_windup_limits_overshoot() {
     let over = |w: &[f64]| w.iter().cloned().fold(f64::MIN, f64::max) / target - 1.0;
     let (o_on, o_off) = (over(&w_on), over(&w_off));
     assert!(o_on < 0.05, "overshoot with anti-windup {o_on}");
-    assert!(o_off > 4.0 * o_on.max(0.01), "overshoot without {o_off}, with {o_on}");
+    assert!(
+        o_off > 4.0 * o_on.max(0.01),
+        "overshoot without {o_off}, with {o_on}"
+    );
     // both settle to the set-point
     assert!((w_on.last().unwrap() / target - 1.0).abs() < 1e-3);
 }
@@ -134,9 +155,14 @@ fn energy_balance_closes() {
     run_rotor(&mut d, 0.0125, 5.0, 40.0, 1e-3, 0.5);
     let s = d.state;
     let l = d.params.inductance_h;
-    let rhs = s.shaft_energy_j + s.copper_loss_j + s.viscous_loss_j + 0.5 * l * s.current_a * s.current_a;
+    let rhs =
+        s.shaft_energy_j + s.copper_loss_j + s.viscous_loss_j + 0.5 * l * s.current_a * s.current_a;
     assert!(s.electrical_energy_j > 10.0, "{}", s.electrical_energy_j);
-    assert!((s.electrical_energy_j - rhs).abs() < 1e-9 * s.electrical_energy_j, "{} vs {rhs}", s.electrical_energy_j);
+    assert!(
+        (s.electrical_energy_j - rhs).abs() < 1e-9 * s.electrical_energy_j,
+        "{} vs {rhs}",
+        s.electrical_energy_j
+    );
 }
 
 #[test]

@@ -4,10 +4,13 @@
 //! springs as a low-rank correction.
 //!
 //! - [`simulation`]: the allocation-free time stepper of one gearbox ([`Simulation`]);
+//! - [`energy`]: exact per-step energy accounting of the torque drive ([`Energies`]);
 //! - [`run`]: a whole run with recorded histories, statistics and contact-loss report.
 
+pub mod energy;
 pub mod run;
 pub mod simulation;
 
+pub use energy::Energies;
 pub use run::{run, RunOptions, RunResult, SignalStats};
 pub use simulation::{Integrator, Outputs, Simulation};

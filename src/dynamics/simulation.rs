@@ -18,6 +18,7 @@
 //! deviations per step) is kept as the reference; `simulation.reduction = "modal"` steps a
 //! modal reduction ([`ReducedStepper`]). The physics is the same in all three.
 
+use super::energy::{Energies, EnergyAccount, Instant};
 use crate::config::{Drive, Reduction, TorsionBoundary};
 use crate::error::{Error, Result};
 use crate::excitation::{BearingStiffness, MeshStiffness, MeshStiffnessModel, TransmissionError};
@@ -25,7 +26,7 @@ use crate::gearbox::Gearbox;
 use crate::model::dof::DofKind;
 use crate::solve::newmark::{
     BandedStepper, NewmarkError, NewmarkParams, NewmarkStepper, ReducedStepper, SparseVec,
-    StepperSnapshot,
+    StepperSnapshot, SymBand,
 };
 use crate::solve::statics;
 use faer::Mat;
@@ -286,6 +287,11 @@ pub struct Simulation {
     f: Vec<f64>,
     exc: Excitation,
     out: Outputs,
+    /// energy accounting (torque drive only), its per-spring buffers and the last energies
+    energy: Option<Box<EnergyAccount>>,
+    spring_k: Vec<f64>,
+    spring_te: Vec<f64>,
+    energies: Energies,
 }
 
 impl Simulation {
@@ -406,6 +412,36 @@ impl Simulation {
         let num = |e: NewmarkError| Error::Numerical(e.to_string());
         let (alpha, beta) = (sys.rayleigh_alpha_per_s, sys.rayleigh_beta_s);
         let bearing_k: Vec<f64> = asm.bearings.iter().map(|b| b.k).collect();
+        let energy = if drive == Drive::Torque {
+            // the model's own M, C and K_shaft (see energy.rs), independent of the integrator
+            let kb = crate::assembly::reduce(d, &asm.k_shaft_full);
+            let mut cb = Mat::from_fn(n, n, |i, j| alpha * asm.m[(i, j)] + beta * kb[(i, j)]);
+            for (bi, b) in bearings.iter().enumerate() {
+                for &i in &b.dof {
+                    cb[(i, i)] += beta * bearing_k[bi];
+                }
+            }
+            let mut dash = vec![0.0; springs.len()];
+            for (i, m) in meshes.iter().enumerate() {
+                dash[i] = beta * m.k_mean + m.damping;
+            }
+            let theta_end = |shaft: usize, node: usize| {
+                d.reduced(sys.node_offset(shaft) + node, DofKind::Theta)
+            };
+            Some(Box::new(EnergyAccount::new(
+                SymBand::from_dense(&asm.m),
+                SymBand::from_dense(&cb),
+                SymBand::from_dense(&kb),
+                springs.clone(),
+                dash,
+                dense_damping.clone(),
+                theta_end(0, 0),
+                theta_end(2, sys.shafts[2].elements),
+                sense[2],
+            )))
+        } else {
+            None
+        };
         let bearing_offset =
             bearing_k.first().copied().unwrap_or(0.0) - gb.bearing_stiffness.mean();
         let mut base = Vec::with_capacity(springs.len());
@@ -542,6 +578,10 @@ impl Simulation {
             f: vec![0.0; dim],
             exc: Excitation::default(),
             out: Outputs::default(),
+            energy,
+            spring_k: vec![0.0; springs.len()],
+            spring_te: vec![0.0; springs.len()],
+            energies: Energies::default(),
         };
         this.start(gb)?;
         Ok(this)
@@ -585,9 +625,53 @@ impl Simulation {
                     .map_err(|e| Error::Numerical(format!("initial state: {e}")))?;
             }
         }
+        self.mark_energy();
         self.update_contact();
         self.compute_outputs();
         Ok(())
+    }
+
+    /// Full spring stiffnesses and TE force magnitudes of the last load (energy accounting).
+    fn spring_values(&mut self) {
+        for (i, (k, (d, b))) in self
+            .spring_k
+            .iter_mut()
+            .zip(self.d.iter().zip(&self.base))
+            .enumerate()
+        {
+            *k = d + b;
+            self.spring_te[i] = 0.0;
+        }
+        for i in 0..self.meshes.len().min(2) {
+            if !(self.separation && !self.in_contact[i]) {
+                self.spring_te[i] = self.exc.k[i] * self.exc.e[i] * self.meshes[i].sigma;
+            }
+        }
+    }
+
+    fn instant(&self) -> Instant {
+        Instant {
+            input_torque: self.input_torque,
+            load_torque: self.load_torque,
+        }
+    }
+
+    /// Marks the current equilibrium as the start of the next step's energy balance.
+    fn mark_energy(&mut self) {
+        if self.energy.is_none() {
+            return;
+        }
+        self.spring_values();
+        let at = self.instant();
+        if let Some(acc) = self.energy.as_mut() {
+            acc.mark(
+                self.stepper.q(),
+                self.stepper.v(),
+                &self.spring_k,
+                &self.spring_te,
+                at,
+            );
+        }
     }
 
     /// Constant part of the load: input torque at the input end (if free), load torque
@@ -702,6 +786,21 @@ impl Simulation {
         self.load_at(angles);
         let r = self.stepper.step(&self.d, &self.f);
         r.map_err(|e| Error::Numerical(e.to_string()))?;
+        if self.energy.is_some() {
+            // the load of this step (k, e at t_{n+1}) is still in d and exc
+            self.spring_values();
+            let at = self.instant();
+            if let Some(acc) = self.energy.as_mut() {
+                acc.step(
+                    h,
+                    self.stepper.q(),
+                    self.stepper.v(),
+                    &self.spring_k,
+                    &self.spring_te,
+                    at,
+                );
+            }
+        }
         if self.drive == Drive::Speed {
             self.angle_in += self.speed_in * h;
         }
@@ -811,6 +910,15 @@ impl Simulation {
         };
         o.contact_loss = loss;
         self.out = o;
+        if let Some(acc) = self.energy.as_mut() {
+            self.energies = acc.energies();
+        }
+    }
+
+    /// Energies and powers of the torque drive at the current time (all zero in the speed
+    /// drive, where the input end follows a prescribed motion).
+    pub fn energies(&self) -> &Energies {
+        &self.energies
     }
 
     /// Sets the nominal input speed (rad/s), speed drive; held until changed.
@@ -872,7 +980,7 @@ impl Simulation {
     pub fn save_state(&self) -> Vec<u8> {
         let s = self.stepper.snapshot();
         let mut b = Vec::with_capacity(16 + 8 * (12 + 3 * s.q.len()));
-        b.extend_from_slice(b"GBSIM001");
+        b.extend_from_slice(b"GBSIM002");
         b.extend_from_slice(&(s.q.len() as u64).to_le_bytes());
         for x in [
             s.epoch_time,
@@ -897,6 +1005,22 @@ impl Simulation {
                 b.extend_from_slice(&x.to_le_bytes());
             }
         }
+        // energy accounting: accumulated works (J) and the torques of the last equilibrium
+        let acc = self.energy.as_ref().map_or([0.0; 4], |a| a.accumulated());
+        let at = self.energy.as_ref().map_or([0.0; 2], |a| a.last_torques());
+        let (k, te) = self
+            .energy
+            .as_ref()
+            .map_or((&[][..], &[][..]), |a| a.last_springs());
+        let zeros = vec![0.0; self.d.len()];
+        let (k, te) = if k.is_empty() {
+            (&zeros[..], &zeros[..])
+        } else {
+            (k, te)
+        };
+        for x in acc.iter().chain(&at).chain(k).chain(te) {
+            b.extend_from_slice(&x.to_le_bytes());
+        }
         b
     }
 
@@ -904,14 +1028,15 @@ impl Simulation {
     pub fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
         let n = self.stepper.dim();
         let bad = |why: &str| Error::Numerical(format!("simulation state rejected: {why}"));
-        if bytes.len() < 16 || &bytes[..8] != b"GBSIM001" {
+        if bytes.len() < 16 || &bytes[..8] != b"GBSIM002" {
             return Err(bad("unknown format or version"));
         }
         let word = |k: usize| -> [u8; 8] { bytes[8 + 8 * k..16 + 8 * k].try_into().unwrap() };
         if u64::from_le_bytes(word(0)) as usize != n {
             return Err(bad("DOF count differs from this model"));
         }
-        if bytes.len() != 8 + 8 * (11 + 3 * n) {
+        let r = self.d.len();
+        if bytes.len() != 8 + 8 * (11 + 3 * n + 6 + 2 * r) {
             return Err(bad("wrong size"));
         }
         let f = |k: usize| f64::from_le_bytes(word(k));
@@ -935,6 +1060,19 @@ impl Simulation {
         self.load_torque = f(6);
         self.in_contact = [u(9) != 0, u(10) != 0];
         self.update_base_load();
+        let e0 = 11 + 3 * n;
+        let (acc, at) = (
+            [f(e0), f(e0 + 1), f(e0 + 2), f(e0 + 3)],
+            [f(e0 + 4), f(e0 + 5)],
+        );
+        if let Some(a) = self.energy.as_mut() {
+            let k: Vec<f64> = (0..r).map(|i| f(e0 + 6 + i)).collect();
+            let te: Vec<f64> = (0..r).map(|i| f(e0 + 6 + r + i)).collect();
+            let (q, v) = (self.stepper.q(), self.stepper.v());
+            a.mark(q, v, &k, &te, Instant::default());
+            a.set_accumulated(acc);
+            a.set_last_torques(at);
+        }
         self.compute_outputs();
         Ok(())
     }

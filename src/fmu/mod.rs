@@ -28,7 +28,7 @@ use crate::error::Error;
 use crate::fmi::variables::Value;
 use crate::fmi::{CoSimModel, ModelError, Phase, Start, ValueRef, VarType, VariableSpec};
 use crate::gearbox::Gearbox;
-use table::{Bind, Input, Output, Var, VARS};
+use table::{Bind, EnergyOutput, Input, Output, Var, VARS};
 
 /// `modelIdentifier`: the shared library is `binaries/linux64/TwoStageGearbox.so`.
 pub const MODEL_IDENTIFIER: &str = "TwoStageGearbox";
@@ -36,11 +36,11 @@ pub const MODEL_IDENTIFIER: &str = "TwoStageGearbox";
 /// The FMU's GUID. Make a new one whenever the variable table changes (the test
 /// `fmu_description::guid_follows_the_table` then fails until [`TABLE_FINGERPRINT`] is
 /// updated too).
-pub const GUID: &str = "{5d2f7c1e-93a4-4b8e-a6f0-2c71e9b4d308}";
+pub const GUID: &str = "{a41c9e27-6b3d-4f85-9e12-d07b58c3f6a9}";
 
 /// FNV-1a 64 of the table's names, value references, types, causalities and variabilities
 /// ([`table_fingerprint`]) for which [`GUID`] was made.
-pub const TABLE_FINGERPRINT: u64 = 0x2151_a15a_73b4_44f6;
+pub const TABLE_FINGERPRINT: u64 = 0x6332_de3a_41db_535b;
 
 /// FNV-1a 64 over what identifies the interface (see [`TABLE_FINGERPRINT`]).
 pub fn table_fingerprint() -> u64 {
@@ -359,6 +359,19 @@ impl GearboxFmu {
             Output::ShaftAngle(s) => out.shaft_angle_rad[s],
             Output::InputTorque => out.input_torque_n_m,
             Output::ContactLoss => f64::from(u8::from(out.contact_loss)),
+            Output::Energy(e) => {
+                let x = run.sim.energies();
+                match e {
+                    EnergyOutput::Input => x.input_j,
+                    EnergyOutput::Output => x.output_j,
+                    EnergyOutput::Damping => x.damping_j,
+                    EnergyOutput::Excitation => x.excitation_j,
+                    EnergyOutput::Kinetic => x.kinetic_j,
+                    EnergyOutput::Potential => x.potential_j,
+                    EnergyOutput::InputPower => x.input_power_w,
+                    EnergyOutput::OutputPower => x.output_power_w,
+                }
+            }
         }
     }
 

@@ -46,6 +46,21 @@ pub enum Output {
     ShaftAngle(usize),
     InputTorque,
     ContactLoss,
+    /// An energy or power of the torque drive's accounting.
+    Energy(EnergyOutput),
+}
+
+/// The energy accounting outputs ([`crate::dynamics::Energies`]; torque drive only).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EnergyOutput {
+    Input,
+    Output,
+    Damping,
+    Excitation,
+    Kinetic,
+    Potential,
+    InputPower,
+    OutputPower,
 }
 
 /// One FMI variable.
@@ -703,11 +718,27 @@ const ALL: [Var; N] = numbered(cat![
                 .output(),
             bind: Bind::Output(Output::ContactLoss),
         },
+        output("energy.input", Output::Energy(EnergyOutput::Input), "J",
+            "Work of input.torque on the input end since the start (torque drive; 0 in speed drive)"),
+        output("energy.output", Output::Energy(EnergyOutput::Output), "J",
+            "Work delivered against output.loadTorque at the output end since the start (torque drive)"),
+        output("energy.damping", Output::Energy(EnergyOutput::Damping), "J",
+            "Energy dissipated by Rayleigh and mesh damping since the start (torque drive)"),
+        output("energy.excitation", Output::Energy(EnergyOutput::Excitation), "J",
+            "Work of the internal excitation (transmission-error forces, time-varying mesh and bearing stiffness) since the start (torque drive)"),
+        output("energy.kinetic", Output::Energy(EnergyOutput::Kinetic), "J",
+            "Kinetic energy now, rigid rotation and boundary inertias included (torque drive)"),
+        output("energy.potential", Output::Energy(EnergyOutput::Potential), "J",
+            "Strain energy of shafts, meshes and bearings now (torque drive); input - output - damping + excitation = change of kinetic + potential"),
+        output("power.input", Output::Energy(EnergyOutput::InputPower), "W",
+            "Input power: input.torque times the input-end speed (torque drive)"),
+        output("power.output", Output::Energy(EnergyOutput::OutputPower), "W",
+            "Output power: output.loadTorque times the output-end speed (torque drive)"),
     ],
 ]);
 
 /// Number of variables.
-pub const N: usize = 140;
+pub const N: usize = 148;
 
 /// The table. Value reference of `VARS[i]` = `i`.
 pub static VARS: [Var; N] = ALL;
@@ -755,6 +786,6 @@ mod tests {
                 v.spec.name
             );
         }
-        assert_eq!(counts(), (99, 3, 38));
+        assert_eq!(counts(), (99, 3, 46));
     }
 }

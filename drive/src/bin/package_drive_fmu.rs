@@ -15,8 +15,12 @@ use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
 fn pack(lib: &Path, out: &Path) -> Result<(), String> {
-    let so = std::fs::read(lib)
-        .map_err(|e| format!("{}: {e} (build it first: cargo build -p dc-motor-drive --lib)", lib.display()))?;
+    let so = std::fs::read(lib).map_err(|e| {
+        format!(
+            "{}: {e} (build it first: cargo build -p dc-motor-drive --lib)",
+            lib.display()
+        )
+    })?;
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
@@ -27,16 +31,25 @@ fn pack(lib: &Path, out: &Path) -> Result<(), String> {
         .compression_method(CompressionMethod::Deflated)
         .last_modified_time(DateTime::default());
     let entries: [(String, Vec<u8>, u32); 3] = [
-        ("modelDescription.xml".into(), description::model_description().into_bytes(), 0o644),
+        (
+            "modelDescription.xml".into(),
+            description::model_description().into_bytes(),
+            0o644,
+        ),
         (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), so, 0o755),
-        ("documentation/index.html".into(), description::documentation_html().into_bytes(), 0o644),
+        (
+            "documentation/index.html".into(),
+            description::documentation_html().into_bytes(),
+            0o644,
+        ),
     ];
     for (name, bytes, mode) in entries {
         zip.start_file(name.as_str(), opts.unix_permissions(mode))
             .and_then(|()| zip.write_all(&bytes).map_err(Into::into))
             .map_err(|e| format!("{name}: {e}"))?;
     }
-    zip.finish().map_err(|e| format!("{}: {e}", tmp.display()))?;
+    zip.finish()
+        .map_err(|e| format!("{}: {e}", tmp.display()))?;
     std::fs::rename(&tmp, out).map_err(|e| format!("{}: {e}", out.display()))?;
     Ok(())
 }
