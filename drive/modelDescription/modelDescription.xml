@@ -83,11 +83,11 @@
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="control.kp" valueReference="8" description="Proportional gain of the speed PI controller (torque per speed error)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0.0" start="0.6"/>
+      <Real unit="N.m.s/rad" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="control.ki" valueReference="9" description="Integral gain of the speed PI controller" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" min="0.0" start="6.0"/>
+      <Real unit="N.m/rad" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="control.torqueLimit" valueReference="10" description="Limit (+-) of the torque reference (current limit torqueLimit / k_t)" causality="parameter" variability="fixed">

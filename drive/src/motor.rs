@@ -57,8 +57,9 @@ pub struct Params {
 
 impl Default for Params {
     /// A 48 V, 0.5 N m/A drive sized for the gearbox's operating point (11.6 N m at 500 rpm at
-    /// the input): L/R = 2.5 ms, current loop tau_c = 0.23 ms, speed loop about 25 rad/s with
-    /// the gearbox's reflected inertia of about 0.0125 kg m^2.
+    /// the input): L/R = 2.5 ms, current loop tau_c = 0.23 ms; with the gearbox's inertia
+    /// reflected to the input, about J = 0.0125 kg m^2, the speed loop J s^2 + K_p s + K_i has
+    /// w_n = sqrt(K_i / J) = 40 rad/s and damping ratio K_p / (2 sqrt(K_i J)) = 1.0.
     fn default() -> Self {
         Params {
             resistance_ohm: 0.2,
@@ -67,8 +68,8 @@ impl Default for Params {
             inertia_kg_m2: 5e-3,
             viscous_n_m_s_per_rad: 1e-3,
             supply_voltage_v: 48.0,
-            kp_n_m_s_per_rad: 0.6,
-            ki_n_m_per_rad: 6.0,
+            kp_n_m_s_per_rad: 1.0,
+            ki_n_m_per_rad: 20.0,
             torque_limit_n_m: 30.0,
             current_gain_ohm: 2.0,
             anti_windup: true,

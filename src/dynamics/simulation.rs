@@ -606,9 +606,14 @@ impl Simulation {
                     .iter()
                     .map(|m| m.stiffness.stiffness_at(self.position(m, angles)))
                     .collect();
-                let st = statics::solve_with_mesh_stiffness(&gb.system, &gb.assembly, &k)?;
                 let dm = &gb.assembly.dofs;
-                let mut q0: Vec<f64> = (0..n).map(|i| st.q_full[dm.full_of_reduced(i)]).collect();
+                // no load (e.g. a fan-law load at rest): the static deflection is zero
+                let mut q0: Vec<f64> = if gb.assembly.f_full.iter().all(|&f| f == 0.0) {
+                    vec![0.0; n]
+                } else {
+                    let st = statics::solve_with_mesh_stiffness(&gb.system, &gb.assembly, &k)?;
+                    (0..n).map(|i| st.q_full[dm.full_of_reduced(i)]).collect()
+                };
                 let mut v0 = vec![0.0; n];
                 for (node, _) in (0..dm.nodes()).zip(0..) {
                     if let Some(i) = dm.reduced(node, DofKind::Theta) {

@@ -1,0 +1,387 @@
+"""Drive FMU -> gearbox FMU co-simulation: run-up from rest to 500 rpm against 100 N m.
+
+The DC motor drive (DcMotorDrive.fmu, speed PI -> current loop -> armature) feeds its shaft
+torque into the gearbox (TwoStageGearbox.fmu, drive = "torque": input.torque applied,
+output.loadTorque at the output, the rotation integrated) and reads back the gearbox's input
+shaft speed. The rotor inertia is counted once, in the gearbox: boundary.motorInertia is set to
+the drive's motor.inertia (the drive outputs air-gap torque minus viscous loss).
+
+The load, T = T_n constant or the fan law T = T_n (w / w_n)^2 on the output speed, is evaluated
+by the host between communication steps from the last output speed (held over the step), the
+same way in both hosts:
+
+- libcosimpy (libcosim's fixed-step algorithm: both FMUs step from t to t + h with the inputs of
+  t, then the connections are transferred), the load and set-point written by an override
+  manipulator;
+- fmu-manipulation-toolbox's fmucontainer: a container FMU (DcMotorDrive + TwoStageGearbox,
+  links shaft.torque -> input.torque and shaft.input.speed -> shaft.speed, internal step = the
+  communication step, parallel (Jacobi) schedule) stepped by FMPy's FMU2Slave.
+
+`speed_driven` runs the gearbox alone in its speed drive with the co-simulation's measured input
+speed (and load) history, for comparison.
+
+Command line (after `bash build/fmu.sh`): see examples/cosim/run.sh, or
+    python examples/cosim/drivetrain.py --gearbox G.fmu --drive D.fmu --out out/cosim
+"""
+import argparse
+import math
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+RPM = math.pi / 30.0                 # rad/s per rpm
+TARGET = 500.0 * RPM                 # rad/s, input speed set-point
+RATIO = 90 / 36 * 100 / 29           # overall ratio (8.6207)
+T_N = 100.0                          # N m, output load at the target speed
+W_N = TARGET / RATIO                 # rad/s, nominal output speed
+
+# recorded per communication point: (fmu, variable)
+GEARBOX_OUT = ["shaft.input.speed", "shaft.output.speed", "shaft.input.angle", "stage1.meshForce",
+               "stage2.meshForce", "energy.input", "energy.output", "energy.damping",
+               "energy.excitation", "energy.kinetic", "energy.potential", "power.input", "power.output"]
+DRIVE_OUT = ["shaft.torque", "motor.current", "motor.voltage", "energy.shaft", "energy.electrical"]
+
+
+def load_torque(law, w_out):
+    """Load torque (N m) at output speed w_out (rad/s): 'constant' or 'fan' (T_n (w/w_n)^2)."""
+    if law == "constant":
+        return T_N
+    if law == "fan":
+        return T_N * (w_out / W_N) ** 2
+    raise ValueError(f"load law {law!r}: must be 'constant' or 'fan'")
+
+
+def gearbox_start(motor_inertia):
+    """Gearbox parameters of the scenario: torque drive, at rest, the rotor inertia of the drive."""
+    return {"drive": "torque", "input.speed": 0.0, "boundary.motorInertia": motor_inertia}
+
+
+def _vrs(md):
+    return {v.name: v.valueReference for v in md.modelVariables}
+
+
+def _result(t, rows):
+    """Columns as numpy arrays: time plus every recorded variable."""
+    out = {"time": np.asarray(t)}
+    for k in rows[0]:
+        out[k] = np.array([r[k] for r in rows])
+    return out
+
+
+def run_libcosim(gearbox_fmu, drive_fmu, law="constant", step=1e-3, stop=0.5, motor_inertia=5e-3,
+                 drive_params=None):
+    """Runs the loop in libcosim; returns columns 'time', 'setpoint', 'load', 'gb.<var>', 'dr.<var>'."""
+    from fmpy import read_model_description
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.ERROR)
+    gv, dv = _vrs(read_model_description(gearbox_fmu)), _vrs(read_model_description(drive_fmu))
+    n = round(stop / step)
+    assert abs(n * step - stop) < 1e-12 * stop, "stop must be a multiple of step"
+    step_ns = round(step * 1e9)
+    ex = CosimExecution.from_step_size(step_size=step_ns)
+    gb = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(gearbox_fmu), instance_name="gearbox"))
+    dr = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(drive_fmu), instance_name="drive"))
+    for k, x in gearbox_start(motor_inertia).items():
+        if isinstance(x, str):
+            ex.string_initial_value(gb, gv[k], x)
+        else:
+            ex.real_initial_value(gb, gv[k], x)
+    ex.real_initial_value(gb, gv["output.loadTorque"], load_torque(law, 0.0))
+    ex.real_initial_value(dr, dv["speed.setpoint"], TARGET)
+    for k, x in (drive_params or {}).items():
+        ex.real_initial_value(dr, dv[k], x)
+    ex.connect_real_variables(dr, dv["shaft.torque"], gb, gv["input.torque"])
+    ex.connect_real_variables(gb, gv["shaft.input.speed"], dr, dv["shaft.speed"])
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(observer=obs)
+    manip = CosimManipulator.create_override()
+    ex.add_manipulator(manipulator=manip)
+    g_refs = [gv[k] for k in GEARBOX_OUT]
+    d_refs = [dv[k] for k in DRIVE_OUT]
+    t, rows = [], []
+
+    def record(k, load):
+        g = obs.last_real_values(slave_index=gb, variable_references=g_refs)
+        d = obs.last_real_values(slave_index=dr, variable_references=d_refs)
+        row = {"setpoint": TARGET, "load": load}
+        row.update({"gb." + name: x for name, x in zip(GEARBOX_OUT, g)})
+        row.update({"dr." + name: x for name, x in zip(DRIVE_OUT, d)})
+        t.append(k * step)
+        rows.append(row)
+        return row
+
+    load = load_torque(law, 0.0)
+    # the first step initialises the slaves (libcosim steps from t = 0 after initialisation)
+    for k in range(n):
+        manip.slave_real_values(gb, [gv["output.loadTorque"]], [load])
+        assert ex.step(step_count=1)
+        row = record(k + 1, load)
+        load = load_torque(law, row["gb.shaft.output.speed"])
+    return _result(t, rows)
+
+
+def build_container(gearbox_fmu, drive_fmu, step, workdir):
+    """Builds drivetrain.fmu with fmucontainer (internal step `step`) in `workdir`; returns its path."""
+    workdir = pathlib.Path(workdir)
+    workdir.mkdir(parents=True, exist_ok=True)
+    for f in (gearbox_fmu, drive_fmu):
+        shutil.copy(f, workdir / pathlib.Path(f).name)
+    g, d = pathlib.Path(gearbox_fmu).name, pathlib.Path(drive_fmu).name
+    lines = ["rule;from_fmu;from_port;to_fmu;to_port", f"FMU;{d};;;", f"FMU;{g};;;",
+             f"LINK;{d};shaft.torque;{g};input.torque", f"LINK;{g};shaft.input.speed;{d};shaft.speed",
+             f"INPUT;;speed.setpoint;{d};speed.setpoint", f"INPUT;;output.loadTorque;{g};output.loadTorque",
+             f"INPUT;;gearbox.initialSpeed;{g};input.speed"]
+    lines += [f"OUTPUT;{g};{v};;gb.{v}" for v in GEARBOX_OUT]
+    lines += [f"OUTPUT;{d};{v};;dr.{v}" for v in DRIVE_OUT]
+    (workdir / "drivetrain.csv").write_text("\n".join(lines) + "\n")
+    exe = pathlib.Path(sys.executable).with_name("fmucontainer")
+    r = subprocess.run([str(exe), "-container", f"drivetrain.csv:{step!r}", "-fmu-directory", str(workdir),
+                        "-auto-parameter", "-no-auto-input", "-no-auto-output"],
+                       capture_output=True, text=True)
+    out = workdir / "drivetrain.fmu"
+    if r.returncode != 0 or not out.exists():
+        raise RuntimeError(f"fmucontainer failed ({r.returncode}):\n{r.stdout}\n{r.stderr}")
+    return out
+
+
+def run_container(gearbox_fmu, drive_fmu, law="constant", step=1e-3, stop=0.5, motor_inertia=5e-3,
+                  drive_params=None, workdir=None):
+    """Runs the loop as a container FMU in FMPy; same columns as run_libcosim."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    workdir = pathlib.Path(workdir or tempfile.mkdtemp(prefix="drivetrain_"))
+    fmu = build_container(gearbox_fmu, drive_fmu, step, workdir)
+    md = read_model_description(str(fmu))
+    vr = _vrs(md)
+    unzip = extract(str(fmu), unzipdir=str(workdir / "unzipped"))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="drivetrain")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    start = {"twostagegearbox." + k: x for k, x in gearbox_start(motor_inertia).items() if k != "input.speed"}
+    for k, x in start.items():
+        if isinstance(x, str):
+            s.setString([vr[k]], [x])
+        else:
+            s.setReal([vr[k]], [x])
+    for k, x in (drive_params or {}).items():
+        s.setReal([vr["dcmotordrive." + k]], [x])
+    s.setReal([vr["gearbox.initialSpeed"], vr["speed.setpoint"], vr["output.loadTorque"]],
+              [0.0, TARGET, load_torque(law, 0.0)])
+    s.exitInitializationMode()
+    refs = [vr["gb." + v] for v in GEARBOX_OUT] + [vr["dr." + v] for v in DRIVE_OUT]
+    names = ["gb." + v for v in GEARBOX_OUT] + ["dr." + v for v in DRIVE_OUT]
+    n = round(stop / step)
+    t, rows = [], []
+    load = load_torque(law, 0.0)
+    for k in range(n):
+        s.setReal([vr["output.loadTorque"]], [load])
+        s.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
+        row = {"setpoint": TARGET, "load": load}
+        row.update(dict(zip(names, s.getReal(refs))))
+        t.append((k + 1) * step)
+        rows.append(row)
+        load = load_torque(law, row["gb.shaft.output.speed"])
+    s.terminate()
+    s.freeInstance()
+    return _result(t, rows)
+
+
+def speed_driven(gearbox_fmu, co, step=1e-3):
+    """The gearbox alone in its speed drive (input.speed prescribed, input end held) with the
+    co-simulation `co`'s measured input speed and load, held over each step; columns 'time',
+    'stage1.meshForce', 'stage2.meshForce', 'drive.inputTorque'."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(gearbox_fmu)
+    vr = _vrs(md)
+    unzip = extract(gearbox_fmu)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="speed_driven")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setReal([vr["input.speed"], vr["output.loadTorque"]], [0.0, co["load"][0]])
+    s.exitInitializationMode()
+    speed = np.concatenate([[0.0], co["gb.shaft.input.speed"][:-1]])  # value at the step's start
+    out = {"time": co["time"], "stage1.meshForce": [], "stage2.meshForce": [], "drive.inputTorque": []}
+    refs = [vr[k] for k in ("stage1.meshForce", "stage2.meshForce", "drive.inputTorque")]
+    for k, t in enumerate(co["time"]):
+        s.setReal([vr["input.speed"], vr["output.loadTorque"]], [speed[k], co["load"][k]])
+        s.doStep(currentCommunicationPoint=t - step, communicationStepSize=step)
+        for name, x in zip(("stage1.meshForce", "stage2.meshForce", "drive.inputTorque"), s.getReal(refs)):
+            out[name].append(x)
+    s.terminate()
+    s.freeInstance()
+    shutil.rmtree(unzip, ignore_errors=True)
+    return {k: np.asarray(v) for k, v in out.items()}
+
+
+# ----- statistics ---------------------------------------------------------------------------
+
+def settling_time(r, band=0.01):
+    """Last time (s) the input speed is outside target +- band; None if it never enters it."""
+    w = r["gb.shaft.input.speed"]
+    outside = np.abs(w - TARGET) > band * TARGET
+    if outside[-1]:
+        return None
+    idx = np.nonzero(outside)[0]
+    return float(r["time"][idx[-1] + 1]) if len(idx) else float(r["time"][0])
+
+
+def window(r, t0):
+    return r["time"] > t0 + 1e-12
+
+
+def mesh_stats(r, t0, prefix="gb."):
+    """Per stage (mean, max) of the mesh force (N) over t > t0."""
+    m = window(r, t0)
+    return [(float(np.mean(r[f"{prefix}stage{i}.meshForce"][m])), float(np.max(r[f"{prefix}stage{i}.meshForce"][m])))
+            for i in (1, 2)]
+
+
+def initial_stored_energy(gearbox_fmu, law="constant", motor_inertia=5e-3):
+    """Kinetic + potential energy (J) of the gearbox at t = 0 of the scenario (at rest, the
+    static deflection under the initial load), read from an initialised, unstepped instance."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(gearbox_fmu)
+    vr = _vrs(md)
+    unzip = extract(gearbox_fmu)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="t0")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    for k, x in gearbox_start(motor_inertia).items():
+        (s.setString if isinstance(x, str) else s.setReal)([vr[k]], [x])
+    s.setReal([vr["output.loadTorque"], vr["input.torque"]], [load_torque(law, 0.0), 0.0])
+    s.exitInitializationMode()
+    e = sum(s.getReal([vr["energy.kinetic"], vr["energy.potential"]]))
+    s.terminate()
+    s.freeInstance()
+    shutil.rmtree(unzip, ignore_errors=True)
+    return e
+
+
+def power_balance(r, stored0):
+    """Energies (J) over the run. Drive side: sum of the held drive torque times the input shaft
+    rotation of each step (what the gearbox receives). Gearbox side: output work + damping loss
+    - excitation work + change of kinetic and potential energy. Returns a dict with both, the
+    gearbox's own input work and the relative residuals."""
+    torque = np.concatenate([[0.0], r["dr.shaft.torque"][:-1]])  # torque held over each step
+    angle = np.concatenate([[0.0], r["gb.shaft.input.angle"]])
+    drive = float(np.sum(torque * np.diff(angle)))
+    e = {k: r["gb.energy." + k] for k in ("input", "output", "damping", "excitation", "kinetic", "potential")}
+    stored = e["kinetic"][-1] + e["potential"][-1] - stored0
+    sink = float(e["output"][-1] + e["damping"][-1] - e["excitation"][-1] + stored)
+    return {"drive_shaft_j": drive, "gearbox_input_j": float(e["input"][-1]), "output_j": float(e["output"][-1]),
+            "damping_j": float(e["damping"][-1]), "excitation_j": float(e["excitation"][-1]),
+            "stored_change_j": float(stored), "sinks_j": sink,
+            "residual_drive": (drive - sink) / drive, "residual_gearbox": (float(e["input"][-1]) - sink) / drive}
+
+
+# ----- plots --------------------------------------------------------------------------------
+
+def plot(results, speed_run, out_dir, t0):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out_dir = pathlib.Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    files = []
+    fig, ax = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
+    for label, r in results.items():
+        ax[0].plot(r["time"], r["gb.shaft.input.speed"] / RPM, label=label)
+        ax[1].plot(r["time"], r["dr.shaft.torque"], label=label)
+        ax[2].plot(r["time"], r["load"], label=label)
+    ax[0].axhline(500, color="k", lw=0.5)
+    ax[0].axhspan(495, 505, color="0.9")
+    ax[0].set_ylabel("input speed (rpm)")
+    ax[1].set_ylabel("drive shaft torque (N m)")
+    ax[2].set_ylabel("load torque (N m)")
+    ax[2].set_xlabel("time (s)")
+    for a in ax:
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=7)
+    fig.tight_layout()
+    files.append(out_dir / "runup_speed_torque.png")
+    fig.savefig(files[-1], dpi=110)
+    plt.close(fig)
+    fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    for label, r in results.items():
+        for i in (1, 2):
+            ax[i - 1].plot(r["time"], r[f"gb.stage{i}.meshForce"], lw=0.6, label=label)
+    for i in (1, 2):
+        ax[i - 1].plot(speed_run["time"], speed_run[f"stage{i}.meshForce"], lw=0.6, label="speed-driven gearbox")
+        ax[i - 1].axvline(t0, color="k", lw=0.5, ls="--")
+        ax[i - 1].set_ylabel(f"stage {i} mesh force (N)")
+        ax[i - 1].grid(True, alpha=0.3)
+        ax[i - 1].legend(fontsize=7)
+    ax[1].set_xlabel("time (s)")
+    fig.tight_layout()
+    files.append(out_dir / "runup_mesh_forces.png")
+    fig.savefig(files[-1], dpi=110)
+    plt.close(fig)
+    return files
+
+
+def main(argv=None):
+    root = pathlib.Path(__file__).resolve().parents[2]
+    target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", root / "target"))
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--gearbox", default=str(target / "fmu" / "TwoStageGearbox.fmu"))
+    p.add_argument("--drive", default=str(target / "fmu" / "DcMotorDrive.fmu"))
+    p.add_argument("--stop", type=float, default=1.0, help="simulated time (s)")
+    p.add_argument("--step", type=float, default=1e-3, help="communication step (s)")
+    p.add_argument("--window", type=float, default=0.2, help="steady-state window at the end (s)")
+    p.add_argument("--out", default=str(root / "out" / "cosim"))
+    a = p.parse_args(argv)
+    t0 = a.stop - a.window
+    results = {}
+    for law in ("constant", "fan"):
+        for host, fn in (("libcosim", run_libcosim), ("fmucontainer+FMPy", run_container)):
+            t = time.perf_counter()
+            print(f"{host}, {law} load: {a.stop} s in steps of {a.step} s ...", flush=True)
+            results[f"{host}, {law} load"] = fn(a.gearbox, a.drive, law=law, step=a.step, stop=a.stop)
+            print(f"  {time.perf_counter() - t:.1f} s wall", flush=True)
+    ref = results["libcosim, constant load"]
+    speed_run = speed_driven(a.gearbox, ref, step=a.step)
+    for label, r in results.items():
+        st = settling_time(r)
+        print(f"{label}: settles to 500 rpm +- 1% at {st} s; final {r['gb.shaft.input.speed'][-1] / RPM:.3f} rpm")
+    cm = results["fmucontainer+FMPy, constant load"]
+    for k in ("gb.shaft.input.speed", "gb.stage1.meshForce", "gb.stage2.meshForce", "dr.shaft.torque"):
+        d = np.max(np.abs(ref[k] - cm[k])) / np.max(np.abs(ref[k]))
+        print(f"hosts: max |libcosim - container| / max |libcosim| of {k}: {d:.2e}")
+    a_stats = mesh_stats(ref, t0)
+    s_stats = mesh_stats({k.replace("stage", "gb.stage") if k.startswith("stage") else k: v
+                          for k, v in speed_run.items()}, t0)
+    for i in range(2):
+        print(f"stage {i + 1}, t > {t0} s: co-simulation mean {a_stats[i][0]:.2f} N max {a_stats[i][1]:.2f} N; "
+              f"speed-driven mean {s_stats[i][0]:.2f} N max {s_stats[i][1]:.2f} N")
+    for law in ("constant", "fan"):
+        b = power_balance(results[f"libcosim, {law} load"], initial_stored_energy(a.gearbox, law))
+        print(f"power balance, {law} load: " + ", ".join(f"{k} {v:.6g}" for k, v in b.items()))
+    files = plot(results, speed_run, a.out, t0)
+    print("plots:", *map(str, files))
+
+
+if __name__ == "__main__":
+    main()
