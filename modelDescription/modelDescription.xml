@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageGearbox" guid="{a41c9e27-6b3d-4f85-9e12-d07b58c3f6a9}" description="Finite-element dynamic model of the two-stage spur gear transmission of &apos;Finite Element Modeling of Two-Stage Spur Gear Transmission Systems&apos;: three shafts, four spur gears, two time-varying gear meshes with transmission error, six ball bearings with varying stiffness, Rayleigh damping, Newmark time integration. Speed drive: input.speed prescribed, drive.inputTorque the torque needed; torque drive: input.torque applied, shaft.input.speed integrated. output.loadTorque acts at the output in both." version="0.1.0" license="MIT" generationTool="gearbox 0.1.0 (Rust, generated from src/fmu/table.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageGearbox" guid="{c7e2a590-1d4b-4e6f-8a3c-95b0f12d7e48}" description="Finite-element dynamic model of the two-stage spur gear transmission of &apos;Finite Element Modeling of Two-Stage Spur Gear Transmission Systems&apos;: three shafts, four spur gears, two time-varying gear meshes with transmission error, six ball bearings with varying stiffness, Rayleigh damping, Newmark time integration. Speed drive: input.speed prescribed, drive.inputTorque the torque needed; torque drive: input.torque applied, shaft.input.speed integrated. output.loadTorque acts at the output in both." version="0.1.0" license="MIT" generationTool="gearbox 0.1.0 (Rust, generated from src/fmu/table.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -656,6 +656,22 @@
     <ScalarVariable name="power.output" valueReference="147" description="Output power: output.loadTorque times the output-end speed (torque drive)" causality="output" variability="continuous">
       <Real unit="W"/>
     </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="stage1.meshForceStepMax" valueReference="148" description="Largest stage-1 mesh force over the internal steps of the last communication step" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="stage1.meshForceStepMean" valueReference="149" description="Time mean of the stage-1 mesh force over the last communication step (trapezoidal over the internal steps)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="stage2.meshForceStepMax" valueReference="150" description="Largest stage-2 mesh force over the internal steps of the last communication step" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="stage2.meshForceStepMean" valueReference="151" description="Time mean of the stage-2 mesh force over the last communication step (trapezoidal over the internal steps)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -705,6 +721,10 @@
       <Unknown index="146"/>
       <Unknown index="147"/>
       <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="103"/>
@@ -753,6 +773,10 @@
       <Unknown index="146"/>
       <Unknown index="147"/>
       <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

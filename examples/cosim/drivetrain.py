@@ -43,7 +43,8 @@ W_N = TARGET / RATIO                 # rad/s, nominal output speed
 
 # recorded per communication point: (fmu, variable)
 GEARBOX_OUT = ["shaft.input.speed", "shaft.output.speed", "shaft.input.angle", "stage1.meshForce",
-               "stage2.meshForce", "energy.input", "energy.output", "energy.damping",
+               "stage2.meshForce", "stage1.meshForceStepMax", "stage2.meshForceStepMax",
+               "stage1.meshForceStepMean", "stage2.meshForceStepMean", "energy.input", "energy.output", "energy.damping",
                "energy.excitation", "energy.kinetic", "energy.potential", "power.input", "power.output"]
 DRIVE_OUT = ["shaft.torque", "motor.current", "motor.voltage", "energy.shaft", "energy.electrical"]
 
@@ -203,7 +204,7 @@ def run_container(gearbox_fmu, drive_fmu, law="constant", step=1e-3, stop=0.5, m
 def speed_driven(gearbox_fmu, co, step=1e-3):
     """The gearbox alone in its speed drive (input.speed prescribed, input end held) with the
     co-simulation `co`'s measured input speed and load, held over each step; columns 'time',
-    'stage1.meshForce', 'stage2.meshForce', 'drive.inputTorque'."""
+    'stageN.meshForce', 'stageN.meshForceStepMax', 'stageN.meshForceStepMean', 'drive.inputTorque'."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
@@ -218,12 +219,14 @@ def speed_driven(gearbox_fmu, co, step=1e-3):
     s.setReal([vr["input.speed"], vr["output.loadTorque"]], [0.0, co["load"][0]])
     s.exitInitializationMode()
     speed = np.concatenate([[0.0], co["gb.shaft.input.speed"][:-1]])  # value at the step's start
-    out = {"time": co["time"], "stage1.meshForce": [], "stage2.meshForce": [], "drive.inputTorque": []}
-    refs = [vr[k] for k in ("stage1.meshForce", "stage2.meshForce", "drive.inputTorque")]
+    names = ("stage1.meshForce", "stage2.meshForce", "stage1.meshForceStepMax", "stage2.meshForceStepMax",
+             "stage1.meshForceStepMean", "stage2.meshForceStepMean", "drive.inputTorque")
+    out = {"time": co["time"], **{k: [] for k in names}}
+    refs = [vr[k] for k in names]
     for k, t in enumerate(co["time"]):
         s.setReal([vr["input.speed"], vr["output.loadTorque"]], [speed[k], co["load"][k]])
         s.doStep(currentCommunicationPoint=t - step, communicationStepSize=step)
-        for name, x in zip(("stage1.meshForce", "stage2.meshForce", "drive.inputTorque"), s.getReal(refs)):
+        for name, x in zip(names, s.getReal(refs)):
             out[name].append(x)
     s.terminate()
     s.freeInstance()
@@ -233,14 +236,36 @@ def speed_driven(gearbox_fmu, co, step=1e-3):
 
 # ----- statistics ---------------------------------------------------------------------------
 
+# moving mean of the input speed for the settling time: 31 ms = 3 stage-2 mesh periods
+# (96.7 Hz) = 9.3 stage-1 periods at 500 rpm. The instantaneous pinion speed carries the
+# mesh-frequency ripple of the transmission-error and stiffness excitation (about +-1.7 %),
+# which a speed loop of 40 rad/s bandwidth neither can nor should remove.
+MEAN_WINDOW_S = 0.031
+
+
+def moving_mean(r, key="gb.shaft.input.speed", span=MEAN_WINDOW_S):
+    """(time, moving mean) of r[key] over `span` seconds ending at each time."""
+    dt = float(r["time"][1] - r["time"][0])
+    n = max(1, round(span / dt))
+    m = np.convolve(r[key], np.ones(n) / n, mode="valid")
+    return r["time"][n - 1:], m
+
+
 def settling_time(r, band=0.01):
-    """Last time (s) the input speed is outside target +- band; None if it never enters it."""
-    w = r["gb.shaft.input.speed"]
-    outside = np.abs(w - TARGET) > band * TARGET
+    """First time (s) after which the moving mean of the input speed stays within
+    500 rpm +- band; None if it ends outside."""
+    t, m = moving_mean(r)
+    outside = np.abs(m - TARGET) > band * TARGET
     if outside[-1]:
         return None
     idx = np.nonzero(outside)[0]
-    return float(r["time"][idx[-1] + 1]) if len(idx) else float(r["time"][0])
+    return float(t[idx[-1] + 1]) if len(idx) else float(t[0])
+
+
+def ripple(r, t0):
+    """Largest |input speed - 500 rpm| / 500 rpm over t > t0 (instantaneous, -)."""
+    m = window(r, t0)
+    return float(np.max(np.abs(r["gb.shaft.input.speed"][m] - TARGET)) / TARGET)
 
 
 def window(r, t0):
@@ -248,10 +273,12 @@ def window(r, t0):
 
 
 def mesh_stats(r, t0, prefix="gb."):
-    """Per stage (mean, max) of the mesh force (N) over t > t0."""
+    """Per stage (mean, max) of the mesh force (N) over t > t0, from the gearbox's per-step
+    statistics (every internal Newmark step counts, not only the communication points): the
+    mean of the step means and the largest step maximum."""
     m = window(r, t0)
-    return [(float(np.mean(r[f"{prefix}stage{i}.meshForce"][m])), float(np.max(r[f"{prefix}stage{i}.meshForce"][m])))
-            for i in (1, 2)]
+    return [(float(np.mean(r[f"{prefix}stage{i}.meshForceStepMean"][m])),
+             float(np.max(r[f"{prefix}stage{i}.meshForceStepMax"][m]))) for i in (1, 2)]
 
 
 def initial_stored_energy(gearbox_fmu, law="constant", motor_inertia=5e-3):
@@ -371,8 +398,7 @@ def main(argv=None):
         d = np.max(np.abs(ref[k] - cm[k])) / np.max(np.abs(ref[k]))
         print(f"hosts: max |libcosim - container| / max |libcosim| of {k}: {d:.2e}")
     a_stats = mesh_stats(ref, t0)
-    s_stats = mesh_stats({k.replace("stage", "gb.stage") if k.startswith("stage") else k: v
-                          for k, v in speed_run.items()}, t0)
+    s_stats = mesh_stats(speed_run, t0, prefix="")
     for i in range(2):
         print(f"stage {i + 1}, t > {t0} s: co-simulation mean {a_stats[i][0]:.2f} N max {a_stats[i][1]:.2f} N; "
               f"speed-driven mean {s_stats[i][0]:.2f} N max {s_stats[i][1]:.2f} N")

@@ -13,4 +13,4 @@ pub mod simulation;
 
 pub use energy::Energies;
 pub use run::{run, RunOptions, RunResult, SignalStats};
-pub use simulation::{Integrator, Outputs, Simulation};
+pub use simulation::{Integrator, Outputs, Simulation, StepWindow};

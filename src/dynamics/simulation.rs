@@ -292,6 +292,21 @@ pub struct Simulation {
     spring_k: Vec<f64>,
     spring_te: Vec<f64>,
     energies: Energies,
+    step_window: StepWindow,
+}
+
+/// Mesh-force statistics over the internal steps of the last [`Simulation::advance`] (one
+/// communication step): what sampling at the communication points alone would miss.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepWindow {
+    /// Largest mesh force per stage at the internal steps (N).
+    pub max_n: [f64; 2],
+    /// Smallest mesh force per stage at the internal steps (N).
+    pub min_n: [f64; 2],
+    /// Time mean per stage over the window, trapezoidal over the internal steps (N).
+    pub mean_n: [f64; 2],
+    /// Length of the window (s).
+    pub duration_s: f64,
 }
 
 impl Simulation {
@@ -582,6 +597,7 @@ impl Simulation {
             spring_k: vec![0.0; springs.len()],
             spring_te: vec![0.0; springs.len()],
             energies: Energies::default(),
+            step_window: StepWindow::default(),
         };
         this.start(gb)?;
         Ok(this)
@@ -787,6 +803,7 @@ impl Simulation {
     }
 
     fn step_of(&mut self, h: f64) -> Result<()> {
+        let before = self.out.mesh_force_n;
         let angles = self.angles_after(h);
         self.load_at(angles);
         let r = self.stepper.step(&self.d, &self.f);
@@ -811,6 +828,13 @@ impl Simulation {
         }
         self.update_contact();
         self.compute_outputs();
+        let w = &mut self.step_window;
+        for (i, &f) in self.out.mesh_force_n.iter().enumerate() {
+            w.max_n[i] = w.max_n[i].max(f);
+            w.min_n[i] = w.min_n[i].min(f);
+            w.mean_n[i] += 0.5 * h * (before[i] + f);
+        }
+        w.duration_s += h;
         if !self.out.mesh_force_n.iter().all(|x| x.is_finite()) {
             return Err(Error::Numerical(format!(
                 "mesh force not finite at t = {} s",
@@ -826,6 +850,13 @@ impl Simulation {
         if !(h.is_finite() && h >= 0.0) {
             return Err(Error::invalid("step size", h, "must be finite and >= 0"));
         }
+        let f = self.out.mesh_force_n;
+        self.step_window = StepWindow {
+            max_n: f,
+            min_n: f,
+            mean_n: [0.0; 2],
+            duration_s: 0.0,
+        };
         let whole = (h / self.dt * (1.0 + 1e-12)).floor();
         let rest = h - whole * self.dt;
         for _ in 0..whole as u64 {
@@ -841,7 +872,23 @@ impl Simulation {
                 .map_err(|e| Error::Numerical(e.to_string()))?;
             r?;
         }
+        let w = &mut self.step_window;
+        for m in &mut w.mean_n {
+            *m = if w.duration_s > 0.0 {
+                *m / w.duration_s
+            } else {
+                f64::NAN
+            };
+        }
+        if w.duration_s == 0.0 {
+            w.mean_n = self.out.mesh_force_n;
+        }
         Ok(())
+    }
+
+    /// Mesh-force statistics over the internal steps of the last [`Self::advance`].
+    pub fn step_window(&self) -> &StepWindow {
+        &self.step_window
     }
 
     fn update_contact(&mut self) {

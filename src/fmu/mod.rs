@@ -36,11 +36,11 @@ pub const MODEL_IDENTIFIER: &str = "TwoStageGearbox";
 /// The FMU's GUID. Make a new one whenever the variable table changes (the test
 /// `fmu_description::guid_follows_the_table` then fails until [`TABLE_FINGERPRINT`] is
 /// updated too).
-pub const GUID: &str = "{a41c9e27-6b3d-4f85-9e12-d07b58c3f6a9}";
+pub const GUID: &str = "{c7e2a590-1d4b-4e6f-8a3c-95b0f12d7e48}";
 
 /// FNV-1a 64 of the table's names, value references, types, causalities and variabilities
 /// ([`table_fingerprint`]) for which [`GUID`] was made.
-pub const TABLE_FINGERPRINT: u64 = 0x6332_de3a_41db_535b;
+pub const TABLE_FINGERPRINT: u64 = 0x4326_d276_88a1_921f;
 
 /// FNV-1a 64 over what identifies the interface (see [`TABLE_FINGERPRINT`]).
 pub fn table_fingerprint() -> u64 {
@@ -359,6 +359,8 @@ impl GearboxFmu {
             Output::ShaftAngle(s) => out.shaft_angle_rad[s],
             Output::InputTorque => out.input_torque_n_m,
             Output::ContactLoss => f64::from(u8::from(out.contact_loss)),
+            Output::MeshForceStepMax(i) => run.sim.step_window().max_n[i],
+            Output::MeshForceStepMean(i) => run.sim.step_window().mean_n[i],
             Output::Energy(e) => {
                 let x = run.sim.energies();
                 match e {

@@ -48,6 +48,10 @@ pub enum Output {
     ContactLoss,
     /// An energy or power of the torque drive's accounting.
     Energy(EnergyOutput),
+    /// Largest mesh force of a stage over the last communication step's internal steps.
+    MeshForceStepMax(usize),
+    /// Time mean of a stage's mesh force over the last communication step.
+    MeshForceStepMean(usize),
 }
 
 /// The energy accounting outputs ([`crate::dynamics::Energies`]; torque drive only).
@@ -734,11 +738,19 @@ const ALL: [Var; N] = numbered(cat![
             "Input power: input.torque times the input-end speed (torque drive)"),
         output("power.output", Output::Energy(EnergyOutput::OutputPower), "W",
             "Output power: output.loadTorque times the output-end speed (torque drive)"),
+        output("stage1.meshForceStepMax", Output::MeshForceStepMax(0), "N",
+            "Largest stage-1 mesh force over the internal steps of the last communication step"),
+        output("stage1.meshForceStepMean", Output::MeshForceStepMean(0), "N",
+            "Time mean of the stage-1 mesh force over the last communication step (trapezoidal over the internal steps)"),
+        output("stage2.meshForceStepMax", Output::MeshForceStepMax(1), "N",
+            "Largest stage-2 mesh force over the internal steps of the last communication step"),
+        output("stage2.meshForceStepMean", Output::MeshForceStepMean(1), "N",
+            "Time mean of the stage-2 mesh force over the last communication step (trapezoidal over the internal steps)"),
     ],
 ]);
 
 /// Number of variables.
-pub const N: usize = 148;
+pub const N: usize = 152;
 
 /// The table. Value reference of `VARS[i]` = `i`.
 pub static VARS: [Var; N] = ALL;
@@ -786,6 +798,6 @@ mod tests {
                 v.spec.name
             );
         }
-        assert_eq!(counts(), (99, 3, 46));
+        assert_eq!(counts(), (99, 3, 50));
     }
 }

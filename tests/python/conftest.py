@@ -1,4 +1,5 @@
-"""Fixtures: the packaged FMU (GEARBOX_FMU, else <target>/fmu/TwoStageGearbox.fmu) and the CLI
+"""Fixtures: the packaged FMUs (GEARBOX_FMU, else <target>/fmu/TwoStageGearbox.fmu; DRIVE_FMU, else
+<target>/fmu/DcMotorDrive.fmu) and the CLI
 (GEARBOX_CLI, else <target>/debug/gearbox). tests/run_all.sh sets both."""
 import os
 import pathlib
@@ -38,3 +39,10 @@ def unzipdir(fmu_path, tmp_path_factory):
 @pytest.fixture(scope="session")
 def vr(md):
     return {v.name: v.valueReference for v in md.modelVariables}
+
+
+@pytest.fixture(scope="session")
+def drive_fmu_path():
+    p = pathlib.Path(os.environ.get("DRIVE_FMU", TARGET / "fmu" / "DcMotorDrive.fmu"))
+    assert p.exists(), f"{p} missing: build it with bash build/fmu.sh"
+    return str(p)

@@ -1,0 +1,93 @@
+"""The drive FMU and the drive -> gearbox co-simulation (examples/cosim/drivetrain.py):
+FMPy validation of the drive; run-up from rest to 500 rpm against 100 N m (constant and fan
+law) in libcosim and as an fmucontainer container in FMPy; the hosts agree; the loop settles;
+steady-state mesh forces against the speed-driven gearbox; power balance; communication-step
+halving. Runs of 0.6 s simulated (about 1 s wall each) keep the CI cost near 20 s; longer runs
+are in the example script."""
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.validation import validate_fmu
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "examples" / "cosim"))
+import drivetrain as dt  # noqa: E402
+
+STOP = 0.6   # s simulated
+T0 = 0.4     # s: steady-state window is t > T0
+
+
+def test_drive_fmu_validates_and_simulates_in_fmpy(drive_fmu_path):
+    assert validate_fmu(drive_fmu_path) == []
+    # locked rotor (shaft.speed = 0), set-point far away: the torque reference sits at the
+    # limit and the current at torqueLimit / k_t = 30 / 0.5 = 60 A
+    r = simulate_fmu(drive_fmu_path, stop_time=0.02, output_interval=1e-3,
+                     start_values={"speed.setpoint": 100.0}, output=["motor.current", "control.torqueLimited"])
+    assert r["motor.current"][-1] == pytest.approx(60.0, rel=1e-6)
+    assert r["control.torqueLimited"][-1]
+
+
+@pytest.fixture(scope="module")
+def runs(fmu_path, drive_fmu_path, tmp_path_factory):
+    out = {}
+    for law in ("constant", "fan"):
+        out[("libcosim", law, 1e-3)] = dt.run_libcosim(fmu_path, drive_fmu_path, law=law, step=1e-3, stop=STOP)
+    out[("container", "constant", 1e-3)] = dt.run_container(
+        fmu_path, drive_fmu_path, law="constant", step=1e-3, stop=STOP, workdir=tmp_path_factory.mktemp("ctr"))
+    for h in (5e-4, 2.5e-4):
+        out[("libcosim", "constant", h)] = dt.run_libcosim(fmu_path, drive_fmu_path, step=h, stop=STOP)
+    return out
+
+
+def test_libcosim_and_fmucontainer_agree(runs):
+    a, b = runs[("libcosim", "constant", 1e-3)], runs[("container", "constant", 1e-3)]
+    assert np.array_equal(a["time"], b["time"])
+    # both are Jacobi schedules with the same step and the same host-side load law: the same
+    # calls in the same order, so the results agree to rounding
+    for k in ("gb.shaft.input.speed", "gb.stage1.meshForce", "gb.stage2.meshForce", "dr.shaft.torque",
+              "gb.stage2.meshForceStepMax", "gb.energy.damping"):
+        scale = np.max(np.abs(a[k]))
+        assert np.max(np.abs(a[k] - b[k])) <= 1e-9 * scale, k
+
+
+@pytest.mark.parametrize("law", ["constant", "fan"])
+def test_loop_settles_to_500_rpm_within_1_percent(runs, law):
+    r = runs[("libcosim", law, 1e-3)]
+    ts = dt.settling_time(r)
+    print(f"{law} load: settling time {ts} s (31 ms moving mean within 500 rpm +- 1 %), "
+          f"instantaneous ripple {dt.ripple(r, T0):.4f}")
+    assert ts is not None and ts < T0, ts
+    t, m = dt.moving_mean(r)
+    assert np.all(np.abs(m[t > T0] - dt.TARGET) < 0.01 * dt.TARGET)
+
+
+def test_steady_state_mesh_forces_match_the_speed_driven_gearbox(runs, fmu_path):
+    r = runs[("libcosim", "constant", 1e-3)]
+    sp = dt.speed_driven(fmu_path, r)
+    co, ref = dt.mesh_stats(r, T0), dt.mesh_stats(sp, T0, prefix="")
+    print("co-simulation (mean, max) per stage:", co, "speed-driven:", ref)
+    for (m_co, _), (m_ref, _), static in zip(co, ref, (457.2, 1418.9)):
+        assert m_co == pytest.approx(m_ref, rel=0.02)
+        assert m_co == pytest.approx(static, rel=0.01)
+    # the maxima differ by more: the speed drive holds the input end (no rotor, no speed loop)
+    # and has no load inertia; they are reported, see README "Co-simulation"
+
+
+def test_power_balance_closes_within_1_percent(runs, fmu_path):
+    for law in ("constant", "fan"):
+        r = runs[("libcosim", law, 1e-3)]
+        b = dt.power_balance(r, dt.initial_stored_energy(fmu_path, law))
+        print(law, b)
+        assert b["drive_shaft_j"] > 100.0
+        assert b["damping_j"] > 0.0
+        assert abs(b["residual_drive"]) < 0.01
+        assert abs(b["residual_gearbox"]) < 1e-6
+
+
+def test_halving_the_communication_step_changes_mesh_force_maxima_below_1_percent(runs):
+    a, b = runs[("libcosim", "constant", 5e-4)], runs[("libcosim", "constant", 2.5e-4)]
+    for (_, max_a), (_, max_b) in zip(dt.mesh_stats(a, T0), dt.mesh_stats(b, T0)):
+        print(f"max {max_a:.2f} N at 5e-4 s, {max_b:.2f} N at 2.5e-4 s")
+        assert abs(max_a / max_b - 1.0) < 0.01
