@@ -406,7 +406,46 @@ def main(argv=None):
         b = power_balance(results[f"libcosim, {law} load"], initial_stored_energy(a.gearbox, law))
         print(f"power balance, {law} load: " + ", ".join(f"{k} {v:.6g}" for k, v in b.items()))
     files = plot(results, speed_run, a.out, t0)
+    files.append(step_study(a.gearbox, a.drive, a.stop, t0, a.out))
     print("plots:", *map(str, files))
+
+
+def step_study(gearbox_fmu, drive_fmu, stop, t0, out_dir, steps=(1e-2, 5e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4)):
+    """Communication-step study (libcosim, constant load): settling, steady-state mesh-force
+    maxima per step size; 'stable' = settled and maxima below 3x the static force. Plot."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = []
+    print("communication step study (libcosim, constant load):")
+    for h in steps:
+        r = run_libcosim(gearbox_fmu, drive_fmu, step=h, stop=round(stop / h) * h)
+        st = mesh_stats(r, t0)
+        ts = settling_time(r)
+        stable = ts is not None and st[0][1] < 3 * 457.2 and st[1][1] < 3 * 1418.9
+        rows.append((h, ts, st, stable))
+        print(f"  h = {h:g} s: {'stable' if stable else 'UNSTABLE'}, settling {ts} s, "
+              f"max stage 1 {st[0][1]:.2f} N, stage 2 {st[1][1]:.2f} N")
+    for (h1, _, s1, ok1), (h2, _, s2, ok2) in zip(rows, rows[1:]):
+        if ok1 and ok2:
+            print(f"  halving {h1:g} -> {h2:g} s changes the maxima by "
+                  f"{100 * (s1[0][1] / s2[0][1] - 1):+.2f} % / {100 * (s1[1][1] / s2[1][1] - 1):+.2f} %")
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ok = [r for r in rows if r[3]]
+    for i in (0, 1):
+        ax.semilogx([r[0] for r in ok], [r[2][i][1] for r in ok], "o-", label=f"stage {i + 1} max mesh force")
+    ax.set_xlabel("communication step (s)")
+    ax.set_ylabel(f"max mesh force, t > {t0} s (N)")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    bad = [f"{r[0]:g}" for r in rows if not r[3]]
+    ax.set_title("unstable: " + ", ".join(bad) + " s" if bad else "all stable")
+    fig.tight_layout()
+    path = pathlib.Path(out_dir) / "communication_step.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
 
 
 if __name__ == "__main__":

@@ -1073,6 +1073,17 @@ impl Simulation {
         for x in acc.iter().chain(&at).chain(k).chain(te) {
             b.extend_from_slice(&x.to_le_bytes());
         }
+        // mesh-force statistics of the last communication step
+        let w = &self.step_window;
+        for x in w
+            .max_n
+            .iter()
+            .chain(&w.min_n)
+            .chain(&w.mean_n)
+            .chain([&w.duration_s])
+        {
+            b.extend_from_slice(&x.to_le_bytes());
+        }
         b
     }
 
@@ -1088,7 +1099,7 @@ impl Simulation {
             return Err(bad("DOF count differs from this model"));
         }
         let r = self.d.len();
-        if bytes.len() != 8 + 8 * (11 + 3 * n + 6 + 2 * r) {
+        if bytes.len() != 8 + 8 * (11 + 3 * n + 6 + 2 * r + 7) {
             return Err(bad("wrong size"));
         }
         let f = |k: usize| f64::from_le_bytes(word(k));
@@ -1125,6 +1136,13 @@ impl Simulation {
             a.set_accumulated(acc);
             a.set_last_torques(at);
         }
+        let w0 = e0 + 6 + 2 * r;
+        self.step_window = StepWindow {
+            max_n: [f(w0), f(w0 + 1)],
+            min_n: [f(w0 + 2), f(w0 + 3)],
+            mean_n: [f(w0 + 4), f(w0 + 5)],
+            duration_s: f(w0 + 6),
+        };
         self.compute_outputs();
         Ok(())
     }
