@@ -967,6 +967,13 @@ impl Simulation {
         }
     }
 
+    /// Switches the energy accounting off (torque drive; it is on by default there). The
+    /// energies then stay at their last values. For hosts that never read them and for the
+    /// cost measurement (`cargo bench --bench energy_cost`).
+    pub fn disable_energy_accounting(&mut self) {
+        self.energy = None;
+    }
+
     /// Energies and powers of the torque drive at the current time (all zero in the speed
     /// drive, where the input end follows a prescribed motion).
     pub fn energies(&self) -> &Energies {
