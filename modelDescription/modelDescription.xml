@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageGearbox" guid="{c7e2a590-1d4b-4e6f-8a3c-95b0f12d7e48}" description="Finite-element dynamic model of the two-stage spur gear transmission of &apos;Finite Element Modeling of Two-Stage Spur Gear Transmission Systems&apos;: three shafts, four spur gears, two time-varying gear meshes with transmission error, six ball bearings with varying stiffness, Rayleigh damping, Newmark time integration. Speed drive: input.speed prescribed, drive.inputTorque the torque needed; torque drive: input.torque applied, shaft.input.speed integrated. output.loadTorque acts at the output in both." version="0.1.0" license="MIT" generationTool="gearbox 0.1.0 (Rust, generated from src/fmu/table.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageGearbox" guid="{2b9f6d14-e8a3-4c57-b0d2-6a1e93f4c8b5}" description="Finite-element dynamic model of the two-stage spur gear transmission of &apos;Finite Element Modeling of Two-Stage Spur Gear Transmission Systems&apos;: three shafts, four spur gears, two time-varying gear meshes with transmission error, six ball bearings with varying stiffness, Rayleigh damping, Newmark time integration. Speed drive: input.speed prescribed, drive.inputTorque the torque needed; torque drive: input.torque applied, shaft.input.speed integrated. output.loadTorque acts at the output in both." version="0.1.0" license="MIT" generationTool="gearbox 0.1.0 (Rust, generated from src/fmu/table.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -671,6 +671,10 @@
     <!-- index 152 -->
     <ScalarVariable name="stage2.meshForceStepMean" valueReference="151" description="Time mean of the stage-2 mesh force over the last communication step (trapezoidal over the internal steps)" causality="output" variability="continuous">
       <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="energy.accounting" valueReference="152" description="Energy accounting of the torque drive (outputs energy.* and power.*; they stay 0 when false): about +34 % time per step" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -76,6 +76,10 @@ fn no_load_speed_is_v_over_kt() {
     let w = run_rotor(&mut d, 5e-3, 0.0, 1e4, 1e-5, 0.2);
     let w_end = *w.last().unwrap();
     let expect = p.supply_voltage_v / p.torque_constant_n_m_per_a;
+    eprintln!(
+        "no-load speed {w_end} rad/s vs V/k_t = {expect}: {:e}",
+        w_end / expect - 1.0
+    );
     assert!((w_end / expect - 1.0).abs() < 1e-6, "{w_end} vs {expect}");
 }
 
@@ -106,6 +110,7 @@ fn pi_step_response_is_the_second_order_closed_form() {
         worst = worst.max((wk - exact).abs());
     }
     // errors: the torque held over h (about a h / 2 = 1e-4) and the current lag
+    eprintln!("PI step response: max deviation from the closed form {worst:e} (step 1 rad/s)");
     assert!(worst < 1e-3, "max deviation from the closed form {worst}");
     // the overshoot is the closed form's, e^(-s t_p) (1 + ...) at t_p: compare the maxima
     let peak = w.iter().cloned().fold(f64::MIN, f64::max);
@@ -139,6 +144,10 @@ fn torque_limit_gives_constant_acceleration_and_anti_windup_limits_overshoot() {
     let w_off = run_rotor(&mut d, j, 0.0, target, 1e-4, 1.5);
     let over = |w: &[f64]| w.iter().cloned().fold(f64::MIN, f64::max) / target - 1.0;
     let (o_on, o_off) = (over(&w_on), over(&w_off));
+    eprintln!(
+        "torque-limited run-up: w(0.2 s) / (T_max t / J) - 1 = {:e}; overshoot with anti-windup {o_on:.4}, without {o_off:.4}",
+        w_t / (2.0 * t / j) - 1.0
+    );
     assert!(o_on < 0.05, "overshoot with anti-windup {o_on}");
     assert!(
         o_off > 4.0 * o_on.max(0.01),

@@ -59,8 +59,21 @@ def load_torque(law, w_out):
 
 
 def gearbox_start(motor_inertia):
-    """Gearbox parameters of the scenario: torque drive, at rest, the rotor inertia of the drive."""
-    return {"drive": "torque", "input.speed": 0.0, "boundary.motorInertia": motor_inertia}
+    """Gearbox parameters of the scenario: torque drive, at rest, the rotor inertia of the
+    drive, energy accounting on."""
+    return {"drive": "torque", "input.speed": 0.0, "boundary.motorInertia": motor_inertia,
+            "energy.accounting": True}
+
+
+def _set(setters, name, vr, x):
+    """Sets x with the setter of its type: setters = (real, string, boolean)."""
+    real, string, boolean = setters
+    if isinstance(x, bool):
+        boolean(vr, x)
+    elif isinstance(x, str):
+        string(vr, x)
+    else:
+        real(vr, x)
 
 
 def _vrs(md):
@@ -93,11 +106,10 @@ def run_libcosim(gearbox_fmu, drive_fmu, law="constant", step=1e-3, stop=0.5, mo
     ex = CosimExecution.from_step_size(step_size=step_ns)
     gb = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(gearbox_fmu), instance_name="gearbox"))
     dr = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(drive_fmu), instance_name="drive"))
+    setters = (lambda vr, x: ex.real_initial_value(gb, vr, x), lambda vr, x: ex.string_initial_value(gb, vr, x),
+               lambda vr, x: ex.boolean_initial_value(gb, vr, x))
     for k, x in gearbox_start(motor_inertia).items():
-        if isinstance(x, str):
-            ex.string_initial_value(gb, gv[k], x)
-        else:
-            ex.real_initial_value(gb, gv[k], x)
+        _set(setters, k, gv[k], x)
     ex.real_initial_value(gb, gv["output.loadTorque"], load_torque(law, 0.0))
     ex.real_initial_value(dr, dv["speed.setpoint"], TARGET)
     for k, x in (drive_params or {}).items():
@@ -173,11 +185,10 @@ def run_container(gearbox_fmu, drive_fmu, law="constant", step=1e-3, stop=0.5, m
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     start = {"twostagegearbox." + k: x for k, x in gearbox_start(motor_inertia).items() if k != "input.speed"}
+    setters = (lambda v, x: s.setReal([v], [x]), lambda v, x: s.setString([v], [x]),
+               lambda v, x: s.setBoolean([v], [x]))
     for k, x in start.items():
-        if isinstance(x, str):
-            s.setString([vr[k]], [x])
-        else:
-            s.setReal([vr[k]], [x])
+        _set(setters, k, vr[k], x)
     for k, x in (drive_params or {}).items():
         s.setReal([vr["dcmotordrive." + k]], [x])
     s.setReal([vr["gearbox.initialSpeed"], vr["speed.setpoint"], vr["output.loadTorque"]],
@@ -295,8 +306,10 @@ def initial_stored_energy(gearbox_fmu, law="constant", motor_inertia=5e-3):
     s.instantiate()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
+    setters = (lambda v, x: s.setReal([v], [x]), lambda v, x: s.setString([v], [x]),
+               lambda v, x: s.setBoolean([v], [x]))
     for k, x in gearbox_start(motor_inertia).items():
-        (s.setString if isinstance(x, str) else s.setReal)([vr[k]], [x])
+        _set(setters, k, vr[k], x)
     s.setReal([vr["output.loadTorque"], vr["input.torque"]], [load_torque(law, 0.0), 0.0])
     s.exitInitializationMode()
     e = sum(s.getReal([vr["energy.kinetic"], vr["energy.potential"]]))
@@ -352,15 +365,21 @@ def plot(results, speed_run, out_dir, t0):
     fig.savefig(files[-1], dpi=110)
     plt.close(fig)
     fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
-    for label, r in results.items():
-        for i in (1, 2):
-            ax[i - 1].plot(r["time"], r[f"gb.stage{i}.meshForce"], lw=0.6, label=label)
+    # per communication step: the mean and the largest value over its internal Newmark steps
+    # (communication-point samples alone alias the 97 / 300 Hz mesh-frequency content)
+    curves = [(label, r, "gb.") for label, r in results.items() if label.startswith("libcosim")]
+    curves.append(("speed-driven gearbox", speed_run, ""))
     for i in (1, 2):
-        ax[i - 1].plot(speed_run["time"], speed_run[f"stage{i}.meshForce"], lw=0.6, label="speed-driven gearbox")
-        ax[i - 1].axvline(t0, color="k", lw=0.5, ls="--")
-        ax[i - 1].set_ylabel(f"stage {i} mesh force (N)")
-        ax[i - 1].grid(True, alpha=0.3)
-        ax[i - 1].legend(fontsize=7)
+        a = ax[i - 1]
+        for label, r, p in curves:
+            line, = a.plot(r["time"], r[f"{p}stage{i}.meshForceStepMean"], lw=1.0, label=f"{label}: step mean")
+            a.plot(r["time"], r[f"{p}stage{i}.meshForceStepMax"], lw=0.4, color=line.get_color(), alpha=0.6,
+                   label=f"{label}: step max")
+        a.axvline(t0, color="k", lw=0.5, ls="--")
+        a.set_ylabel(f"stage {i} mesh force (N)")
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=6, ncol=3)
+    ax[0].set_title("fmucontainer + FMPy runs coincide with libcosim (not drawn)", fontsize=8)
     ax[1].set_xlabel("time (s)")
     fig.tight_layout()
     files.append(out_dir / "runup_mesh_forces.png")

@@ -36,11 +36,11 @@ pub const MODEL_IDENTIFIER: &str = "TwoStageGearbox";
 /// The FMU's GUID. Make a new one whenever the variable table changes (the test
 /// `fmu_description::guid_follows_the_table` then fails until [`TABLE_FINGERPRINT`] is
 /// updated too).
-pub const GUID: &str = "{c7e2a590-1d4b-4e6f-8a3c-95b0f12d7e48}";
+pub const GUID: &str = "{2b9f6d14-e8a3-4c57-b0d2-6a1e93f4c8b5}";
 
 /// FNV-1a 64 of the table's names, value references, types, causalities and variabilities
 /// ([`table_fingerprint`]) for which [`GUID`] was made.
-pub const TABLE_FINGERPRINT: u64 = 0x4326_d276_88a1_921f;
+pub const TABLE_FINGERPRINT: u64 = 0x8864_199c_4171_011a;
 
 /// FNV-1a 64 over what identifies the interface (see [`TABLE_FINGERPRINT`]).
 pub fn table_fingerprint() -> u64 {
@@ -196,7 +196,7 @@ pub fn build_config(
                 None => arrays.push((key, vec![(i, var, value)])),
             },
             Bind::Boundary => boundary = string_of(value).to_string(),
-            Bind::Input(_) | Bind::Output(_) => {}
+            Bind::Input(_) | Bind::Output(_) | Bind::EnergyAccounting => {}
         }
     }
     // Transmission-error harmonics: drop the zero-amplitude ones after the last non-zero.
@@ -340,7 +340,15 @@ impl GearboxFmu {
     fn start_run(&self, init: InitialInputs) -> Result<Run, ModelError> {
         let config = build_config(&self.values, init, self.resources.as_deref())?;
         let gearbox = Gearbox::new(&config).map_err(|e| model_error(e, "gearbox not built"))?;
-        let sim = Simulation::new(&gearbox).map_err(|e| model_error(e, "simulation not built"))?;
+        let mut sim =
+            Simulation::new(&gearbox).map_err(|e| model_error(e, "simulation not built"))?;
+        let accounting = VARS
+            .iter()
+            .zip(&self.values)
+            .any(|(v, x)| v.bind == Bind::EnergyAccounting && matches!(x, Value::Boolean(true)));
+        if !accounting {
+            sim.disable_energy_accounting();
+        }
         let mut run = Run { init, config, sim };
         run.apply_inputs(&self.values);
         Ok(run)

@@ -17,6 +17,9 @@ pub enum Bind {
     ConfigArray(&'static str, usize),
     /// `boundary.torsion`, where `"auto"` follows the drive (see [`super::build_config`]).
     Boundary,
+    /// `energy.accounting`: the torque drive's energy accounting on or off (not a
+    /// configuration key; it costs about a third of a step, so it is off unless asked for).
+    EnergyAccounting,
     /// An input of the simulation, held over each communication step.
     Input(Input),
     /// A field of the simulation's outputs.
@@ -746,11 +749,18 @@ const ALL: [Var; N] = numbered(cat![
             "Largest stage-2 mesh force over the internal steps of the last communication step"),
         output("stage2.meshForceStepMean", Output::MeshForceStepMean(1), "N",
             "Time mean of the stage-2 mesh force over the last communication step (trapezoidal over the internal steps)"),
+        Var {
+            spec: VariableSpec::boolean(0, "energy.accounting",
+                "Energy accounting of the torque drive (outputs energy.* and power.*; they stay 0 when false): about +34 % time per step")
+                .parameter()
+                .start_boolean(false),
+            bind: Bind::EnergyAccounting,
+        },
     ],
 ]);
 
 /// Number of variables.
-pub const N: usize = 152;
+pub const N: usize = 153;
 
 /// The table. Value reference of `VARS[i]` = `i`.
 pub static VARS: [Var; N] = ALL;
@@ -798,6 +808,6 @@ mod tests {
                 v.spec.name
             );
         }
-        assert_eq!(counts(), (99, 3, 50));
+        assert_eq!(counts(), (100, 3, 50));
     }
 }
