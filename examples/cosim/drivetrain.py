@@ -419,7 +419,7 @@ def main(argv=None):
     a_stats = mesh_stats(ref, t0)
     s_stats = mesh_stats(speed_run, t0, prefix="")
     for i in range(2):
-        print(f"stage {i + 1}, t > {t0} s: co-simulation mean {a_stats[i][0]:.2f} N max {a_stats[i][1]:.2f} N; "
+        print(f"stage {i + 1}, t > {t0:g} s: co-simulation mean {a_stats[i][0]:.2f} N max {a_stats[i][1]:.2f} N; "
               f"speed-driven mean {s_stats[i][0]:.2f} N max {s_stats[i][1]:.2f} N")
     for law in ("constant", "fan"):
         b = power_balance(results[f"libcosim, {law} load"], initial_stored_energy(a.gearbox, law))
