@@ -18,6 +18,7 @@
 //! deviations per step) is kept as the reference; `simulation.reduction = "modal"` steps a
 //! modal reduction ([`ReducedStepper`]). The physics is the same in all three.
 
+use super::energy::{Energies, EnergyAccount, Instant};
 use crate::config::{Drive, Reduction, TorsionBoundary};
 use crate::error::{Error, Result};
 use crate::excitation::{BearingStiffness, MeshStiffness, MeshStiffnessModel, TransmissionError};
@@ -25,7 +26,7 @@ use crate::gearbox::Gearbox;
 use crate::model::dof::DofKind;
 use crate::solve::newmark::{
     BandedStepper, NewmarkError, NewmarkParams, NewmarkStepper, ReducedStepper, SparseVec,
-    StepperSnapshot,
+    StepperSnapshot, SymBand,
 };
 use crate::solve::statics;
 use faer::Mat;
@@ -286,6 +287,26 @@ pub struct Simulation {
     f: Vec<f64>,
     exc: Excitation,
     out: Outputs,
+    /// energy accounting (torque drive only), its per-spring buffers and the last energies
+    energy: Option<Box<EnergyAccount>>,
+    spring_k: Vec<f64>,
+    spring_te: Vec<f64>,
+    energies: Energies,
+    step_window: StepWindow,
+}
+
+/// Mesh-force statistics over the internal steps of the last [`Simulation::advance`] (one
+/// communication step): what sampling at the communication points alone would miss.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepWindow {
+    /// Largest mesh force per stage at the internal steps (N).
+    pub max_n: [f64; 2],
+    /// Smallest mesh force per stage at the internal steps (N).
+    pub min_n: [f64; 2],
+    /// Time mean per stage over the window, trapezoidal over the internal steps (N).
+    pub mean_n: [f64; 2],
+    /// Length of the window (s).
+    pub duration_s: f64,
 }
 
 impl Simulation {
@@ -406,6 +427,36 @@ impl Simulation {
         let num = |e: NewmarkError| Error::Numerical(e.to_string());
         let (alpha, beta) = (sys.rayleigh_alpha_per_s, sys.rayleigh_beta_s);
         let bearing_k: Vec<f64> = asm.bearings.iter().map(|b| b.k).collect();
+        let energy = if drive == Drive::Torque {
+            // the model's own M, C and K_shaft (see energy.rs), independent of the integrator
+            let kb = crate::assembly::reduce(d, &asm.k_shaft_full);
+            let mut cb = Mat::from_fn(n, n, |i, j| alpha * asm.m[(i, j)] + beta * kb[(i, j)]);
+            for (bi, b) in bearings.iter().enumerate() {
+                for &i in &b.dof {
+                    cb[(i, i)] += beta * bearing_k[bi];
+                }
+            }
+            let mut dash = vec![0.0; springs.len()];
+            for (i, m) in meshes.iter().enumerate() {
+                dash[i] = beta * m.k_mean + m.damping;
+            }
+            let theta_end = |shaft: usize, node: usize| {
+                d.reduced(sys.node_offset(shaft) + node, DofKind::Theta)
+            };
+            Some(Box::new(EnergyAccount::new(
+                SymBand::from_dense(&asm.m),
+                SymBand::from_dense(&cb),
+                SymBand::from_dense(&kb),
+                springs.clone(),
+                dash,
+                dense_damping.clone(),
+                theta_end(0, 0),
+                theta_end(2, sys.shafts[2].elements),
+                sense[2],
+            )))
+        } else {
+            None
+        };
         let bearing_offset =
             bearing_k.first().copied().unwrap_or(0.0) - gb.bearing_stiffness.mean();
         let mut base = Vec::with_capacity(springs.len());
@@ -542,6 +593,11 @@ impl Simulation {
             f: vec![0.0; dim],
             exc: Excitation::default(),
             out: Outputs::default(),
+            energy,
+            spring_k: vec![0.0; springs.len()],
+            spring_te: vec![0.0; springs.len()],
+            energies: Energies::default(),
+            step_window: StepWindow::default(),
         };
         this.start(gb)?;
         Ok(this)
@@ -566,9 +622,14 @@ impl Simulation {
                     .iter()
                     .map(|m| m.stiffness.stiffness_at(self.position(m, angles)))
                     .collect();
-                let st = statics::solve_with_mesh_stiffness(&gb.system, &gb.assembly, &k)?;
                 let dm = &gb.assembly.dofs;
-                let mut q0: Vec<f64> = (0..n).map(|i| st.q_full[dm.full_of_reduced(i)]).collect();
+                // no load (e.g. a fan-law load at rest): the static deflection is zero
+                let mut q0: Vec<f64> = if gb.assembly.f_full.iter().all(|&f| f == 0.0) {
+                    vec![0.0; n]
+                } else {
+                    let st = statics::solve_with_mesh_stiffness(&gb.system, &gb.assembly, &k)?;
+                    (0..n).map(|i| st.q_full[dm.full_of_reduced(i)]).collect()
+                };
                 let mut v0 = vec![0.0; n];
                 for (node, _) in (0..dm.nodes()).zip(0..) {
                     if let Some(i) = dm.reduced(node, DofKind::Theta) {
@@ -585,9 +646,53 @@ impl Simulation {
                     .map_err(|e| Error::Numerical(format!("initial state: {e}")))?;
             }
         }
+        self.mark_energy();
         self.update_contact();
         self.compute_outputs();
         Ok(())
+    }
+
+    /// Full spring stiffnesses and TE force magnitudes of the last load (energy accounting).
+    fn spring_values(&mut self) {
+        for (i, (k, (d, b))) in self
+            .spring_k
+            .iter_mut()
+            .zip(self.d.iter().zip(&self.base))
+            .enumerate()
+        {
+            *k = d + b;
+            self.spring_te[i] = 0.0;
+        }
+        for i in 0..self.meshes.len().min(2) {
+            if !(self.separation && !self.in_contact[i]) {
+                self.spring_te[i] = self.exc.k[i] * self.exc.e[i] * self.meshes[i].sigma;
+            }
+        }
+    }
+
+    fn instant(&self) -> Instant {
+        Instant {
+            input_torque: self.input_torque,
+            load_torque: self.load_torque,
+        }
+    }
+
+    /// Marks the current equilibrium as the start of the next step's energy balance.
+    fn mark_energy(&mut self) {
+        if self.energy.is_none() {
+            return;
+        }
+        self.spring_values();
+        let at = self.instant();
+        if let Some(acc) = self.energy.as_mut() {
+            acc.mark(
+                self.stepper.q(),
+                self.stepper.v(),
+                &self.spring_k,
+                &self.spring_te,
+                at,
+            );
+        }
     }
 
     /// Constant part of the load: input torque at the input end (if free), load torque
@@ -698,15 +803,38 @@ impl Simulation {
     }
 
     fn step_of(&mut self, h: f64) -> Result<()> {
+        let before = self.out.mesh_force_n;
         let angles = self.angles_after(h);
         self.load_at(angles);
         let r = self.stepper.step(&self.d, &self.f);
         r.map_err(|e| Error::Numerical(e.to_string()))?;
+        if self.energy.is_some() {
+            // the load of this step (k, e at t_{n+1}) is still in d and exc
+            self.spring_values();
+            let at = self.instant();
+            if let Some(acc) = self.energy.as_mut() {
+                acc.step(
+                    h,
+                    self.stepper.q(),
+                    self.stepper.v(),
+                    &self.spring_k,
+                    &self.spring_te,
+                    at,
+                );
+            }
+        }
         if self.drive == Drive::Speed {
             self.angle_in += self.speed_in * h;
         }
         self.update_contact();
         self.compute_outputs();
+        let w = &mut self.step_window;
+        for (i, &f) in self.out.mesh_force_n.iter().enumerate() {
+            w.max_n[i] = w.max_n[i].max(f);
+            w.min_n[i] = w.min_n[i].min(f);
+            w.mean_n[i] += 0.5 * h * (before[i] + f);
+        }
+        w.duration_s += h;
         if !self.out.mesh_force_n.iter().all(|x| x.is_finite()) {
             return Err(Error::Numerical(format!(
                 "mesh force not finite at t = {} s",
@@ -722,6 +850,13 @@ impl Simulation {
         if !(h.is_finite() && h >= 0.0) {
             return Err(Error::invalid("step size", h, "must be finite and >= 0"));
         }
+        let f = self.out.mesh_force_n;
+        self.step_window = StepWindow {
+            max_n: f,
+            min_n: f,
+            mean_n: [0.0; 2],
+            duration_s: 0.0,
+        };
         let whole = (h / self.dt * (1.0 + 1e-12)).floor();
         let rest = h - whole * self.dt;
         for _ in 0..whole as u64 {
@@ -737,7 +872,23 @@ impl Simulation {
                 .map_err(|e| Error::Numerical(e.to_string()))?;
             r?;
         }
+        let w = &mut self.step_window;
+        for m in &mut w.mean_n {
+            *m = if w.duration_s > 0.0 {
+                *m / w.duration_s
+            } else {
+                f64::NAN
+            };
+        }
+        if w.duration_s == 0.0 {
+            w.mean_n = self.out.mesh_force_n;
+        }
         Ok(())
+    }
+
+    /// Mesh-force statistics over the internal steps of the last [`Self::advance`].
+    pub fn step_window(&self) -> &StepWindow {
+        &self.step_window
     }
 
     fn update_contact(&mut self) {
@@ -811,6 +962,22 @@ impl Simulation {
         };
         o.contact_loss = loss;
         self.out = o;
+        if let Some(acc) = self.energy.as_mut() {
+            self.energies = acc.energies();
+        }
+    }
+
+    /// Switches the energy accounting off (torque drive; it is on by default there). The
+    /// energies then stay at their last values. For hosts that never read them and for the
+    /// cost measurement (`cargo bench --bench energy_cost`).
+    pub fn disable_energy_accounting(&mut self) {
+        self.energy = None;
+    }
+
+    /// Energies and powers of the torque drive at the current time (all zero in the speed
+    /// drive, where the input end follows a prescribed motion).
+    pub fn energies(&self) -> &Energies {
+        &self.energies
     }
 
     /// Sets the nominal input speed (rad/s), speed drive; held until changed.
@@ -872,7 +1039,7 @@ impl Simulation {
     pub fn save_state(&self) -> Vec<u8> {
         let s = self.stepper.snapshot();
         let mut b = Vec::with_capacity(16 + 8 * (12 + 3 * s.q.len()));
-        b.extend_from_slice(b"GBSIM001");
+        b.extend_from_slice(b"GBSIM002");
         b.extend_from_slice(&(s.q.len() as u64).to_le_bytes());
         for x in [
             s.epoch_time,
@@ -897,6 +1064,33 @@ impl Simulation {
                 b.extend_from_slice(&x.to_le_bytes());
             }
         }
+        // energy accounting: accumulated works (J) and the torques of the last equilibrium
+        let acc = self.energy.as_ref().map_or([0.0; 4], |a| a.accumulated());
+        let at = self.energy.as_ref().map_or([0.0; 2], |a| a.last_torques());
+        let (k, te) = self
+            .energy
+            .as_ref()
+            .map_or((&[][..], &[][..]), |a| a.last_springs());
+        let zeros = vec![0.0; self.d.len()];
+        let (k, te) = if k.is_empty() {
+            (&zeros[..], &zeros[..])
+        } else {
+            (k, te)
+        };
+        for x in acc.iter().chain(&at).chain(k).chain(te) {
+            b.extend_from_slice(&x.to_le_bytes());
+        }
+        // mesh-force statistics of the last communication step
+        let w = &self.step_window;
+        for x in w
+            .max_n
+            .iter()
+            .chain(&w.min_n)
+            .chain(&w.mean_n)
+            .chain([&w.duration_s])
+        {
+            b.extend_from_slice(&x.to_le_bytes());
+        }
         b
     }
 
@@ -904,14 +1098,15 @@ impl Simulation {
     pub fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
         let n = self.stepper.dim();
         let bad = |why: &str| Error::Numerical(format!("simulation state rejected: {why}"));
-        if bytes.len() < 16 || &bytes[..8] != b"GBSIM001" {
+        if bytes.len() < 16 || &bytes[..8] != b"GBSIM002" {
             return Err(bad("unknown format or version"));
         }
         let word = |k: usize| -> [u8; 8] { bytes[8 + 8 * k..16 + 8 * k].try_into().unwrap() };
         if u64::from_le_bytes(word(0)) as usize != n {
             return Err(bad("DOF count differs from this model"));
         }
-        if bytes.len() != 8 + 8 * (11 + 3 * n) {
+        let r = self.d.len();
+        if bytes.len() != 8 + 8 * (11 + 3 * n + 6 + 2 * r + 7) {
             return Err(bad("wrong size"));
         }
         let f = |k: usize| f64::from_le_bytes(word(k));
@@ -935,6 +1130,26 @@ impl Simulation {
         self.load_torque = f(6);
         self.in_contact = [u(9) != 0, u(10) != 0];
         self.update_base_load();
+        let e0 = 11 + 3 * n;
+        let (acc, at) = (
+            [f(e0), f(e0 + 1), f(e0 + 2), f(e0 + 3)],
+            [f(e0 + 4), f(e0 + 5)],
+        );
+        if let Some(a) = self.energy.as_mut() {
+            let k: Vec<f64> = (0..r).map(|i| f(e0 + 6 + i)).collect();
+            let te: Vec<f64> = (0..r).map(|i| f(e0 + 6 + r + i)).collect();
+            let (q, v) = (self.stepper.q(), self.stepper.v());
+            a.mark(q, v, &k, &te, Instant::default());
+            a.set_accumulated(acc);
+            a.set_last_torques(at);
+        }
+        let w0 = e0 + 6 + 2 * r;
+        self.step_window = StepWindow {
+            max_n: [f(w0), f(w0 + 1)],
+            min_n: [f(w0 + 2), f(w0 + 3)],
+            mean_n: [f(w0 + 4), f(w0 + 5)],
+            duration_s: f(w0 + 6),
+        };
         self.compute_outputs();
         Ok(())
     }

@@ -17,6 +17,9 @@ pub enum Bind {
     ConfigArray(&'static str, usize),
     /// `boundary.torsion`, where `"auto"` follows the drive (see [`super::build_config`]).
     Boundary,
+    /// `energy.accounting`: the torque drive's energy accounting on or off (not a
+    /// configuration key; it costs about a third of a step, so it is off unless asked for).
+    EnergyAccounting,
     /// An input of the simulation, held over each communication step.
     Input(Input),
     /// A field of the simulation's outputs.
@@ -46,6 +49,25 @@ pub enum Output {
     ShaftAngle(usize),
     InputTorque,
     ContactLoss,
+    /// An energy or power of the torque drive's accounting.
+    Energy(EnergyOutput),
+    /// Largest mesh force of a stage over the last communication step's internal steps.
+    MeshForceStepMax(usize),
+    /// Time mean of a stage's mesh force over the last communication step.
+    MeshForceStepMean(usize),
+}
+
+/// The energy accounting outputs ([`crate::dynamics::Energies`]; torque drive only).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EnergyOutput {
+    Input,
+    Output,
+    Damping,
+    Excitation,
+    Kinetic,
+    Potential,
+    InputPower,
+    OutputPower,
 }
 
 /// One FMI variable.
@@ -703,11 +725,42 @@ const ALL: [Var; N] = numbered(cat![
                 .output(),
             bind: Bind::Output(Output::ContactLoss),
         },
+        output("energy.input", Output::Energy(EnergyOutput::Input), "J",
+            "Work of input.torque on the input end since the start (torque drive; 0 in speed drive)"),
+        output("energy.output", Output::Energy(EnergyOutput::Output), "J",
+            "Work delivered against output.loadTorque at the output end since the start (torque drive)"),
+        output("energy.damping", Output::Energy(EnergyOutput::Damping), "J",
+            "Energy dissipated by Rayleigh and mesh damping since the start (torque drive)"),
+        output("energy.excitation", Output::Energy(EnergyOutput::Excitation), "J",
+            "Work of the internal excitation (transmission-error forces, time-varying mesh and bearing stiffness) since the start (torque drive)"),
+        output("energy.kinetic", Output::Energy(EnergyOutput::Kinetic), "J",
+            "Kinetic energy now, rigid rotation and boundary inertias included (torque drive)"),
+        output("energy.potential", Output::Energy(EnergyOutput::Potential), "J",
+            "Strain energy of shafts, meshes and bearings now (torque drive); input - output - damping + excitation = change of kinetic + potential"),
+        output("power.input", Output::Energy(EnergyOutput::InputPower), "W",
+            "Input power: input.torque times the input-end speed (torque drive)"),
+        output("power.output", Output::Energy(EnergyOutput::OutputPower), "W",
+            "Output power: output.loadTorque times the output-end speed (torque drive)"),
+        output("stage1.meshForceStepMax", Output::MeshForceStepMax(0), "N",
+            "Largest stage-1 mesh force over the internal steps of the last communication step"),
+        output("stage1.meshForceStepMean", Output::MeshForceStepMean(0), "N",
+            "Time mean of the stage-1 mesh force over the last communication step (trapezoidal over the internal steps)"),
+        output("stage2.meshForceStepMax", Output::MeshForceStepMax(1), "N",
+            "Largest stage-2 mesh force over the internal steps of the last communication step"),
+        output("stage2.meshForceStepMean", Output::MeshForceStepMean(1), "N",
+            "Time mean of the stage-2 mesh force over the last communication step (trapezoidal over the internal steps)"),
+        Var {
+            spec: VariableSpec::boolean(0, "energy.accounting",
+                "Energy accounting of the torque drive (outputs energy.* and power.*; they stay 0 when false): about +34 % time per step")
+                .parameter()
+                .start_boolean(false),
+            bind: Bind::EnergyAccounting,
+        },
     ],
 ]);
 
 /// Number of variables.
-pub const N: usize = 140;
+pub const N: usize = 153;
 
 /// The table. Value reference of `VARS[i]` = `i`.
 pub static VARS: [Var; N] = ALL;
@@ -755,6 +808,6 @@ mod tests {
                 v.spec.name
             );
         }
-        assert_eq!(counts(), (99, 3, 38));
+        assert_eq!(counts(), (100, 3, 50));
     }
 }
