@@ -698,14 +698,7 @@ impl Simulation {
     }
 
     fn step_of(&mut self, h: f64) -> Result<()> {
-        let angles = self.angles_after(h);
-        self.load_at(angles);
-        let r = self.stepper.step(&self.d, &self.f);
-        r.map_err(|e| Error::Numerical(e.to_string()))?;
-        if self.drive == Drive::Speed {
-            self.angle_in += self.speed_in * h;
-        }
-        self.update_contact();
+        self.advance_state(h)?;
         self.compute_outputs();
         if !self.out.mesh_force_n.iter().all(|x| x.is_finite()) {
             return Err(Error::Numerical(format!(
@@ -716,18 +709,40 @@ impl Simulation {
         Ok(())
     }
 
+    /// One step of `h` s without the outputs: load, Newmark step, time and contact update.
+    /// The stepper checks that the new state is finite.
+    #[inline]
+    fn advance_state(&mut self, h: f64) -> Result<()> {
+        let angles = self.angles_after(h);
+        self.load_at(angles);
+        let r = self.stepper.step(&self.d, &self.f);
+        r.map_err(|e| Error::Numerical(e.to_string()))?;
+        if self.drive == Drive::Speed {
+            self.angle_in += self.speed_in * h;
+        }
+        self.update_contact();
+        Ok(())
+    }
+
     /// Integrates exactly `h` seconds: whole internal steps, then one shortened step for the
     /// remainder (two refactorisations of the effective matrix when h is not a multiple).
+    /// The outputs are computed once, at the end (nothing reads them in between).
     pub fn advance(&mut self, h: f64) -> Result<()> {
         if !(h.is_finite() && h >= 0.0) {
             return Err(Error::invalid("step size", h, "must be finite and >= 0"));
         }
         let whole = (h / self.dt * (1.0 + 1e-12)).floor();
         let rest = h - whole * self.dt;
-        for _ in 0..whole as u64 {
-            self.step_of(self.dt)?;
+        let whole = whole as u64;
+        let shortened = rest > 1e-9 * self.dt;
+        for k in 0..whole {
+            if k + 1 == whole && !shortened {
+                self.step_of(self.dt)?;
+            } else {
+                self.advance_state(self.dt)?;
+            }
         }
-        if rest > 1e-9 * self.dt {
+        if shortened {
             self.stepper
                 .set_dt(rest)
                 .map_err(|e| Error::Numerical(e.to_string()))?;

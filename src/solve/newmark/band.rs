@@ -12,8 +12,6 @@
 //! values) so that every read of a neighbour is a read inside a fixed-size window: no bounds
 //! checks and no branches in the recurrences.
 
-use std::cell::Cell;
-
 use faer::Mat;
 
 use super::NewmarkError;
@@ -173,7 +171,7 @@ impl SymBand {
     }
 
     /// y += alpha A x (slices of length n). Allocation-free; every loop is a zip of slices.
-    #[inline]
+    #[inline(always)]
     pub fn mul_add(&self, y: &mut [f64], x: &[f64], alpha: f64) {
         let n = self.n;
         let (y, x) = (&mut y[..n], &x[..n]);
@@ -245,14 +243,20 @@ impl SymBand {
         let mut upper = vec![0.0; n * nk];
         for (k, &off) in offsets.iter().enumerate() {
             for i in off..n {
-                let x = l[i * w + bw - off];
-                lower[i * nk + k] = x; // row i: L[i, i - off]
-                upper[(i - off) * nk + k] = x; // row i - off of L^T: L[i, i - off]
+                // unit factor: L = Lu D^1/2, Lu[i, i - off] = L[i, i - off] / L[i - off, i - off]
+                let x = l[i * w + bw - off] / l[(i - off) * w + bw];
+                lower[i * nk + k] = x; // row i: Lu[i, i - off]
+                upper[(i - off) * nk + k] = x; // row i - off of Lu^T: Lu[i, i - off]
             }
         }
         Ok(BandCholesky {
             n,
-            inv_diag: (0..n).map(|i| 1.0 / l[i * w + bw]).collect(),
+            inv_d: (0..n)
+                .map(|i| {
+                    let d = l[i * w + bw];
+                    1.0 / (d * d)
+                })
+                .collect(),
             window_lower: offsets.iter().map(|&o| MAX_OFFSET - o).collect(),
             window_upper: offsets.clone(),
             offsets,
@@ -262,19 +266,23 @@ impl SymBand {
     }
 }
 
-/// Cholesky factor of a [`SymBand`]: L stored row by row on its nonzero diagonals.
+/// Cholesky factor of a [`SymBand`] in unit form, A = Lu D Lu^T (Lu unit lower triangular,
+/// D diagonal), Lu stored row by row on its nonzero diagonals. The unit form takes one
+/// multiplication off each step of the triangular recurrences (the scaling by 1/D is a
+/// separate, vectorisable pass).
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandCholesky {
     n: usize,
-    inv_diag: Vec<f64>,
+    /// 1/D = 1/L_ii^2.
+    inv_d: Vec<f64>,
     offsets: Vec<usize>,
     /// Positions of x[i - off] in the forward window (MAX_OFFSET - off).
     window_lower: Vec<usize>,
     /// Positions of x[i + off] in the backward window (off).
     window_upper: Vec<usize>,
-    /// Row i, entry k: L[i, i - offsets[k]] (0 above the matrix).
+    /// Row i, entry k: Lu[i, i - offsets[k]] (0 above the matrix).
     lower: Vec<f64>,
-    /// Row i, entry k: L[i + offsets[k], i] (0 past the matrix).
+    /// Row i, entry k: Lu[i + offsets[k], i] (0 past the matrix).
     upper: Vec<f64>,
 }
 
@@ -290,49 +298,159 @@ impl BandCholesky {
     }
 
     /// x <- A^{-1} x for a padded vector (see [`padded`]; the padding must be zero and stays
-    /// zero). Allocation-free and bounds-check-free: every neighbour is read through a
-    /// fixed-size window whose index is masked to the window length.
+    /// zero): Lu z = x, w = D^-1 z, Lu^T x = w. Allocation-free and free of bounds checks in
+    /// the recurrences. With a single stored offset o (the paper element: o = 3) the solve
+    /// is o independent two-term recurrences whose running values stay in registers; with
+    /// more offsets every neighbour is read through a fixed-size window of `PAD` values
+    /// indexed by a position masked to the window length, the common counts (2..=9 stored
+    /// offsets) with that count fixed at compile time. `#[inline(always)]` so that it is
+    /// compiled with the instruction set of the caller (the stepper dispatches its step to
+    /// AVX2 + FMA when the CPU has them).
+    #[inline(always)]
     pub fn solve_padded(&self, x: &mut [f64]) {
         let n = self.n;
         assert_eq!(x.len(), n + 2 * PAD, "BandCholesky::solve_padded: length");
+        match self.offsets.len() {
+            0 => self.scale(x),
+            1 => match self.offsets[0] {
+                1 => self.chains::<1>(x),
+                2 => self.chains::<2>(x),
+                3 => self.chains::<3>(x),
+                4 => self.chains::<4>(x),
+                5 => self.chains::<5>(x),
+                6 => self.chains::<6>(x),
+                _ => self.sweeps::<1>(x),
+            },
+            2 => self.sweeps::<2>(x),
+            3 => self.sweeps::<3>(x),
+            4 => self.sweeps::<4>(x),
+            5 => self.sweeps::<5>(x),
+            6 => self.sweeps::<6>(x),
+            7 => self.sweeps::<7>(x),
+            8 => self.sweeps::<8>(x),
+            9 => self.sweeps::<9>(x),
+            _ => self.sweeps_any(x),
+        }
+    }
+
+    /// w = D^-1 z on the n values.
+    #[inline(always)]
+    fn scale(&self, x: &mut [f64]) {
+        let n = self.n;
+        for (xi, d) in inner_mut(x)[..n].iter_mut().zip(&self.inv_d[..n]) {
+            *xi *= d;
+        }
+    }
+
+    /// One stored offset O: rows i, i + O, i + 2 O, ... form a chain; the O chains run side
+    /// by side, each carrying its last value in a register.
+    #[inline(always)]
+    fn chains<const O: usize>(&self, x: &mut [f64]) {
+        let n = self.n;
+        let rem = n % O;
+        {
+            let xs = &mut inner_mut(x)[..n];
+            let l = &self.lower[..n];
+            // forward: z_i = x_i - Lu[i, i - O] z_{i - O}
+            let mut p = [0.0_f64; O];
+            let mut xb = xs.chunks_exact_mut(O);
+            let mut lb = l.chunks_exact(O);
+            for (xc, lc) in (&mut xb).zip(&mut lb) {
+                let xc: &mut [f64; O] = xc.try_into().expect("chunk of O");
+                let lc: &[f64; O] = lc.try_into().expect("chunk of O");
+                for j in 0..O {
+                    let z = xc[j] - lc[j] * p[j];
+                    xc[j] = z;
+                    p[j] = z;
+                }
+            }
+            for ((xi, li), pj) in xb.into_remainder().iter_mut().zip(lb.remainder()).zip(&p) {
+                *xi -= li * pj;
+            }
+        }
+        self.scale(x);
+        let xs = &mut inner_mut(x)[..n];
+        let u = &self.upper[..n];
+        // backward: x_i = w_i - Lu[i + O, i] x_{i + O}, blocks aligned at the end
+        let mut p = [0.0_f64; O];
+        let mut xb = xs.rchunks_exact_mut(O);
+        let mut ub = u.rchunks_exact(O);
+        for (xc, uc) in (&mut xb).zip(&mut ub) {
+            let xc: &mut [f64; O] = xc.try_into().expect("chunk of O");
+            let uc: &[f64; O] = uc.try_into().expect("chunk of O");
+            for j in 0..O {
+                let z = xc[j] - uc[j] * p[j];
+                xc[j] = z;
+                p[j] = z;
+            }
+        }
+        // the first rem rows: row i continues the chain at position i + O - rem
+        for ((xi, ui), pj) in xb
+            .into_remainder()
+            .iter_mut()
+            .zip(ub.remainder())
+            .zip(&p[O - rem..])
+        {
+            *xi -= ui * pj;
+        }
+    }
+
+    /// Forward and backward sweeps with exactly K stored offsets.
+    #[inline(always)]
+    fn sweeps<const K: usize>(&self, x: &mut [f64]) {
+        let n = self.n;
+        let lo: [usize; K] = self.window_lower[..K].try_into().expect("K offsets");
+        let up: [usize; K] = self.window_upper[..K].try_into().expect("K offsets");
+        // Forward, Lu z = b: row i is the last value of the window x[i - MAX_OFFSET ..= i]
+        // (padded positions i + 1 ..= i + PAD).
+        for (i, row) in self.lower.chunks_exact(K).take(n).enumerate() {
+            let win: &mut [f64; PAD] = (&mut x[i + 1..i + 1 + PAD])
+                .try_into()
+                .expect("window of PAD values");
+            let mut s = win[MAX_OFFSET];
+            for (l, &p) in row.iter().zip(&lo) {
+                s -= l * win[p & MAX_OFFSET];
+            }
+            win[MAX_OFFSET] = s;
+        }
+        self.scale(x);
+        // Backward, Lu^T x = w: row i is the first value of the window x[i ..= i + MAX_OFFSET].
+        for (i, row) in self.upper.chunks_exact(K).take(n).enumerate().rev() {
+            let win: &mut [f64; PAD] = (&mut x[PAD + i..PAD + i + PAD])
+                .try_into()
+                .expect("window of PAD values");
+            let mut s = win[0];
+            for (l, &p) in row.iter().zip(&up) {
+                s -= l * win[p & MAX_OFFSET];
+            }
+            win[0] = s;
+        }
+    }
+
+    /// Forward and backward sweeps for any number of stored offsets.
+    fn sweeps_any(&self, x: &mut [f64]) {
+        let n = self.n;
         let nk = self.offsets.len();
-        if nk == 0 {
-            let xs = inner_mut(x);
-            for (xi, d) in xs.iter_mut().zip(&self.inv_diag) {
-                *xi *= d * d;
-            }
-            return;
-        }
-        let cells = Cell::from_mut(x).as_slice_of_cells();
-        // Forward, L y = b: window j covers x[j - MAX_OFFSET ..= j] (padded positions
-        // j + 1 ..= j + PAD), its last cell is x[j].
-        for ((win, row), d) in cells[1..]
-            .windows(PAD)
-            .take(n)
-            .zip(self.lower.chunks_exact(nk))
-            .zip(&self.inv_diag)
-        {
-            let win: &[Cell<f64>; PAD] = win.try_into().expect("window of PAD cells");
-            let mut s = win[MAX_OFFSET].get();
+        for (i, row) in self.lower.chunks_exact(nk).take(n).enumerate() {
+            let win: &mut [f64; PAD] = (&mut x[i + 1..i + 1 + PAD])
+                .try_into()
+                .expect("window of PAD values");
+            let mut s = win[MAX_OFFSET];
             for (l, &p) in row.iter().zip(&self.window_lower) {
-                s -= l * win[p & MAX_OFFSET].get();
+                s -= l * win[p & MAX_OFFSET];
             }
-            win[MAX_OFFSET].set(s * d);
+            win[MAX_OFFSET] = s;
         }
-        // Backward, L^T x = y: window j covers x[j ..= j + MAX_OFFSET], its first cell is x[j].
-        for ((win, row), d) in cells[PAD..]
-            .windows(PAD)
-            .take(n)
-            .rev()
-            .zip(self.upper.chunks_exact(nk).rev())
-            .zip(self.inv_diag.iter().rev())
-        {
-            let win: &[Cell<f64>; PAD] = win.try_into().expect("window of PAD cells");
-            let mut s = win[0].get();
+        self.scale(x);
+        for (i, row) in self.upper.chunks_exact(nk).take(n).enumerate().rev() {
+            let win: &mut [f64; PAD] = (&mut x[PAD + i..PAD + i + PAD])
+                .try_into()
+                .expect("window of PAD values");
+            let mut s = win[0];
             for (l, &p) in row.iter().zip(&self.window_upper) {
-                s -= l * win[p & MAX_OFFSET].get();
+                s -= l * win[p & MAX_OFFSET];
             }
-            win[0].set(s * d);
+            win[0] = s;
         }
     }
 }

@@ -74,7 +74,7 @@ impl SpringSet {
     }
 
     /// u_i^T x (x of length n).
-    #[inline]
+    #[inline(always)]
     pub fn dot(&self, i: usize, x: &[f64]) -> f64 {
         let x = &x[..self.n];
         let r = self.ptr[i]..self.ptr[i + 1];
@@ -86,7 +86,7 @@ impl SpringSet {
     }
 
     /// y += alpha u_i (y of length n).
-    #[inline]
+    #[inline(always)]
     pub fn axpy(&self, i: usize, alpha: f64, y: &mut [f64]) {
         let y = &mut y[..self.n];
         let r = self.ptr[i]..self.ptr[i + 1];
@@ -144,6 +144,8 @@ pub struct BandedStepper {
     z: Vec<f64>,
     z_range: Vec<(usize, usize)>,
     s: Vec<f64>,
+    /// instruction set the step is dispatched to (detected once, at construction)
+    arch: pulp::Arch,
     /// elimination order of the r x r system (sparsest rows of S first) and, per permuted
     /// row, the first structurally nonzero column (envelope of S, kept by its Cholesky factor)
     perm: Vec<usize>,
@@ -233,6 +235,7 @@ impl BandedStepper {
             z: vec![0.0; n * r],
             z_range: vec![(0, 0); r],
             s: vec![0.0; r * r],
+            arch: pulp::Arch::new(),
             perm: (0..r).collect(),
             first: vec![0; r],
             q: padded(n),
@@ -330,9 +333,27 @@ impl BandedStepper {
         // elimination order: fewest structural nonzeros in S first (the bearing springs, whose
         // blocks of A are decoupled, before the meshes, which couple everything), so that
         // the envelope Cholesky of the r x r system touches only its nonzero profile
+        // the elimination order: fewest structural nonzeros in S first, each spring followed by
+        // its coupled neighbours of the same degree (the two bearings of a shaft in one
+        // direction), so that each bearing row's envelope is just its partner
         let degree = |i: usize| (0..r).filter(|&j| s[i * r + j] != 0.0).count();
-        let mut perm: Vec<usize> = (0..r).collect();
-        perm.sort_by_key(|&i| degree(i));
+        let mut by_degree: Vec<usize> = (0..r).collect();
+        by_degree.sort_by_key(|&i| degree(i));
+        let mut perm: Vec<usize> = Vec::with_capacity(r);
+        let mut placed = vec![false; r];
+        for &i in &by_degree {
+            if placed[i] {
+                continue;
+            }
+            placed[i] = true;
+            perm.push(i);
+            for &j in &by_degree {
+                if !placed[j] && degree(j) == degree(i) && s[i * r + j] != 0.0 {
+                    placed[j] = true;
+                    perm.push(j);
+                }
+            }
+        }
         let sp: Vec<f64> = (0..r * r)
             .map(|k| s[perm[k / r] * r + perm[k % r]])
             .collect();
@@ -356,35 +377,38 @@ impl BandedStepper {
         Ok(())
     }
 
-    /// y += -K_b q + M wm + C_b wc (fused banded product over the shared pattern).
-    #[inline]
-    fn fused_product(&self, y: &mut [f64], q: &[f64], wm: &[f64], wc: &[f64]) {
+    /// The predictor terms and the banded part of the incremental load in one diagonal pass
+    /// plus one pass per stored sub-diagonal:
+    /// `wm = a2 v + a3 a`, `wc = a4 v + a5 a`, `y = f - K_b q + M wm + C_b wc`.
+    #[inline(always)]
+    fn load_banded(&mut self, y: &mut [f64], f: &[f64]) {
         let n = self.n;
-        let (y, q, wm, wc) = (&mut y[..n], &q[..n], &wm[..n], &wc[..n]);
-        let (k, m, c) = (&self.k, &self.m, &self.c);
-        for ((yi, (kd, qi)), ((md, mi), (cd, ci))) in y
-            .iter_mut()
-            .zip(k.diag().iter().zip(q))
-            .zip(m.diag().iter().zip(wm).zip(c.diag().iter().zip(wc)))
-        {
-            *yi += md * mi + cd * ci - kd * qi;
+        let k = self.coef;
+        let q = inner(&self.q);
+        let (y, f, q) = (&mut y[..n], &f[..n], &q[..n]);
+        let (wm, wc) = (&mut self.w_m[..n], &mut self.w_c[..n]);
+        let (v, a) = (&self.v[..n], &self.a[..n]);
+        let (kb, mb, cb) = (&self.k, &self.m, &self.c);
+        let (kd, md, cd) = (&kb.diag()[..n], &mb.diag()[..n], &cb.diag()[..n]);
+        for i in 0..n {
+            let (wmi, wci) = (k.a2 * v[i] + k.a3 * a[i], k.a4 * v[i] + k.a5 * a[i]);
+            wm[i] = wmi;
+            wc[i] = wci;
+            y[i] = f[i] + (md[i] * wmi + cd[i] * wci - kd[i] * q[i]);
         }
-        for (kk, &off) in k.offsets().iter().enumerate() {
+        let (wm, wc) = (&*wm, &*wc);
+        for (kk, &off) in kb.offsets().iter().enumerate() {
             let len = n - off;
-            let (ks, ms, cs) = (&k.sub(kk)[..len], &m.sub(kk)[..len], &c.sub(kk)[..len]);
-            for ((yi, (kd, qi)), ((md, mi), (cd, ci))) in y[off..]
-                .iter_mut()
-                .zip(ks.iter().zip(&q[..len]))
-                .zip(ms.iter().zip(&wm[..len]).zip(cs.iter().zip(&wc[..len])))
-            {
-                *yi += md * mi + cd * ci - kd * qi;
+            let (ks, ms, cs) = (&kb.sub(kk)[..len], &mb.sub(kk)[..len], &cb.sub(kk)[..len]);
+            // lower triangle: y[j + off] += A[j + off, j] x[j]
+            let (yl, ql, wml, wcl) = (&mut y[off..], &q[..len], &wm[..len], &wc[..len]);
+            for j in 0..len {
+                yl[j] += ms[j] * wml[j] + cs[j] * wcl[j] - ks[j] * ql[j];
             }
-            for ((yi, (kd, qi)), ((md, mi), (cd, ci))) in y[..len]
-                .iter_mut()
-                .zip(ks.iter().zip(&q[off..]))
-                .zip(ms.iter().zip(&wm[off..]).zip(cs.iter().zip(&wc[off..])))
-            {
-                *yi += md * mi + cd * ci - kd * qi;
+            // upper triangle: y[j] += A[j, j + off] x[j + off]
+            let (yu, qu, wmu, wcu) = (&mut y[..len], &q[off..], &wm[off..], &wc[off..]);
+            for j in 0..len {
+                yu[j] += ms[j] * wmu[j] + cs[j] * wcu[j] - ks[j] * qu[j];
             }
         }
     }
@@ -510,34 +534,47 @@ impl BandedStepper {
     /// Advances one step with the full spring stiffnesses `d = d(t_{n+1})` (length r, N/m)
     /// and the load `f = F(t_{n+1})` (length n). Allocation-free; on error the state and the
     /// step counter are unchanged.
+    ///
+    /// The step runs with the widest instruction set the CPU offers (runtime dispatch by
+    /// `pulp`: AVX2 + FMA on x86-64-v3 CPUs, the SSE2 baseline otherwise). The arithmetic is
+    /// the same sequence of IEEE operations in every variant (no contraction into fused
+    /// multiply-adds, no reassociation), so the result is bitwise independent of the CPU.
     pub fn step(&mut self, d: &[f64], f: &[f64]) -> Result<(), NewmarkError> {
-        let (n, r) = (self.n, self.springs.len());
-        check_len("d(t)", d, r)?;
-        check_len("F(t)", f, n)?;
+        check_len("d(t)", d, self.springs.len())?;
+        check_len("F(t)", f, self.n)?;
+        let arch = self.arch;
+        arch.dispatch(StepKernel { s: self, d, f })
+    }
+
+    /// The body of [`Self::step`] (lengths checked), inlined into each dispatched variant.
+    #[inline(always)]
+    fn step_kernel(&mut self, d: &[f64], f: &[f64]) -> Result<(), NewmarkError> {
+        let n = self.n;
         let step = self.steps + 1;
         let time = self.time_at(step);
         let k = self.coef;
-        for (((wm, wc), v), a) in self
-            .w_m
-            .iter_mut()
-            .zip(self.w_c.iter_mut())
-            .zip(&self.v)
-            .zip(&self.a)
-        {
-            *wm = k.a2 * v + k.a3 * a;
-            *wc = k.a4 * v + k.a5 * a;
-        }
         let mut y = std::mem::take(&mut self.y);
-        inner_mut(&mut y).copy_from_slice(f);
+        if self.damped {
+            self.load_banded(inner_mut(&mut y), f);
+        } else {
+            let yi = inner_mut(&mut y);
+            for (((wm, wc), v), a) in self
+                .w_m
+                .iter_mut()
+                .zip(self.w_c.iter_mut())
+                .zip(&self.v)
+                .zip(&self.a)
+            {
+                *wm = k.a2 * v + k.a3 * a;
+                *wc = k.a4 * v + k.a5 * a;
+            }
+            yi.copy_from_slice(f);
+            self.k.mul_add(yi, inner(&self.q), -1.0);
+            self.m.mul_add(yi, &self.w_m, 1.0);
+        }
         {
             let q = inner(&self.q);
             let yi = inner_mut(&mut y);
-            if self.damped {
-                self.fused_product(yi, q, &self.w_m, &self.w_c);
-            } else {
-                self.k.mul_add(yi, q, -1.0);
-                self.m.mul_add(yi, &self.w_m, 1.0);
-            }
             // springs: -d_i u_i u_i^T q + c_i u_i u_i^T wc
             for (i, (&di, &ci)) in d.iter().zip(&self.spring_damping).enumerate() {
                 let mut coef = 0.0;
@@ -570,21 +607,18 @@ impl BandedStepper {
             });
         }
         let ok = {
-            let yi = inner_mut(&mut y);
-            let q = inner(&self.q);
+            let yi = &mut inner_mut(&mut y)[..n];
+            let q = &inner(&self.q)[..n];
+            let (v, a) = (&self.v[..n], &self.a[..n]);
+            let (vn, an) = (&mut self.v_new[..n], &mut self.a_new[..n]);
             let mut finite = true;
-            for ((yi, qi), ((v, a), (vn, an))) in yi.iter_mut().zip(q).zip(
-                self.v
-                    .iter()
-                    .zip(&self.a)
-                    .zip(self.v_new.iter_mut().zip(self.a_new.iter_mut())),
-            ) {
-                let dq = *yi;
-                let a_new = k.a0 * dq - k.a2 * v - k.a3 * a;
-                let v_new = v + k.a6 * a + k.a7 * a_new;
-                *an = a_new;
-                *vn = v_new;
-                *yi = qi + dq;
+            for i in 0..n {
+                let dq = yi[i];
+                let a_new = k.a0 * dq - k.a2 * v[i] - k.a3 * a[i];
+                let v_new = v[i] + k.a6 * a[i] + k.a7 * a_new;
+                an[i] = a_new;
+                vn[i] = v_new;
+                yi[i] = q[i] + dq;
                 finite &= (dq + a_new + v_new).is_finite();
             }
             finite
@@ -612,6 +646,7 @@ impl BandedStepper {
 
     /// Woodbury correction of y = A_c^{-1} R for the springs with e_i = d_i + a1 c_i, in the
     /// elimination order `perm` (S, Z and the work vectors are stored permuted).
+    #[inline(always)]
     fn woodbury(&mut self, d: &[f64], y: &mut [f64]) -> Result<(), (usize, f64)> {
         let (n, r) = (self.n, self.springs.len());
         if r == 0 {
@@ -635,20 +670,7 @@ impl BandedStepper {
                 *e = e.sqrt();
                 *cv = *e * self.springs.dot(j, yi);
             }
-            for (i, ((hrow, srow), &ei)) in self
-                .h
-                .chunks_exact_mut(r)
-                .zip(self.s.chunks_exact(r))
-                .zip(&self.e)
-                .enumerate()
-            {
-                let f = self.first[i];
-                for ((h, s), &ej) in hrow[f..=i].iter_mut().zip(&srow[f..=i]).zip(&self.e[f..=i]) {
-                    *h = ei * s * ej;
-                }
-                hrow[i] += 1.0;
-            }
-            envelope_cholesky_solve(&mut self.h, &mut self.cv, &self.first, r)?;
+            scaled_envelope_solve(&self.s, &self.e, &mut self.h, &mut self.cv, &self.first, r)?;
             for (cv, e) in self.cv.iter_mut().zip(&self.e) {
                 *cv *= e;
             }
@@ -767,7 +789,7 @@ impl BandedStepper {
 }
 
 /// y <- A_c^{-1} y with A_c = A_b + a1 W G W^T: banded solve, then the dense Woodbury term.
-#[inline]
+#[inline(always)]
 fn solve_c(l_a: &BandCholesky, w: &[f64], zw: &[f64], pw: &[f64], tp: &mut [f64], y: &mut [f64]) {
     l_a.solve_padded(y);
     let p = tp.len();
@@ -787,52 +809,85 @@ fn solve_c(l_a: &BandCholesky, w: &[f64], zw: &[f64], pw: &[f64], tp: &mut [f64]
     }
 }
 
-/// Solves H x = b in place by an envelope (skyline) Cholesky: H row-major r x r SPD whose
-/// row i is structurally zero left of `first[i]` (the factor keeps that envelope), only the
-/// lower envelope is read; H is overwritten by L with its diagonal replaced by 1/L_ii, b
-/// becomes x. A pivot <= r eps is zero to working precision (H = I + PSD has pivots >= 1 in
-/// exact arithmetic) and returns `Err((row, pivot))`. No allocation.
-fn envelope_cholesky_solve(
+/// [`BandedStepper::step`] as a `pulp` operation: the kernel is inlined into one function per
+/// instruction set, and `pulp::Arch::dispatch` picks the variant the CPU supports.
+struct StepKernel<'a> {
+    s: &'a mut BandedStepper,
+    d: &'a [f64],
+    f: &'a [f64],
+}
+
+impl pulp::WithSimd for StepKernel<'_> {
+    type Output = Result<(), NewmarkError>;
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) -> Self::Output {
+        self.s.step_kernel(self.d, self.f)
+    }
+}
+
+/// Solves H x = b in place for `H = I + E S E` (S row-major r x r symmetric, E = diag(e))
+/// by an envelope (skyline) Cholesky: row i of S is structurally zero left of `first[i]`
+/// (the factor keeps that envelope) and only its lower envelope is read. H is formed row by
+/// row inside the factorisation and the forward substitution runs in the same pass; `h`
+/// receives L with its diagonal replaced by 1/L_ii, b becomes x. A pivot <= r eps is zero to
+/// working precision (H = I + PSD has pivots >= 1 in exact arithmetic) and returns
+/// `Err((row, pivot))`. Plain index loops over a handful of entries per row: no iterator
+/// set-up per entry. No allocation.
+#[inline(always)]
+fn scaled_envelope_solve(
+    s: &[f64],
+    e: &[f64],
     h: &mut [f64],
     b: &mut [f64],
     first: &[usize],
     r: usize,
 ) -> Result<(), (usize, f64)> {
     let tol = r as f64 * f64::EPSILON;
+    let (s, h, e, b, first) = (
+        &s[..r * r],
+        &mut h[..r * r],
+        &e[..r],
+        &mut b[..r],
+        &first[..r],
+    );
     for i in 0..r {
+        let fi = first[i].min(i);
+        let ei = e[i];
         let (done, rest) = h.split_at_mut(i * r);
         let row_i = &mut rest[..r];
-        let fi = first[i];
-        for (j, lj) in done.chunks_exact(r).enumerate().skip(fi) {
-            let k0 = fi.max(first[j]);
-            let s: f64 = row_i[k0..j]
-                .iter()
-                .zip(&lj[k0..j])
-                .map(|(a, b)| a * b)
-                .sum();
-            row_i[j] = (row_i[j] - s) * lj[j];
+        let s_i = &s[i * r..i * r + r];
+        let mut sq = 0.0;
+        let mut bs = 0.0;
+        for j in fi..i {
+            let lj = &done[j * r..j * r + r];
+            let k0 = fi.max(first[j]).min(j);
+            let mut dot = 0.0;
+            for k in k0..j {
+                dot += row_i[k] * lj[k];
+            }
+            let l = (ei * s_i[j] * e[j] - dot) * lj[j];
+            row_i[j] = l;
+            sq += l * l;
+            bs += l * b[j];
         }
-        let s: f64 = row_i[fi..i].iter().map(|x| x * x).sum();
-        let p = row_i[i] - s;
+        let p = (ei * s_i[i] * ei + 1.0) - sq;
         if !(p > tol) {
             return Err((i, p));
         }
-        row_i[i] = 1.0 / p.sqrt();
-    }
-    // L z = b
-    for (i, li) in h.chunks_exact(r).enumerate() {
-        let fi = first[i];
-        let s: f64 = li[fi..i].iter().zip(&b[fi..i]).map(|(a, b)| a * b).sum();
-        b[i] = (b[i] - s) * li[i];
+        let inv = 1.0 / p.sqrt();
+        row_i[i] = inv;
+        // L z = b, row i
+        b[i] = (b[i] - bs) * inv;
     }
     // L^T x = z (column i of L^T = row i of L)
     for i in (0..r).rev() {
-        let li = &h[i * r..(i + 1) * r];
+        let li = &h[i * r..i * r + r];
         let xi = b[i] * li[i];
         b[i] = xi;
-        let fi = first[i];
-        for (bk, l) in b[fi..i].iter_mut().zip(&li[fi..i]) {
-            *bk -= l * xi;
+        let fi = first[i].min(i);
+        for k in fi..i {
+            b[k] -= li[k] * xi;
         }
     }
     Ok(())
