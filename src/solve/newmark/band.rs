@@ -241,7 +241,9 @@ impl SymBand {
         let nk = offsets.len();
         let mut lower = vec![0.0; n * nk];
         let mut upper = vec![0.0; n * nk];
-        for (k, &off) in offsets.iter().enumerate() {
+        // stored by descending offset: in each recurrence the value computed last (the
+        // nearest neighbour) enters last, so the other products overlap with its latency
+        for (k, &off) in offsets.iter().rev().enumerate() {
             for i in off..n {
                 // unit factor: L = Lu D^1/2, Lu[i, i - off] = L[i, i - off] / L[i - off, i - off]
                 let x = l[i * w + bw - off] / l[(i - off) * w + bw];
@@ -257,8 +259,8 @@ impl SymBand {
                     1.0 / (d * d)
                 })
                 .collect(),
-            window_lower: offsets.iter().map(|&o| MAX_OFFSET - o).collect(),
-            window_upper: offsets.clone(),
+            window_lower: offsets.iter().rev().map(|&o| MAX_OFFSET - o).collect(),
+            window_upper: offsets.iter().rev().copied().collect(),
             offsets,
             lower,
             upper,
@@ -276,13 +278,13 @@ pub struct BandCholesky {
     /// 1/D = 1/L_ii^2.
     inv_d: Vec<f64>,
     offsets: Vec<usize>,
-    /// Positions of x[i - off] in the forward window (MAX_OFFSET - off).
+    /// Positions of x[i - off] in the forward window (MAX_OFFSET - off), offsets descending.
     window_lower: Vec<usize>,
-    /// Positions of x[i + off] in the backward window (off).
+    /// Positions of x[i + off] in the backward window (off), offsets descending.
     window_upper: Vec<usize>,
-    /// Row i, entry k: Lu[i, i - offsets[k]] (0 above the matrix).
+    /// Row i, entry k: Lu[i, i - off_k] (0 above the matrix), off_k the offsets descending.
     lower: Vec<f64>,
-    /// Row i, entry k: Lu[i + offsets[k], i] (0 past the matrix).
+    /// Row i, entry k: Lu[i + off_k, i] (0 past the matrix), off_k the offsets descending.
     upper: Vec<f64>,
 }
 
@@ -329,6 +331,12 @@ impl BandCholesky {
             7 => self.sweeps::<7>(x),
             8 => self.sweeps::<8>(x),
             9 => self.sweeps::<9>(x),
+            10 => self.sweeps::<10>(x),
+            11 => self.sweeps::<11>(x),
+            12 => self.sweeps::<12>(x),
+            13 => self.sweeps::<13>(x),
+            14 => self.sweeps::<14>(x),
+            15 => self.sweeps::<15>(x),
             _ => self.sweeps_any(x),
         }
     }

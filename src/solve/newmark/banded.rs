@@ -77,7 +77,12 @@ impl SpringSet {
     #[inline(always)]
     pub fn dot(&self, i: usize, x: &[f64]) -> f64 {
         let x = &x[..self.n];
-        let r = self.ptr[i]..self.ptr[i + 1];
+        let (a, b) = (self.ptr[i], self.ptr[i + 1]);
+        if b == a + 1 {
+            // single-DOF spring (a bearing): the same product without the loop
+            return self.val[a] * x[self.idx[a]];
+        }
+        let r = a..b;
         self.idx[r.clone()]
             .iter()
             .zip(&self.val[r])
@@ -89,7 +94,12 @@ impl SpringSet {
     #[inline(always)]
     pub fn axpy(&self, i: usize, alpha: f64, y: &mut [f64]) {
         let y = &mut y[..self.n];
-        let r = self.ptr[i]..self.ptr[i + 1];
+        let (a, b) = (self.ptr[i], self.ptr[i + 1]);
+        if b == a + 1 {
+            y[self.idx[a]] += alpha * self.val[a];
+            return;
+        }
+        let r = a..b;
         for (&j, v) in self.idx[r.clone()].iter().zip(&self.val[r]) {
             y[j] += alpha * v;
         }
