@@ -2,7 +2,7 @@
 //! `repeats` runs (wall clock, one core unless stated); the machine is shared and noisy, so
 //! medians only, and timings never enter tests.
 
-use gearbox::config::Config;
+use gearbox::config::{Config, TorsionBoundary};
 use gearbox::dynamics::{Integrator, Simulation};
 use gearbox::error::Result;
 use gearbox::gearbox::Gearbox;
@@ -79,9 +79,12 @@ pub struct Report {
     pub command: String,
     pub repeats: usize,
     pub step_rates: Vec<StepRate>,
-    /// Real-time factor of 1 ms communication steps at dt = 1e-5 s (Simulation::advance: the
-    /// FMU's fmi2DoStep is not on main yet).
+    /// Real-time factor of 1 ms communication steps at dt = 1e-5 s, `Simulation::advance`
+    /// (what `fmi2DoStep` runs), paper configuration (output end held in torsion). The
+    /// FMU's own figure through the C API: `cargo bench --bench fmu_rtf`.
     pub fmu_real_time_factor_median: f64,
+    /// The same with the input end held (the FMU's default boundary in the speed drive).
+    pub fmu_real_time_factor_input_held_median: f64,
     pub modal_analysis_ms_median: f64,
     pub static_solve_ms_median: f64,
     pub scaling: Vec<Scaling>,
@@ -267,16 +270,23 @@ pub fn run(opts: BenchOptions, command: String) -> Result<Report> {
         rate(&timo, "timoshenko", Integrator::Dense, steps / 10, repeats)?,
     ];
     // real-time factor: 1 s of 1 ms communication steps
-    let base = Simulation::new(&paper)?;
-    let mut rtf = Vec::new();
-    for _ in 0..repeats {
-        let mut s = base.clone();
-        let t = Instant::now();
-        for _ in 0..1000 {
-            s.advance(1e-3)?;
+    let rtf_runs = |g: &Gearbox| -> Result<Vec<f64>> {
+        let base = Simulation::new(g)?;
+        let mut rtf = Vec::new();
+        for _ in 0..repeats {
+            let mut s = base.clone();
+            let t = Instant::now();
+            for _ in 0..1000 {
+                s.advance(1e-3)?;
+            }
+            rtf.push(1.0 / t.elapsed().as_secs_f64());
         }
-        rtf.push(1.0 / t.elapsed().as_secs_f64());
-    }
+        Ok(rtf)
+    };
+    let rtf = rtf_runs(&paper)?;
+    let mut ic = Config::default();
+    ic.boundary.torsion = TorsionBoundary::InputHeld;
+    let rtf_input_held = rtf_runs(&Gearbox::new(&ic)?)?;
     let mut modal = Vec::new();
     let mut stat = Vec::new();
     for _ in 0..repeats {
@@ -318,6 +328,7 @@ pub fn run(opts: BenchOptions, command: String) -> Result<Report> {
         repeats,
         step_rates,
         fmu_real_time_factor_median: median(rtf),
+        fmu_real_time_factor_input_held_median: median(rtf_input_held),
         modal_analysis_ms_median: median(modal),
         static_solve_ms_median: median(stat),
         scaling,
@@ -340,8 +351,9 @@ pub fn table(r: &Report) -> String {
         );
     }
     s += &format!(
-        "real-time factor (advance(1e-3), dt 1e-5): {:.1}\nmodal analysis: {:.2} ms   static solve: {:.2} ms\n",
-        r.fmu_real_time_factor_median, r.modal_analysis_ms_median, r.static_solve_ms_median
+        "real-time factor (advance(1e-3), dt 1e-5): {:.1} (output held), {:.1} (input held, the FMU's default)\nmodal analysis: {:.2} ms   static solve: {:.2} ms\n",
+        r.fmu_real_time_factor_median, r.fmu_real_time_factor_input_held_median,
+        r.modal_analysis_ms_median, r.static_solve_ms_median
     );
     s += "elements x  dof   us/step  us/step/dof\n";
     for x in &r.scaling {

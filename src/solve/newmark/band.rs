@@ -251,8 +251,10 @@ impl SymBand {
                 upper[(i - off) * nk + k] = x; // row i - off of Lu^T: Lu[i, i - off]
             }
         }
+        let chains = Chains::of(n, &offsets, &lower, &upper);
         Ok(BandCholesky {
             n,
+            chains,
             inv_d: (0..n)
                 .map(|i| {
                     let d = l[i * w + bw];
@@ -275,6 +277,9 @@ impl SymBand {
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandCholesky {
     n: usize,
+    /// The chain form of Lu when every row has at most one off-diagonal entry in Lu and in
+    /// Lu^T (the paper element with any boundary: v, w and theta chains), else None.
+    chains: Option<Chains>,
     /// 1/D = 1/L_ii^2.
     inv_d: Vec<f64>,
     offsets: Vec<usize>,
@@ -301,9 +306,11 @@ impl BandCholesky {
 
     /// x <- A^{-1} x for a padded vector (see [`padded`]; the padding must be zero and stays
     /// zero): Lu z = x, w = D^-1 z, Lu^T x = w. Allocation-free and free of bounds checks in
-    /// the recurrences. With a single stored offset o (the paper element: o = 3) the solve
-    /// is o independent two-term recurrences whose running values stay in registers; with
-    /// more offsets every neighbour is read through a fixed-size window of `PAD` values
+    /// the recurrences. When every row of Lu and of Lu^T has at most one off-diagonal entry
+    /// (the paper element: decoupled v, w and theta chains) the solve runs by segments of
+    /// rows with one common offset o (o = 3 in the interior), as o independent two-term
+    /// recurrences whose running values stay in registers ([`Chains`]); otherwise every
+    /// neighbour is read through a fixed-size window of `PAD` values
     /// indexed by a position masked to the window length, the common counts (2..=9 stored
     /// offsets) with that count fixed at compile time. `#[inline(always)]` so that it is
     /// compiled with the instruction set of the caller (the stepper dispatches its step to
@@ -312,17 +319,15 @@ impl BandCholesky {
     pub fn solve_padded(&self, x: &mut [f64]) {
         let n = self.n;
         assert_eq!(x.len(), n + 2 * PAD, "BandCholesky::solve_padded: length");
+        if let Some(c) = &self.chains {
+            c.forward(x);
+            self.scale(x);
+            c.backward(x);
+            return;
+        }
         match self.offsets.len() {
             0 => self.scale(x),
-            1 => match self.offsets[0] {
-                1 => self.chains::<1>(x),
-                2 => self.chains::<2>(x),
-                3 => self.chains::<3>(x),
-                4 => self.chains::<4>(x),
-                5 => self.chains::<5>(x),
-                6 => self.chains::<6>(x),
-                _ => self.sweeps::<1>(x),
-            },
+            1 => self.sweeps::<1>(x),
             2 => self.sweeps::<2>(x),
             3 => self.sweeps::<3>(x),
             4 => self.sweeps::<4>(x),
@@ -347,59 +352,6 @@ impl BandCholesky {
         let n = self.n;
         for (xi, d) in inner_mut(x)[..n].iter_mut().zip(&self.inv_d[..n]) {
             *xi *= d;
-        }
-    }
-
-    /// One stored offset O: rows i, i + O, i + 2 O, ... form a chain; the O chains run side
-    /// by side, each carrying its last value in a register.
-    #[inline(always)]
-    fn chains<const O: usize>(&self, x: &mut [f64]) {
-        let n = self.n;
-        let rem = n % O;
-        {
-            let xs = &mut inner_mut(x)[..n];
-            let l = &self.lower[..n];
-            // forward: z_i = x_i - Lu[i, i - O] z_{i - O}
-            let mut p = [0.0_f64; O];
-            let mut xb = xs.chunks_exact_mut(O);
-            let mut lb = l.chunks_exact(O);
-            for (xc, lc) in (&mut xb).zip(&mut lb) {
-                let xc: &mut [f64; O] = xc.try_into().expect("chunk of O");
-                let lc: &[f64; O] = lc.try_into().expect("chunk of O");
-                for j in 0..O {
-                    let z = xc[j] - lc[j] * p[j];
-                    xc[j] = z;
-                    p[j] = z;
-                }
-            }
-            for ((xi, li), pj) in xb.into_remainder().iter_mut().zip(lb.remainder()).zip(&p) {
-                *xi -= li * pj;
-            }
-        }
-        self.scale(x);
-        let xs = &mut inner_mut(x)[..n];
-        let u = &self.upper[..n];
-        // backward: x_i = w_i - Lu[i + O, i] x_{i + O}, blocks aligned at the end
-        let mut p = [0.0_f64; O];
-        let mut xb = xs.rchunks_exact_mut(O);
-        let mut ub = u.rchunks_exact(O);
-        for (xc, uc) in (&mut xb).zip(&mut ub) {
-            let xc: &mut [f64; O] = xc.try_into().expect("chunk of O");
-            let uc: &[f64; O] = uc.try_into().expect("chunk of O");
-            for j in 0..O {
-                let z = xc[j] - uc[j] * p[j];
-                xc[j] = z;
-                p[j] = z;
-            }
-        }
-        // the first rem rows: row i continues the chain at position i + O - rem
-        for ((xi, ui), pj) in xb
-            .into_remainder()
-            .iter_mut()
-            .zip(ub.remainder())
-            .zip(&p[O - rem..])
-        {
-            *xi -= ui * pj;
         }
     }
 
@@ -463,6 +415,165 @@ impl BandCholesky {
     }
 }
 
+/// Lu as chains: every row has at most one parent (off-diagonal entry of its row of Lu) and
+/// at most one child (of its row of Lu^T). The rows are cut into segments over which the
+/// parent (resp. child) offset is one constant o <= [`MAX_CHAIN_OFFSET`] (rows without a
+/// parent join any segment with a zero coefficient); within a segment the recurrence
+/// `z_i = x_i - l_i z_{i - o}` runs as o interleaved chains whose last values stay in
+/// registers, blocks of o rows at a time.
+#[derive(Debug, Clone, PartialEq)]
+struct Chains {
+    /// Lu[i, parent(i)] (0 without a parent) and Lu[child(i), i] (0 without a child).
+    l: Vec<f64>,
+    u: Vec<f64>,
+    /// (first row, end row, offset), ascending rows.
+    fwd: Vec<(usize, usize, usize)>,
+    bwd: Vec<(usize, usize, usize)>,
+}
+
+/// Largest offset of the register chains (the paper element needs 3, 2 at a held end).
+const MAX_CHAIN_OFFSET: usize = 6;
+
+impl Chains {
+    /// From the factor rows (`lower`/`upper`: n rows of nk entries, offsets descending).
+    fn of(n: usize, offsets: &[usize], lower: &[f64], upper: &[f64]) -> Option<Chains> {
+        let nk = offsets.len();
+        if nk == 0 {
+            return None;
+        }
+        let desc: Vec<usize> = offsets.iter().rev().copied().collect();
+        // per row: the one nonzero (offset, value), None without, Err with two or more
+        let single = |rows: &[f64]| -> Option<Vec<Option<(usize, f64)>>> {
+            let mut out = Vec::with_capacity(n);
+            for row in rows.chunks_exact(nk) {
+                let mut it = row
+                    .iter()
+                    .zip(&desc)
+                    .filter(|(v, _)| **v != 0.0)
+                    .map(|(&v, &o)| (o, v));
+                let first = it.next();
+                if it.next().is_some() {
+                    return None;
+                }
+                out.push(first);
+            }
+            Some(out)
+        };
+        let segments = |rows: &[Option<(usize, f64)>]| -> Option<Vec<(usize, usize, usize)>> {
+            let mut segs: Vec<(usize, usize, usize)> = Vec::new();
+            let mut start = 0;
+            let mut cur: Option<usize> = None;
+            for (i, r) in rows.iter().enumerate() {
+                match (r, cur) {
+                    (None, _) => {}
+                    (Some((o, _)), None) => cur = Some(*o),
+                    (Some((o, _)), Some(c)) if *o == c => {}
+                    (Some((o, _)), Some(c)) => {
+                        segs.push((start, i, c));
+                        start = i;
+                        cur = Some(*o);
+                    }
+                }
+            }
+            segs.push((start, n, cur.unwrap_or(1)));
+            segs.iter()
+                .all(|&(_, _, o)| o <= MAX_CHAIN_OFFSET)
+                .then_some(segs)
+        };
+        let lo = single(lower)?;
+        let up = single(upper)?;
+        Some(Chains {
+            l: lo.iter().map(|r| r.map_or(0.0, |(_, v)| v)).collect(),
+            u: up.iter().map(|r| r.map_or(0.0, |(_, v)| v)).collect(),
+            fwd: segments(&lo)?,
+            bwd: segments(&up)?,
+        })
+    }
+
+    /// Lu z = x in place (padded x).
+    #[inline(always)]
+    fn forward(&self, x: &mut [f64]) {
+        for &(s, e, o) in &self.fwd {
+            match o {
+                1 => fwd_segment::<1>(x, &self.l, s, e),
+                2 => fwd_segment::<2>(x, &self.l, s, e),
+                3 => fwd_segment::<3>(x, &self.l, s, e),
+                4 => fwd_segment::<4>(x, &self.l, s, e),
+                5 => fwd_segment::<5>(x, &self.l, s, e),
+                _ => fwd_segment::<6>(x, &self.l, s, e),
+            }
+        }
+    }
+
+    /// Lu^T x = w in place (padded x), segments from the last.
+    #[inline(always)]
+    fn backward(&self, x: &mut [f64]) {
+        for &(s, e, o) in self.bwd.iter().rev() {
+            match o {
+                1 => bwd_segment::<1>(x, &self.u, s, e),
+                2 => bwd_segment::<2>(x, &self.u, s, e),
+                3 => bwd_segment::<3>(x, &self.u, s, e),
+                4 => bwd_segment::<4>(x, &self.u, s, e),
+                5 => bwd_segment::<5>(x, &self.u, s, e),
+                _ => bwd_segment::<6>(x, &self.u, s, e),
+            }
+        }
+    }
+}
+
+/// Rows s..e of `z_i = x_i - l_i z_{i - O}` (padded x; rows before s are final).
+#[inline(always)]
+fn fwd_segment<const O: usize>(x: &mut [f64], l: &[f64], s: usize, e: usize) {
+    // the O rows before s (padding zeros above the matrix)
+    let mut p: [f64; O] = x[PAD + s - O..PAD + s].try_into().expect("O rows");
+    let xs = &mut x[PAD + s..PAD + e];
+    let ls = &l[s..e];
+    let mut xb = xs.chunks_exact_mut(O);
+    let mut lb = ls.chunks_exact(O);
+    for (xc, lc) in (&mut xb).zip(&mut lb) {
+        let xc: &mut [f64; O] = xc.try_into().expect("chunk of O");
+        let lc: &[f64; O] = lc.try_into().expect("chunk of O");
+        for j in 0..O {
+            let z = xc[j] - lc[j] * p[j];
+            xc[j] = z;
+            p[j] = z;
+        }
+    }
+    for ((xi, li), pj) in xb.into_remainder().iter_mut().zip(lb.remainder()).zip(&p) {
+        *xi -= li * pj;
+    }
+}
+
+/// Rows e-1 down to s of `x_i = w_i - u_i x_{i + O}` (padded x; rows from e on are final).
+#[inline(always)]
+fn bwd_segment<const O: usize>(x: &mut [f64], u: &[f64], s: usize, e: usize) {
+    // the O rows from e (padding zeros past the matrix)
+    let mut p: [f64; O] = x[PAD + e..PAD + e + O].try_into().expect("O rows");
+    let rem = (e - s) % O;
+    let xs = &mut x[PAD + s..PAD + e];
+    let us = &u[s..e];
+    let mut xb = xs.rchunks_exact_mut(O);
+    let mut ub = us.rchunks_exact(O);
+    for (xc, uc) in (&mut xb).zip(&mut ub) {
+        let xc: &mut [f64; O] = xc.try_into().expect("chunk of O");
+        let uc: &[f64; O] = uc.try_into().expect("chunk of O");
+        for j in 0..O {
+            let z = xc[j] - uc[j] * p[j];
+            xc[j] = z;
+            p[j] = z;
+        }
+    }
+    // the first rem rows: row s + i continues the chain at position i + O - rem
+    for ((xi, ui), pj) in xb
+        .into_remainder()
+        .iter_mut()
+        .zip(ub.remainder())
+        .zip(&p[O - rem..])
+    {
+        *xi -= ui * pj;
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -507,6 +618,39 @@ mod tests {
                 assert!((xi - ti).abs() < 1e-13, "{offs:?}: {xi} vs {ti}");
             }
             assert!(x[..PAD].iter().chain(&x[PAD + n..]).all(|&p| p == 0.0));
+        }
+        // chains with an irregular start (a held torsion DOF at node 0: v0 w0 v1 w1 t1 v2 ..,
+        // offsets 2 then 3): solved by register chains, same answer as the dense product
+        let n = 41;
+        let mut a = Mat::<f64>::zeros(n, n);
+        let chain = |c: usize| -> Vec<usize> {
+            match c {
+                0 => std::iter::once(0).chain((2..n).step_by(3)).collect(),
+                1 => std::iter::once(1).chain((3..n).step_by(3)).collect(),
+                _ => (4..n).step_by(3).collect(),
+            }
+        };
+        for i in 0..n {
+            a[(i, i)] = 10.0 + 0.1 * i as f64;
+        }
+        for c in 0..3 {
+            for w in chain(c).windows(2) {
+                a[(w[1], w[0])] = -1.0 - 0.01 * w[0] as f64;
+                a[(w[0], w[1])] = a[(w[1], w[0])];
+            }
+        }
+        let b = SymBand::from_dense(&a);
+        assert_eq!(b.offsets(), &[2, 3]);
+        let l = b.cholesky("chains").unwrap();
+        assert!(l.chains.is_some(), "one parent and one child per row");
+        let x_true: Vec<f64> = (0..n).map(|i| (i as f64 * 0.3).cos()).collect();
+        let mut ax = vec![0.0; n];
+        b.mul_add(&mut ax, &x_true, 1.0);
+        let mut x = padded(n);
+        inner_mut(&mut x).copy_from_slice(&ax);
+        l.solve_padded(&mut x);
+        for (xi, ti) in inner(&x).iter().zip(&x_true) {
+            assert!((xi - ti).abs() < 1e-13, "chains: {xi} vs {ti}");
         }
         let mut a = sample(5, &[1]);
         a[(2, 2)] = -1.0;
