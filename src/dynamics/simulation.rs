@@ -442,10 +442,12 @@ impl Simulation {
                 for (i, m) in meshes.iter().enumerate() {
                     dash[i] = beta * m.k_mean + m.damping;
                 }
-                Engine::Banded(
+                let mut st =
                     BandedStepper::new(&asm.m, &cb, &kb, &lists, &dash, &dense_damping, params)
-                        .map_err(num)?,
-                )
+                        .map_err(num)?;
+                // C_b = alpha M + beta K_b + bearing dashpots: two banded products per step
+                st.use_rayleigh_split(alpha, beta).map_err(num)?;
+                Engine::Banded(st)
             }
             Integrator::Modal(modes) => {
                 base.extend(meshes.iter().map(|m| m.k_mean));

@@ -156,6 +156,11 @@ pub struct BandedStepper {
     s: Vec<f64>,
     /// instruction set the step is dispatched to (detected once, at construction)
     arch: pulp::Arch,
+    /// Rayleigh split of C_b (see [`Self::use_rayleigh_split`]): (alpha, beta, diagonal rest)
+    rayleigh: Option<(f64, f64, Vec<f64>)>,
+    /// work vectors of the split product: wm + alpha wc and beta wc - q
+    g_m: Vec<f64>,
+    g_k: Vec<f64>,
     /// elimination order of the r x r system (sparsest rows of S first) and, per permuted
     /// row, the first structurally nonzero column (envelope of S, kept by its Cholesky factor)
     perm: Vec<usize>,
@@ -246,6 +251,9 @@ impl BandedStepper {
             z_range: vec![(0, 0); r],
             s: vec![0.0; r * r],
             arch: pulp::Arch::new(),
+            rayleigh: None,
+            g_m: vec![0.0; n],
+            g_k: vec![0.0; n],
             perm: (0..r).collect(),
             first: vec![0; r],
             q: padded(n),
@@ -385,6 +393,93 @@ impl BandedStepper {
         self.first = first;
         self.factorisations += 1;
         Ok(())
+    }
+
+    /// Declares `C_b = alpha M + beta K_b + D` with D diagonal (Rayleigh damping plus
+    /// diagonal dashpots, alpha in 1/s, beta in s): the banded load is then formed with two
+    /// banded matrices instead of three, `M (wm + alpha wc) + K_b (beta wc - q) + D wc`
+    /// (equal to the three-matrix form up to round-off). Checks that the off-diagonal part of
+    /// C_b is that combination to 1e-12 of its largest entry; errors naming the rule
+    /// otherwise (and nothing changes).
+    pub fn use_rayleigh_split(&mut self, alpha: f64, beta: f64) -> Result<(), NewmarkError> {
+        for (name, value) in [("rayleigh alpha", alpha), ("rayleigh beta", beta)] {
+            if !value.is_finite() {
+                return Err(NewmarkError::InvalidParameter {
+                    name,
+                    value,
+                    rule: "finite",
+                });
+            }
+        }
+        let (m, k, c) = (&self.m, &self.k, &self.c);
+        let scale = c
+            .diag()
+            .iter()
+            .chain((0..c.offsets().len()).flat_map(|kk| c.sub(kk).iter()))
+            .fold(0.0_f64, |a, x| a.max(x.abs()));
+        let mut worst = 0.0_f64;
+        for kk in 0..c.offsets().len() {
+            for ((cx, mx), kx) in c.sub(kk).iter().zip(m.sub(kk)).zip(k.sub(kk)) {
+                worst = worst.max((cx - (alpha * mx + beta * kx)).abs());
+            }
+        }
+        if worst > 1e-12 * scale {
+            return Err(NewmarkError::InvalidParameter {
+                name: "C_b - alpha M - beta K_b off the diagonal",
+                value: worst,
+                rule: "<= 1e-12 max|C_b| (C_b must be Rayleigh plus a diagonal)",
+            });
+        }
+        let rest = c
+            .diag()
+            .iter()
+            .zip(m.diag())
+            .zip(k.diag())
+            .map(|((cd, md), kd)| cd - (alpha * md + beta * kd))
+            .collect();
+        self.rayleigh = Some((alpha, beta, rest));
+        Ok(())
+    }
+
+    /// [`Self::load_banded`] with the Rayleigh split: `g_m = wm + alpha wc`,
+    /// `g_k = beta wc - q`, `y = f + M g_m + K_b g_k + D wc`.
+    #[inline(always)]
+    fn load_banded_split(&mut self, y: &mut [f64], f: &[f64]) {
+        let n = self.n;
+        let k = self.coef;
+        let Some((alpha, beta, rest)) = &self.rayleigh else {
+            return;
+        };
+        let (alpha, beta) = (*alpha, *beta);
+        let q = inner(&self.q);
+        let (y, f, q, dd) = (&mut y[..n], &f[..n], &q[..n], &rest[..n]);
+        let (wm, wc) = (&mut self.w_m[..n], &mut self.w_c[..n]);
+        let (gm, gk) = (&mut self.g_m[..n], &mut self.g_k[..n]);
+        let (v, a) = (&self.v[..n], &self.a[..n]);
+        let (kb, mb) = (&self.k, &self.m);
+        let (kd, md) = (&kb.diag()[..n], &mb.diag()[..n]);
+        for i in 0..n {
+            let (wmi, wci) = (k.a2 * v[i] + k.a3 * a[i], k.a4 * v[i] + k.a5 * a[i]);
+            let (gmi, gki) = (wmi + alpha * wci, beta * wci - q[i]);
+            wm[i] = wmi;
+            wc[i] = wci;
+            gm[i] = gmi;
+            gk[i] = gki;
+            y[i] = f[i] + (md[i] * gmi + kd[i] * gki + dd[i] * wci);
+        }
+        let (gm, gk) = (&*gm, &*gk);
+        for (kk, &off) in kb.offsets().iter().enumerate() {
+            let len = n - off;
+            let (ks, ms) = (&kb.sub(kk)[..len], &mb.sub(kk)[..len]);
+            let (yl, gml, gkl) = (&mut y[off..], &gm[..len], &gk[..len]);
+            for j in 0..len {
+                yl[j] += ms[j] * gml[j] + ks[j] * gkl[j];
+            }
+            let (yu, gmu, gku) = (&mut y[..len], &gm[off..], &gk[off..]);
+            for j in 0..len {
+                yu[j] += ms[j] * gmu[j] + ks[j] * gku[j];
+            }
+        }
     }
 
     /// The predictor terms and the banded part of the incremental load in one diagonal pass
@@ -564,7 +659,9 @@ impl BandedStepper {
         let time = self.time_at(step);
         let k = self.coef;
         let mut y = std::mem::take(&mut self.y);
-        if self.damped {
+        if self.rayleigh.is_some() {
+            self.load_banded_split(inner_mut(&mut y), f);
+        } else if self.damped {
             self.load_banded(inner_mut(&mut y), f);
         } else {
             let yi = inner_mut(&mut y);
