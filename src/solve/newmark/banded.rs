@@ -999,3 +999,55 @@ fn scaled_envelope_solve(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A chain of 12 masses (offsets 1) with two springs, Rayleigh damping plus a diagonal
+    /// dashpot: the split load equals the three-matrix load to round-off over 200 steps, and a
+    /// C_b that is not Rayleigh plus a diagonal is refused with the rule named.
+    #[test]
+    fn rayleigh_split_matches_three_matrix_load_and_checks_c() {
+        let n = 12;
+        let m = Mat::<f64>::from_fn(n, n, |i, j| match i.abs_diff(j) {
+            0 => 2.0 + 0.1 * i as f64,
+            1 => 0.5,
+            _ => 0.0,
+        });
+        let k = Mat::<f64>::from_fn(n, n, |i, j| match i.abs_diff(j) {
+            0 => 2.0e4,
+            1 => -1.0e4,
+            _ => 0.0,
+        });
+        let (alpha, beta) = (3.0, 1e-4);
+        let c = Mat::<f64>::from_fn(n, n, |i, j| {
+            alpha * m[(i, j)] + beta * k[(i, j)] + if i == j && i == 4 { 7.0 } else { 0.0 }
+        });
+        let springs = vec![vec![(0, 1.0)], vec![(3, 1.0), (8, -1.0)]];
+        let params = NewmarkParams::new(0.25, 0.5, 1e-3).unwrap();
+        let build = || BandedStepper::new(&m, &c, &k, &springs, &[0.0, 2.0], &[], params).unwrap();
+        let mut plain = build();
+        let mut split = build();
+        split.use_rayleigh_split(alpha, beta).unwrap();
+        let mut f = vec![0.0; n];
+        for step in 0..200 {
+            let t = step as f64 * 1e-3;
+            f[n - 1] = (30.0 * t).sin();
+            let d = [5e3 * (1.0 + (50.0 * t).cos()), 8e3];
+            plain.step(&d, &f).unwrap();
+            split.step(&d, &f).unwrap();
+        }
+        let scale = plain.q().iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+        assert!(scale > 1e-6, "the chain moved: {scale}");
+        for (a, b) in plain.q().iter().zip(split.q()) {
+            assert!((a - b).abs() <= 1e-12 * scale, "{a} vs {b}");
+        }
+        let mut bad = c.clone();
+        bad[(5, 4)] += 1.0;
+        bad[(4, 5)] += 1.0;
+        let mut s = BandedStepper::new(&m, &bad, &k, &springs, &[0.0, 2.0], &[], params).unwrap();
+        let e = s.use_rayleigh_split(alpha, beta).unwrap_err().to_string();
+        assert!(e.contains("Rayleigh plus a diagonal"), "{e}");
+    }
+}
