@@ -293,6 +293,8 @@ pub struct Simulation {
     spring_te: Vec<f64>,
     energies: Energies,
     step_window: StepWindow,
+    /// mesh forces of the last internal step of the current communication step (N)
+    window_last_n: [f64; 2],
 }
 
 /// Mesh-force statistics over the internal steps of the last [`Simulation::advance`] (one
@@ -493,10 +495,12 @@ impl Simulation {
                 for (i, m) in meshes.iter().enumerate() {
                     dash[i] = beta * m.k_mean + m.damping;
                 }
-                Engine::Banded(
+                let mut st =
                     BandedStepper::new(&asm.m, &cb, &kb, &lists, &dash, &dense_damping, params)
-                        .map_err(num)?,
-                )
+                        .map_err(num)?;
+                // C_b = alpha M + beta K_b + bearing dashpots: two banded products per step
+                st.use_rayleigh_split(alpha, beta).map_err(num)?;
+                Engine::Banded(st)
             }
             Integrator::Modal(modes) => {
                 base.extend(meshes.iter().map(|m| m.k_mean));
@@ -598,6 +602,7 @@ impl Simulation {
             spring_te: vec![0.0; springs.len()],
             energies: Energies::default(),
             step_window: StepWindow::default(),
+            window_last_n: [0.0; 2],
         };
         this.start(gb)?;
         Ok(this)
@@ -803,7 +808,21 @@ impl Simulation {
     }
 
     fn step_of(&mut self, h: f64) -> Result<()> {
-        let before = self.out.mesh_force_n;
+        self.advance_state(h)?;
+        self.compute_outputs();
+        if !self.out.mesh_force_n.iter().all(|x| x.is_finite()) {
+            return Err(Error::Numerical(format!(
+                "mesh force not finite at t = {} s",
+                self.stepper.time()
+            )));
+        }
+        Ok(())
+    }
+
+    /// One step of `h` s without the outputs: load, Newmark step, time and contact update.
+    /// The stepper checks that the new state is finite.
+    #[inline]
+    fn advance_state(&mut self, h: f64) -> Result<()> {
         let angles = self.angles_after(h);
         self.load_at(angles);
         let r = self.stepper.step(&self.d, &self.f);
@@ -827,30 +846,43 @@ impl Simulation {
             self.angle_in += self.speed_in * h;
         }
         self.update_contact();
-        self.compute_outputs();
+        self.update_step_window(h);
+        Ok(())
+    }
+
+    /// Adds the mesh forces of the state just reached (after a step of `h` s) to the
+    /// statistics of the current communication step (trapezoidal mean from the forces of the
+    /// previous step).
+    #[inline]
+    fn update_step_window(&mut self, h: f64) {
+        let angles = self.angles_after(0.0);
+        let x = self.excitation(angles);
         let w = &mut self.step_window;
-        for (i, &f) in self.out.mesh_force_n.iter().enumerate() {
+        for (i, m) in self.meshes.iter().enumerate().take(2) {
+            let f = mesh_force(
+                m,
+                self.stepper.spring_q_v(i),
+                x.k[i],
+                x.e[i],
+                self.separation && !self.in_contact[i],
+            );
             w.max_n[i] = w.max_n[i].max(f);
             w.min_n[i] = w.min_n[i].min(f);
-            w.mean_n[i] += 0.5 * h * (before[i] + f);
+            w.mean_n[i] += 0.5 * h * (self.window_last_n[i] + f);
+            self.window_last_n[i] = f;
         }
         w.duration_s += h;
-        if !self.out.mesh_force_n.iter().all(|x| x.is_finite()) {
-            return Err(Error::Numerical(format!(
-                "mesh force not finite at t = {} s",
-                self.stepper.time()
-            )));
-        }
-        Ok(())
     }
 
     /// Integrates exactly `h` seconds: whole internal steps, then one shortened step for the
     /// remainder (two refactorisations of the effective matrix when h is not a multiple).
+    /// The outputs are computed once, at the end (nothing reads them in between).
     pub fn advance(&mut self, h: f64) -> Result<()> {
         if !(h.is_finite() && h >= 0.0) {
             return Err(Error::invalid("step size", h, "must be finite and >= 0"));
         }
         let f = self.out.mesh_force_n;
+        self.window_last_n = f;
         self.step_window = StepWindow {
             max_n: f,
             min_n: f,
@@ -859,10 +891,16 @@ impl Simulation {
         };
         let whole = (h / self.dt * (1.0 + 1e-12)).floor();
         let rest = h - whole * self.dt;
-        for _ in 0..whole as u64 {
-            self.step_of(self.dt)?;
+        let whole = whole as u64;
+        let shortened = rest > 1e-9 * self.dt;
+        for k in 0..whole {
+            if k + 1 == whole && !shortened {
+                self.step_of(self.dt)?;
+            } else {
+                self.advance_state(self.dt)?;
+            }
         }
-        if rest > 1e-9 * self.dt {
+        if shortened {
             self.stepper
                 .set_dt(rest)
                 .map_err(|e| Error::Numerical(e.to_string()))?;
@@ -917,13 +955,9 @@ impl Simulation {
             let (uq, uv) = self.stepper.spring_q_v(i);
             let k = x.k[i];
             let defl = m.sigma * uq;
-            let rate = m.sigma * uv;
-            let force = if self.separation && !self.in_contact[i] {
-                loss = true;
-                0.0
-            } else {
-                k * (defl - x.e[i]) + m.damping * rate
-            };
+            let open = self.separation && !self.in_contact[i];
+            loss |= open;
+            let force = mesh_force(m, (uq, uv), k, x.e[i], open);
             loss |= force < 0.0;
             o.mesh_force_n[i] = force;
             o.transmission_error_m[i] = defl;
@@ -1152,5 +1186,16 @@ impl Simulation {
         };
         self.compute_outputs();
         Ok(())
+    }
+}
+
+/// Mesh force (N) of mesh `m` from its spring coordinate and rate `(uq, uv)` (m, m/s), the
+/// stiffness `k` (N/m) and transmission error `e` (m); zero while the teeth are `open`.
+#[inline]
+fn mesh_force(m: &MeshRuntime, (uq, uv): (f64, f64), k: f64, e: f64, open: bool) -> f64 {
+    if open {
+        0.0
+    } else {
+        k * (m.sigma * uq - e) + m.damping * (m.sigma * uv)
     }
 }

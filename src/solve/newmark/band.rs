@@ -12,8 +12,6 @@
 //! values) so that every read of a neighbour is a read inside a fixed-size window: no bounds
 //! checks and no branches in the recurrences.
 
-use std::cell::Cell;
-
 use faer::Mat;
 
 use super::NewmarkError;
@@ -173,7 +171,7 @@ impl SymBand {
     }
 
     /// y += alpha A x (slices of length n). Allocation-free; every loop is a zip of slices.
-    #[inline]
+    #[inline(always)]
     pub fn mul_add(&self, y: &mut [f64], x: &[f64], alpha: f64) {
         let n = self.n;
         let (y, x) = (&mut y[..n], &x[..n]);
@@ -243,18 +241,28 @@ impl SymBand {
         let nk = offsets.len();
         let mut lower = vec![0.0; n * nk];
         let mut upper = vec![0.0; n * nk];
-        for (k, &off) in offsets.iter().enumerate() {
+        // stored by descending offset: in each recurrence the value computed last (the
+        // nearest neighbour) enters last, so the other products overlap with its latency
+        for (k, &off) in offsets.iter().rev().enumerate() {
             for i in off..n {
-                let x = l[i * w + bw - off];
-                lower[i * nk + k] = x; // row i: L[i, i - off]
-                upper[(i - off) * nk + k] = x; // row i - off of L^T: L[i, i - off]
+                // unit factor: L = Lu D^1/2, Lu[i, i - off] = L[i, i - off] / L[i - off, i - off]
+                let x = l[i * w + bw - off] / l[(i - off) * w + bw];
+                lower[i * nk + k] = x; // row i: Lu[i, i - off]
+                upper[(i - off) * nk + k] = x; // row i - off of Lu^T: Lu[i, i - off]
             }
         }
+        let chains = Chains::of(n, &offsets, &lower, &upper);
         Ok(BandCholesky {
             n,
-            inv_diag: (0..n).map(|i| 1.0 / l[i * w + bw]).collect(),
-            window_lower: offsets.iter().map(|&o| MAX_OFFSET - o).collect(),
-            window_upper: offsets.clone(),
+            chains,
+            inv_d: (0..n)
+                .map(|i| {
+                    let d = l[i * w + bw];
+                    1.0 / (d * d)
+                })
+                .collect(),
+            window_lower: offsets.iter().rev().map(|&o| MAX_OFFSET - o).collect(),
+            window_upper: offsets.iter().rev().copied().collect(),
             offsets,
             lower,
             upper,
@@ -262,19 +270,26 @@ impl SymBand {
     }
 }
 
-/// Cholesky factor of a [`SymBand`]: L stored row by row on its nonzero diagonals.
+/// Cholesky factor of a [`SymBand`] in unit form, A = Lu D Lu^T (Lu unit lower triangular,
+/// D diagonal), Lu stored row by row on its nonzero diagonals. The unit form takes one
+/// multiplication off each step of the triangular recurrences (the scaling by 1/D is a
+/// separate, vectorisable pass).
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandCholesky {
     n: usize,
-    inv_diag: Vec<f64>,
+    /// The chain form of Lu when every row has at most one off-diagonal entry in Lu and in
+    /// Lu^T (the paper element with any boundary: v, w and theta chains), else None.
+    chains: Option<Chains>,
+    /// 1/D = 1/L_ii^2.
+    inv_d: Vec<f64>,
     offsets: Vec<usize>,
-    /// Positions of x[i - off] in the forward window (MAX_OFFSET - off).
+    /// Positions of x[i - off] in the forward window (MAX_OFFSET - off), offsets descending.
     window_lower: Vec<usize>,
-    /// Positions of x[i + off] in the backward window (off).
+    /// Positions of x[i + off] in the backward window (off), offsets descending.
     window_upper: Vec<usize>,
-    /// Row i, entry k: L[i, i - offsets[k]] (0 above the matrix).
+    /// Row i, entry k: Lu[i, i - off_k] (0 above the matrix), off_k the offsets descending.
     lower: Vec<f64>,
-    /// Row i, entry k: L[i + offsets[k], i] (0 past the matrix).
+    /// Row i, entry k: Lu[i + off_k, i] (0 past the matrix), off_k the offsets descending.
     upper: Vec<f64>,
 }
 
@@ -290,50 +305,272 @@ impl BandCholesky {
     }
 
     /// x <- A^{-1} x for a padded vector (see [`padded`]; the padding must be zero and stays
-    /// zero). Allocation-free and bounds-check-free: every neighbour is read through a
-    /// fixed-size window whose index is masked to the window length.
+    /// zero): Lu z = x, w = D^-1 z, Lu^T x = w. Allocation-free and free of bounds checks in
+    /// the recurrences. When every row of Lu and of Lu^T has at most one off-diagonal entry
+    /// (the paper element: decoupled v, w and theta chains) the solve runs by segments of
+    /// rows with one common offset o (o = 3 in the interior), as o independent two-term
+    /// recurrences whose running values stay in registers ([`Chains`]); otherwise every
+    /// neighbour is read through a fixed-size window of `PAD` values
+    /// indexed by a position masked to the window length, the common counts (2..=9 stored
+    /// offsets) with that count fixed at compile time. `#[inline(always)]` so that it is
+    /// compiled with the instruction set of the caller (the stepper dispatches its step to
+    /// AVX2 + FMA when the CPU has them).
+    #[inline(always)]
     pub fn solve_padded(&self, x: &mut [f64]) {
         let n = self.n;
         assert_eq!(x.len(), n + 2 * PAD, "BandCholesky::solve_padded: length");
-        let nk = self.offsets.len();
-        if nk == 0 {
-            let xs = inner_mut(x);
-            for (xi, d) in xs.iter_mut().zip(&self.inv_diag) {
-                *xi *= d * d;
-            }
+        if let Some(c) = &self.chains {
+            c.forward(x);
+            self.scale(x);
+            c.backward(x);
             return;
         }
-        let cells = Cell::from_mut(x).as_slice_of_cells();
-        // Forward, L y = b: window j covers x[j - MAX_OFFSET ..= j] (padded positions
-        // j + 1 ..= j + PAD), its last cell is x[j].
-        for ((win, row), d) in cells[1..]
-            .windows(PAD)
-            .take(n)
-            .zip(self.lower.chunks_exact(nk))
-            .zip(&self.inv_diag)
-        {
-            let win: &[Cell<f64>; PAD] = win.try_into().expect("window of PAD cells");
-            let mut s = win[MAX_OFFSET].get();
+        match self.offsets.len() {
+            0 => self.scale(x),
+            1 => self.sweeps::<1>(x),
+            2 => self.sweeps::<2>(x),
+            3 => self.sweeps::<3>(x),
+            4 => self.sweeps::<4>(x),
+            5 => self.sweeps::<5>(x),
+            6 => self.sweeps::<6>(x),
+            7 => self.sweeps::<7>(x),
+            8 => self.sweeps::<8>(x),
+            9 => self.sweeps::<9>(x),
+            10 => self.sweeps::<10>(x),
+            11 => self.sweeps::<11>(x),
+            12 => self.sweeps::<12>(x),
+            13 => self.sweeps::<13>(x),
+            14 => self.sweeps::<14>(x),
+            15 => self.sweeps::<15>(x),
+            _ => self.sweeps_any(x),
+        }
+    }
+
+    /// w = D^-1 z on the n values.
+    #[inline(always)]
+    fn scale(&self, x: &mut [f64]) {
+        let n = self.n;
+        for (xi, d) in inner_mut(x)[..n].iter_mut().zip(&self.inv_d[..n]) {
+            *xi *= d;
+        }
+    }
+
+    /// Forward and backward sweeps with exactly K stored offsets.
+    #[inline(always)]
+    fn sweeps<const K: usize>(&self, x: &mut [f64]) {
+        let n = self.n;
+        let lo: [usize; K] = self.window_lower[..K].try_into().expect("K offsets");
+        let up: [usize; K] = self.window_upper[..K].try_into().expect("K offsets");
+        // Forward, Lu z = b: row i is the last value of the window x[i - MAX_OFFSET ..= i]
+        // (padded positions i + 1 ..= i + PAD).
+        for (i, row) in self.lower.chunks_exact(K).take(n).enumerate() {
+            let win: &mut [f64; PAD] = (&mut x[i + 1..i + 1 + PAD])
+                .try_into()
+                .expect("window of PAD values");
+            let mut s = win[MAX_OFFSET];
+            for (l, &p) in row.iter().zip(&lo) {
+                s -= l * win[p & MAX_OFFSET];
+            }
+            win[MAX_OFFSET] = s;
+        }
+        self.scale(x);
+        // Backward, Lu^T x = w: row i is the first value of the window x[i ..= i + MAX_OFFSET].
+        for (i, row) in self.upper.chunks_exact(K).take(n).enumerate().rev() {
+            let win: &mut [f64; PAD] = (&mut x[PAD + i..PAD + i + PAD])
+                .try_into()
+                .expect("window of PAD values");
+            let mut s = win[0];
+            for (l, &p) in row.iter().zip(&up) {
+                s -= l * win[p & MAX_OFFSET];
+            }
+            win[0] = s;
+        }
+    }
+
+    /// Forward and backward sweeps for any number of stored offsets.
+    fn sweeps_any(&self, x: &mut [f64]) {
+        let n = self.n;
+        let nk = self.offsets.len();
+        for (i, row) in self.lower.chunks_exact(nk).take(n).enumerate() {
+            let win: &mut [f64; PAD] = (&mut x[i + 1..i + 1 + PAD])
+                .try_into()
+                .expect("window of PAD values");
+            let mut s = win[MAX_OFFSET];
             for (l, &p) in row.iter().zip(&self.window_lower) {
-                s -= l * win[p & MAX_OFFSET].get();
+                s -= l * win[p & MAX_OFFSET];
             }
-            win[MAX_OFFSET].set(s * d);
+            win[MAX_OFFSET] = s;
         }
-        // Backward, L^T x = y: window j covers x[j ..= j + MAX_OFFSET], its first cell is x[j].
-        for ((win, row), d) in cells[PAD..]
-            .windows(PAD)
-            .take(n)
-            .rev()
-            .zip(self.upper.chunks_exact(nk).rev())
-            .zip(self.inv_diag.iter().rev())
-        {
-            let win: &[Cell<f64>; PAD] = win.try_into().expect("window of PAD cells");
-            let mut s = win[0].get();
+        self.scale(x);
+        for (i, row) in self.upper.chunks_exact(nk).take(n).enumerate().rev() {
+            let win: &mut [f64; PAD] = (&mut x[PAD + i..PAD + i + PAD])
+                .try_into()
+                .expect("window of PAD values");
+            let mut s = win[0];
             for (l, &p) in row.iter().zip(&self.window_upper) {
-                s -= l * win[p & MAX_OFFSET].get();
+                s -= l * win[p & MAX_OFFSET];
             }
-            win[0].set(s * d);
+            win[0] = s;
         }
+    }
+}
+
+/// Lu as chains: every row has at most one parent (off-diagonal entry of its row of Lu) and
+/// at most one child (of its row of Lu^T). The rows are cut into segments over which the
+/// parent (resp. child) offset is one constant o <= [`MAX_CHAIN_OFFSET`] (rows without a
+/// parent join any segment with a zero coefficient); within a segment the recurrence
+/// `z_i = x_i - l_i z_{i - o}` runs as o interleaved chains whose last values stay in
+/// registers, blocks of o rows at a time.
+#[derive(Debug, Clone, PartialEq)]
+struct Chains {
+    /// Lu[i, parent(i)] (0 without a parent) and Lu[child(i), i] (0 without a child).
+    l: Vec<f64>,
+    u: Vec<f64>,
+    /// (first row, end row, offset), ascending rows.
+    fwd: Vec<(usize, usize, usize)>,
+    bwd: Vec<(usize, usize, usize)>,
+}
+
+/// Largest offset of the register chains (the paper element needs 3, 2 at a held end).
+const MAX_CHAIN_OFFSET: usize = 6;
+
+impl Chains {
+    /// From the factor rows (`lower`/`upper`: n rows of nk entries, offsets descending).
+    fn of(n: usize, offsets: &[usize], lower: &[f64], upper: &[f64]) -> Option<Chains> {
+        let nk = offsets.len();
+        if nk == 0 {
+            return None;
+        }
+        let desc: Vec<usize> = offsets.iter().rev().copied().collect();
+        // per row: the one nonzero (offset, value), None without, Err with two or more
+        let single = |rows: &[f64]| -> Option<Vec<Option<(usize, f64)>>> {
+            let mut out = Vec::with_capacity(n);
+            for row in rows.chunks_exact(nk) {
+                let mut it = row
+                    .iter()
+                    .zip(&desc)
+                    .filter(|(v, _)| **v != 0.0)
+                    .map(|(&v, &o)| (o, v));
+                let first = it.next();
+                if it.next().is_some() {
+                    return None;
+                }
+                out.push(first);
+            }
+            Some(out)
+        };
+        let segments = |rows: &[Option<(usize, f64)>]| -> Option<Vec<(usize, usize, usize)>> {
+            let mut segs: Vec<(usize, usize, usize)> = Vec::new();
+            let mut start = 0;
+            let mut cur: Option<usize> = None;
+            for (i, r) in rows.iter().enumerate() {
+                match (r, cur) {
+                    (None, _) => {}
+                    (Some((o, _)), None) => cur = Some(*o),
+                    (Some((o, _)), Some(c)) if *o == c => {}
+                    (Some((o, _)), Some(c)) => {
+                        segs.push((start, i, c));
+                        start = i;
+                        cur = Some(*o);
+                    }
+                }
+            }
+            segs.push((start, n, cur.unwrap_or(1)));
+            segs.iter()
+                .all(|&(_, _, o)| o <= MAX_CHAIN_OFFSET)
+                .then_some(segs)
+        };
+        let lo = single(lower)?;
+        let up = single(upper)?;
+        Some(Chains {
+            l: lo.iter().map(|r| r.map_or(0.0, |(_, v)| v)).collect(),
+            u: up.iter().map(|r| r.map_or(0.0, |(_, v)| v)).collect(),
+            fwd: segments(&lo)?,
+            bwd: segments(&up)?,
+        })
+    }
+
+    /// Lu z = x in place (padded x).
+    #[inline(always)]
+    fn forward(&self, x: &mut [f64]) {
+        for &(s, e, o) in &self.fwd {
+            match o {
+                1 => fwd_segment::<1>(x, &self.l, s, e),
+                2 => fwd_segment::<2>(x, &self.l, s, e),
+                3 => fwd_segment::<3>(x, &self.l, s, e),
+                4 => fwd_segment::<4>(x, &self.l, s, e),
+                5 => fwd_segment::<5>(x, &self.l, s, e),
+                _ => fwd_segment::<6>(x, &self.l, s, e),
+            }
+        }
+    }
+
+    /// Lu^T x = w in place (padded x), segments from the last.
+    #[inline(always)]
+    fn backward(&self, x: &mut [f64]) {
+        for &(s, e, o) in self.bwd.iter().rev() {
+            match o {
+                1 => bwd_segment::<1>(x, &self.u, s, e),
+                2 => bwd_segment::<2>(x, &self.u, s, e),
+                3 => bwd_segment::<3>(x, &self.u, s, e),
+                4 => bwd_segment::<4>(x, &self.u, s, e),
+                5 => bwd_segment::<5>(x, &self.u, s, e),
+                _ => bwd_segment::<6>(x, &self.u, s, e),
+            }
+        }
+    }
+}
+
+/// Rows s..e of `z_i = x_i - l_i z_{i - O}` (padded x; rows before s are final).
+#[inline(always)]
+fn fwd_segment<const O: usize>(x: &mut [f64], l: &[f64], s: usize, e: usize) {
+    // the O rows before s (padding zeros above the matrix)
+    let mut p: [f64; O] = x[PAD + s - O..PAD + s].try_into().expect("O rows");
+    let xs = &mut x[PAD + s..PAD + e];
+    let ls = &l[s..e];
+    let mut xb = xs.chunks_exact_mut(O);
+    let mut lb = ls.chunks_exact(O);
+    for (xc, lc) in (&mut xb).zip(&mut lb) {
+        let xc: &mut [f64; O] = xc.try_into().expect("chunk of O");
+        let lc: &[f64; O] = lc.try_into().expect("chunk of O");
+        for j in 0..O {
+            let z = xc[j] - lc[j] * p[j];
+            xc[j] = z;
+            p[j] = z;
+        }
+    }
+    for ((xi, li), pj) in xb.into_remainder().iter_mut().zip(lb.remainder()).zip(&p) {
+        *xi -= li * pj;
+    }
+}
+
+/// Rows e-1 down to s of `x_i = w_i - u_i x_{i + O}` (padded x; rows from e on are final).
+#[inline(always)]
+fn bwd_segment<const O: usize>(x: &mut [f64], u: &[f64], s: usize, e: usize) {
+    // the O rows from e (padding zeros past the matrix)
+    let mut p: [f64; O] = x[PAD + e..PAD + e + O].try_into().expect("O rows");
+    let rem = (e - s) % O;
+    let xs = &mut x[PAD + s..PAD + e];
+    let us = &u[s..e];
+    let mut xb = xs.rchunks_exact_mut(O);
+    let mut ub = us.rchunks_exact(O);
+    for (xc, uc) in (&mut xb).zip(&mut ub) {
+        let xc: &mut [f64; O] = xc.try_into().expect("chunk of O");
+        let uc: &[f64; O] = uc.try_into().expect("chunk of O");
+        for j in 0..O {
+            let z = xc[j] - uc[j] * p[j];
+            xc[j] = z;
+            p[j] = z;
+        }
+    }
+    // the first rem rows: row s + i continues the chain at position i + O - rem
+    for ((xi, ui), pj) in xb
+        .into_remainder()
+        .iter_mut()
+        .zip(ub.remainder())
+        .zip(&p[O - rem..])
+    {
+        *xi -= ui * pj;
     }
 }
 
@@ -381,6 +618,39 @@ mod tests {
                 assert!((xi - ti).abs() < 1e-13, "{offs:?}: {xi} vs {ti}");
             }
             assert!(x[..PAD].iter().chain(&x[PAD + n..]).all(|&p| p == 0.0));
+        }
+        // chains with an irregular start (a held torsion DOF at node 0: v0 w0 v1 w1 t1 v2 ..,
+        // offsets 2 then 3): solved by register chains, same answer as the dense product
+        let n = 41;
+        let mut a = Mat::<f64>::zeros(n, n);
+        let chain = |c: usize| -> Vec<usize> {
+            match c {
+                0 => std::iter::once(0).chain((2..n).step_by(3)).collect(),
+                1 => std::iter::once(1).chain((3..n).step_by(3)).collect(),
+                _ => (4..n).step_by(3).collect(),
+            }
+        };
+        for i in 0..n {
+            a[(i, i)] = 10.0 + 0.1 * i as f64;
+        }
+        for c in 0..3 {
+            for w in chain(c).windows(2) {
+                a[(w[1], w[0])] = -1.0 - 0.01 * w[0] as f64;
+                a[(w[0], w[1])] = a[(w[1], w[0])];
+            }
+        }
+        let b = SymBand::from_dense(&a);
+        assert_eq!(b.offsets(), &[2, 3]);
+        let l = b.cholesky("chains").unwrap();
+        assert!(l.chains.is_some(), "one parent and one child per row");
+        let x_true: Vec<f64> = (0..n).map(|i| (i as f64 * 0.3).cos()).collect();
+        let mut ax = vec![0.0; n];
+        b.mul_add(&mut ax, &x_true, 1.0);
+        let mut x = padded(n);
+        inner_mut(&mut x).copy_from_slice(&ax);
+        l.solve_padded(&mut x);
+        for (xi, ti) in inner(&x).iter().zip(&x_true) {
+            assert!((xi - ti).abs() < 1e-13, "chains: {xi} vs {ti}");
         }
         let mut a = sample(5, &[1]);
         a[(2, 2)] = -1.0;
