@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DcMotorDrive" guid="{8c3e51a7-2f90-4d6b-b1e4-7a05d9c2e61f}" description="DC motor (armature resistance and inductance, torque constant, viscous loss) with a cascade controller: speed PI (anti-windup, torque limit) -&gt; current controller with resistive and back-emf feed-forward (supply-voltage limit). Shaft port of the TwoStageGearbox torque drive: output shaft.torque -&gt; input.torque, input shaft.speed &lt;- shaft.input.speed. The rotor inertia is counted in the gearbox (boundary.motorInertia)." version="0.1.0" license="MIT" generationTool="dc-motor-drive 0.1.0 (Rust, generated from drive/src/table.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="DcMotorDrive" guid="{3f6a9d02-7c1e-4b85-a9d3-e2b40c7f5a18}" description="DC motor (armature resistance and inductance, torque constant, viscous loss) with a cascade controller: speed PI (anti-windup, torque limit) -&gt; current controller with resistive and back-emf feed-forward (supply-voltage limit). Shaft port of the TwoStageGearbox torque drive: output shaft.torque -&gt; input.torque, input shaft.speed &lt;- shaft.input.speed. The rotor inertia is counted in the gearbox (boundary.motorInertia)." version="0.1.0" license="MIT" generationTool="dc-motor-drive 0.1.0 (Rust, generated from drive/src/table.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DcMotorDrive" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -106,57 +106,64 @@
       <Real unit="s" min="0.0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="shaft.torque" valueReference="14" description="Shaft torque k_t i - b w: connect to the gearbox&apos;s input.torque" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="control.speedFilterTimeConstant" valueReference="14" description="Time constant of the first-order low-pass on the measured shaft speed that the speed PI acts on (encoder / observer filter); 0 = no filter" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="motor.airGapTorque" valueReference="15" description="Air-gap torque k_t i" causality="output" variability="continuous">
+    <ScalarVariable name="shaft.torque" valueReference="15" description="Shaft torque k_t i - b w: connect to the gearbox&apos;s input.torque" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="motor.current" valueReference="16" description="Armature current i" causality="output" variability="continuous">
-      <Real unit="A"/>
-    </ScalarVariable>
-    <!-- index 18 -->
-    <ScalarVariable name="motor.voltage" valueReference="17" description="Armature terminal voltage u (after the supply limit)" causality="output" variability="continuous">
-      <Real unit="V"/>
-    </ScalarVariable>
-    <!-- index 19 -->
-    <ScalarVariable name="control.torqueReference" valueReference="18" description="Torque reference of the speed controller (after the limit)" causality="output" variability="continuous">
+    <ScalarVariable name="motor.airGapTorque" valueReference="16" description="Air-gap torque k_t i" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="motor.current" valueReference="17" description="Armature current i" causality="output" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="motor.voltage" valueReference="18" description="Armature terminal voltage u (after the supply limit)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="control.speedError" valueReference="19" description="Speed error: speed.setpoint - shaft.speed" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="control.torqueReference" valueReference="19" description="Torque reference of the speed controller (after the limit)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="control.torqueLimited" valueReference="20" description="True while the torque reference is at control.torqueLimit" causality="output" variability="discrete">
-      <Boolean/>
+    <ScalarVariable name="control.speedError" valueReference="20" description="Speed error of the controller: speed.setpoint - control.filteredSpeed" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="control.voltageLimited" valueReference="21" description="True while the armature voltage is at supply.voltage" causality="output" variability="discrete">
-      <Boolean/>
+    <ScalarVariable name="control.filteredSpeed" valueReference="21" description="Filtered measured speed that the speed PI acts on (shaft.speed when control.speedFilterTimeConstant = 0)" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="energy.electrical" valueReference="22" description="Electrical energy drawn from the supply since the start, integral of u i dt" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="control.torqueLimited" valueReference="22" description="True while the torque reference is at control.torqueLimit" causality="output" variability="discrete">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="energy.shaft" valueReference="23" description="Mechanical energy delivered at the shaft since the start, integral of shaft.torque times shaft.speed dt (speed held per step)" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="control.voltageLimited" valueReference="23" description="True while the armature voltage is at supply.voltage" causality="output" variability="discrete">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="energy.copperLoss" valueReference="24" description="Copper loss since the start, integral of R i^2 dt" causality="output" variability="continuous">
+    <ScalarVariable name="energy.electrical" valueReference="24" description="Electrical energy drawn from the supply since the start, integral of u i dt" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="energy.viscousLoss" valueReference="25" description="Viscous loss since the start, integral of b w^2 dt" causality="output" variability="continuous">
+    <ScalarVariable name="energy.shaft" valueReference="25" description="Mechanical energy delivered at the shaft since the start, integral of shaft.torque times shaft.speed dt (speed held per step)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="energy.copperLoss" valueReference="26" description="Copper loss since the start, integral of R i^2 dt" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="energy.viscousLoss" valueReference="27" description="Viscous loss since the start, integral of b w^2 dt" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
       <Unknown index="18"/>
@@ -168,9 +175,10 @@
       <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
       <Unknown index="18"/>
@@ -182,6 +190,8 @@
       <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

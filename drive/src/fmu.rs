@@ -18,11 +18,11 @@ pub const MODEL_IDENTIFIER: &str = "DcMotorDrive";
 
 /// The FMU's GUID; make a new one whenever the variable table changes (the test
 /// `description::guid_follows_the_table` fails until [`TABLE_FINGERPRINT`] is updated too).
-pub const GUID: &str = "{8c3e51a7-2f90-4d6b-b1e4-7a05d9c2e61f}";
+pub const GUID: &str = "{3f6a9d02-7c1e-4b85-a9d3-e2b40c7f5a18}";
 
 /// FNV-1a 64 of the table's names, value references, types, causalities and variabilities
 /// for which [`GUID`] was made.
-pub const TABLE_FINGERPRINT: u64 = 0x8d51_2fc0_100b_9373;
+pub const TABLE_FINGERPRINT: u64 = 0xf7d6_2dc7_79b0_3223;
 
 /// FNV-1a 64 over what identifies the interface.
 pub fn table_fingerprint() -> u64 {
@@ -44,7 +44,7 @@ pub fn table_fingerprint() -> u64 {
     h
 }
 
-const STATE_MAGIC: &[u8; 8] = b"DCDRV001";
+const STATE_MAGIC: &[u8; 8] = b"DCDRV002";
 
 /// The drive FMU model.
 pub struct DriveFmu {
@@ -94,6 +94,7 @@ pub fn params_of(values: &[Value]) -> Result<Params, ModelError> {
             Param::CurrentGain => p.current_gain_ohm = x,
             Param::AntiWindup => p.anti_windup = matches!(value, Value::Boolean(true)),
             Param::TimeStep => p.time_step_s = x,
+            Param::SpeedFilterTimeConstant => p.speed_filter_time_constant_s = x,
         }
     }
     p.validate()
@@ -125,6 +126,7 @@ impl DriveFmu {
             Output::Voltage => out.voltage_v,
             Output::TorqueReference => out.torque_reference_n_m,
             Output::SpeedError => out.speed_error_rad_s,
+            Output::FilteredSpeed => out.filtered_speed_rad_s,
             Output::TorqueLimited => f64::from(u8::from(out.torque_limited)),
             Output::VoltageLimited => f64::from(u8::from(out.voltage_limited)),
             Output::ElectricalEnergy => s.electrical_energy_j,
@@ -203,6 +205,10 @@ impl CoSimModel for DriveFmu {
         self.drive =
             Some(Drive::new(p).map_err(|e| ModelError::invalid_value(e.name, e.value, e.rule))?);
         self.apply_inputs();
+        // the speed filter starts in steady state at the initial shaft speed
+        if let Some(d) = self.drive.as_mut() {
+            d.settle_filter();
+        }
         Ok(())
     }
 
@@ -244,6 +250,7 @@ impl CoSimModel for DriveFmu {
                     s.shaft_energy_j,
                     s.copper_loss_j,
                     s.viscous_loss_j,
+                    s.filtered_speed_rad_s,
                 ] {
                     b.extend_from_slice(&x.to_le_bytes());
                 }
@@ -272,7 +279,7 @@ impl CoSimModel for DriveFmu {
             });
         }
         let has_drive = bytes[head - 1] != 0;
-        let want = if has_drive { head + 7 * 8 } else { head };
+        let want = if has_drive { head + 8 * 8 } else { head };
         if bytes.len() != want {
             return Err(ModelError::new(format!(
                 "drive state rejected: {} bytes, expected {want}",
@@ -297,7 +304,8 @@ impl CoSimModel for DriveFmu {
                 shaft_energy_j: f(3),
                 copper_loss_j: f(4),
                 viscous_loss_j: f(5),
-                steps: u64::from_le_bytes(bytes[head + 48..head + 56].try_into().expect("8 bytes")),
+                filtered_speed_rad_s: f(6),
+                steps: u64::from_le_bytes(bytes[head + 56..head + 64].try_into().expect("8 bytes")),
             };
             Some(d)
         } else {

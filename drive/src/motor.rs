@@ -3,7 +3,8 @@
 //! integrated over one communication step with the shaft speed held.
 //!
 //! ```text
-//! speed PI:     e = w_ref - w,  T_ref = clamp(K_p e + x_I, -T_max, T_max),  x_I' = K_i e
+//! speed filter: tau_f w_f' = w - w_f   (measured-speed low-pass; tau_f = 0: w_f = w)
+//! speed PI:     e = w_ref - w_f,  T_ref = clamp(K_p e + x_I, -T_max, T_max),  x_I' = K_i e
 //!               (anti-windup: x_I is frozen while T_ref is at a limit and e drives it further)
 //! current loop: i_ref = T_ref / k_t,  u = clamp(R i_ref + k_t w + K_c (i_ref - i), -U_max, U_max)
 //!               (resistive and back-emf feed-forward plus a proportional current controller)
@@ -23,8 +24,20 @@
 //! the regime found at the sub-step's start: unsaturated voltage gives
 //! i' = (i_ref - i) / tau_c, tau_c = L / (R + K_c); saturated voltage gives
 //! i' = (i_inf - i) R / L, i_inf = (u - k_t w) / R; both are solved by exponentials, so the
-//! short electrical time constant never limits the step. x_I is integrated exactly (e is
-//! constant over the step).
+//! short electrical time constant never limits the step. The filtered speed is exact for the
+//! held w: w_f(t0 + dt) = w + (w_f(t0) - w) exp(-dt / tau_f), and x_I gets the exact integral
+//! of e = w_ref - w_f over the sub-step; the torque reference (hence i_ref) is taken at the
+//! sub-step's start (tau_f >> dt = 1e-5 s).
+//!
+//! The speed filter (`control.speedFilterTimeConstant`) models the low-pass of a real speed
+//! measurement (encoder differentiation / observer). Default 0 = off, chosen by measurement
+//! (README, "Co-simulation"): in the drive -> gearbox loop at 500 rpm a 1 / 2 / 5 ms filter
+//! leaves the steady-state mesh-force statistics at communication steps h <= 1 ms unchanged
+//! within their step-to-step scatter (so the mesh-frequency speed ripple fed back through K_p
+//! is not what makes them depend on h), but its phase lag, added to the one-step delay of the
+//! zero-order hold, destabilises the coupling at h = 2 ms (maxima +12 % / +68 % / +66 %),
+//! which is stable without it. The gearbox's input speed is the ideal speed (no encoder
+//! quantisation to smooth), so there is nothing the filter would be needed for.
 
 /// Motor and controller parameters, SI units.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -53,6 +66,9 @@ pub struct Params {
     pub anti_windup: bool,
     /// Largest internal sub-step (s), > 0.
     pub time_step_s: f64,
+    /// Time constant tau_f of the first-order low-pass on the measured speed (s), >= 0;
+    /// 0 = no filter (the PI acts on the held shaft speed).
+    pub speed_filter_time_constant_s: f64,
 }
 
 impl Default for Params {
@@ -74,6 +90,7 @@ impl Default for Params {
             current_gain_ohm: 2.0,
             anti_windup: true,
             time_step_s: 1e-5,
+            speed_filter_time_constant_s: 0.0,
         }
     }
 }
@@ -89,7 +106,7 @@ pub struct Invalid {
 impl Params {
     /// Checks every rule; the first violation names the FMU variable.
     pub fn validate(&self) -> Result<(), Invalid> {
-        let checks: [(&'static str, f64, bool, &'static str); 11] = [
+        let checks: [(&'static str, f64, bool, &'static str); 12] = [
             (
                 "motor.resistance",
                 self.resistance_ohm,
@@ -156,6 +173,12 @@ impl Params {
                 self.time_step_s > 0.0,
                 "must be finite and > 0",
             ),
+            (
+                "control.speedFilterTimeConstant",
+                self.speed_filter_time_constant_s,
+                self.speed_filter_time_constant_s >= 0.0,
+                "must be finite and >= 0 (0 = no filter)",
+            ),
         ];
         for (name, value, ok, rule) in checks {
             if !(ok && value.is_finite()) {
@@ -183,6 +206,9 @@ pub struct State {
     pub current_a: f64,
     /// Speed-controller integrator x_I (N m).
     pub integral_n_m: f64,
+    /// Filtered speed w_f (rad/s): the speed the PI acts on (with no filter: the last held
+    /// shaft speed).
+    pub filtered_speed_rad_s: f64,
     /// Electrical energy drawn from the supply, integral of u i dt (J).
     pub electrical_energy_j: f64,
     /// Mechanical energy delivered to the shaft, integral of T_shaft w dt (J).
@@ -208,8 +234,10 @@ pub struct Outputs {
     pub voltage_v: f64,
     /// Armature current (A).
     pub current_a: f64,
-    /// Speed error w_ref - w (rad/s).
+    /// Speed error of the controller w_ref - w_f (rad/s).
     pub speed_error_rad_s: f64,
+    /// Filtered speed w_f (rad/s).
+    pub filtered_speed_rad_s: f64,
     /// Torque reference at a limit.
     pub torque_limited: bool,
     /// Voltage at the supply limit.
@@ -261,10 +289,27 @@ impl Drive {
         (u, u.clamp(-p.supply_voltage_v, p.supply_voltage_v))
     }
 
+    /// The speed the controller acts on (rad/s): the filter state, or the held shaft speed
+    /// without a filter.
+    pub fn controlled_speed_rad_s(&self) -> f64 {
+        if self.params.speed_filter_time_constant_s > 0.0 {
+            self.state.filtered_speed_rad_s
+        } else {
+            self.speed_rad_s
+        }
+    }
+
+    /// Sets the filter state to the held shaft speed (a filter in steady state): call after
+    /// setting the initial speed, before the first step.
+    pub fn settle_filter(&mut self) {
+        self.state.filtered_speed_rad_s = self.speed_rad_s;
+    }
+
     /// The outputs at the current state and inputs.
     pub fn outputs(&self) -> Outputs {
         let p = &self.params;
-        let e = self.setpoint_rad_s - self.speed_rad_s;
+        let w_f = self.controlled_speed_rad_s();
+        let e = self.setpoint_rad_s - w_f;
         let (t_ref, limited) = torque_reference(p, e, self.state.integral_n_m);
         let (u_cmd, u) = self.voltage(t_ref / p.torque_constant_n_m_per_a);
         let i = self.state.current_a;
@@ -276,6 +321,7 @@ impl Drive {
             voltage_v: u,
             current_a: i,
             speed_error_rad_s: e,
+            filtered_speed_rad_s: w_f,
             torque_limited: limited,
             voltage_limited: u != u_cmd,
         }
@@ -292,11 +338,25 @@ impl Drive {
         let dt = h / n as f64;
         let kt = p.torque_constant_n_m_per_a;
         let w = self.speed_rad_s;
-        let e = self.setpoint_rad_s - w;
+        let w_ref = self.setpoint_rad_s;
+        let tau_f = p.speed_filter_time_constant_s;
         let decay_c = (-dt / p.current_loop_time_constant_s()).exp();
         let decay_r = (-dt / p.electrical_time_constant_s()).exp();
+        // filter over a sub-step: w_f1 = w + (w_f0 - w) decay_f; with no filter w_f = w
+        let decay_f = if tau_f > 0.0 {
+            (-dt / tau_f).exp()
+        } else {
+            0.0
+        };
+        if tau_f == 0.0 {
+            self.state.filtered_speed_rad_s = w;
+        }
         for _ in 0..n {
             let s = &mut self.state;
+            let w_f0 = s.filtered_speed_rad_s;
+            let e = w_ref - w_f0;
+            // exact int e dt over the sub-step: (w_ref - w) dt - (w_f0 - w) tau_f (1 - decay_f)
+            let int_e = (w_ref - w) * dt - (w_f0 - w) * tau_f * (1.0 - decay_f);
             let (t_ref, limited) = torque_reference(&p, e, s.integral_n_m);
             let i_ref = t_ref / kt;
             let i0 = s.current_a;
@@ -329,8 +389,9 @@ impl Drive {
             s.current_a = i1;
             let pushes_out = limited && (t_ref > 0.0) == (e > 0.0);
             if !(p.anti_windup && pushes_out) {
-                s.integral_n_m += p.ki_n_m_per_rad * e * dt;
+                s.integral_n_m += p.ki_n_m_per_rad * int_e;
             }
+            s.filtered_speed_rad_s = w + (w_f0 - w) * decay_f;
             s.steps += 1;
         }
     }

@@ -20,6 +20,7 @@ pub enum Param {
     CurrentGain,
     AntiWindup,
     TimeStep,
+    SpeedFilterTimeConstant,
 }
 
 /// The inputs, held over each communication step.
@@ -40,6 +41,7 @@ pub enum Output {
     Voltage,
     TorqueReference,
     SpeedError,
+    FilteredSpeed,
     TorqueLimited,
     VoltageLimited,
     ElectricalEnergy,
@@ -131,7 +133,7 @@ const fn specs<const N: usize>(vars: [Var; N]) -> [VariableSpec; N] {
 }
 
 /// Number of variables.
-pub const N: usize = 26;
+pub const N: usize = 28;
 
 #[rustfmt::skip]
 const ALL: [Var; N] = numbered([
@@ -161,13 +163,17 @@ const ALL: [Var; N] = numbered([
     },
     param("control.timeStep", Param::TimeStep, "s", 1e-5,
         "Largest internal sub-step: each communication step is split into ceil(h / timeStep) equal exact sub-steps").min(0.0),
+    param("control.speedFilterTimeConstant", Param::SpeedFilterTimeConstant, "s", 0.0,
+        "Time constant of the first-order low-pass on the measured shaft speed that the speed PI acts on (encoder / observer filter); 0 = no filter").min(0.0),
     output("shaft.torque", Output::ShaftTorque, "N.m",
         "Shaft torque k_t i - b w: connect to the gearbox's input.torque"),
     output("motor.airGapTorque", Output::AirGapTorque, "N.m", "Air-gap torque k_t i"),
     output("motor.current", Output::Current, "A", "Armature current i"),
     output("motor.voltage", Output::Voltage, "V", "Armature terminal voltage u (after the supply limit)"),
     output("control.torqueReference", Output::TorqueReference, "N.m", "Torque reference of the speed controller (after the limit)"),
-    output("control.speedError", Output::SpeedError, "rad/s", "Speed error: speed.setpoint - shaft.speed"),
+    output("control.speedError", Output::SpeedError, "rad/s", "Speed error of the controller: speed.setpoint - control.filteredSpeed"),
+    output("control.filteredSpeed", Output::FilteredSpeed, "rad/s",
+        "Filtered measured speed that the speed PI acts on (shaft.speed when control.speedFilterTimeConstant = 0)"),
     flag_output("control.torqueLimited", Output::TorqueLimited, "True while the torque reference is at control.torqueLimit"),
     flag_output("control.voltageLimited", Output::VoltageLimited, "True while the armature voltage is at supply.voltage"),
     output("energy.electrical", Output::ElectricalEnergy, "J", "Electrical energy drawn from the supply since the start, integral of u i dt"),
@@ -228,6 +234,6 @@ mod tests {
                 v.spec.name
             );
         }
-        assert_eq!(counts(), (12, 2, 12));
+        assert_eq!(counts(), (13, 2, 13));
     }
 }

@@ -96,6 +96,8 @@ fn pi_step_response_is_the_second_order_closed_form() {
         supply_voltage_v: 1e6,
         torque_limit_n_m: 1e6,
         viscous_n_m_s_per_rad: 0.0,
+        // the closed form is that of the PI on the measured speed itself
+        speed_filter_time_constant_s: 0.0,
         ..Params::default()
     };
     let (a, c) = (p.kp_n_m_s_per_rad / j, p.ki_n_m_per_rad / j);
@@ -115,6 +117,78 @@ fn pi_step_response_is_the_second_order_closed_form() {
     // the overshoot is the closed form's, e^(-s t_p) (1 + ...) at t_p: compare the maxima
     let peak = w.iter().cloned().fold(f64::MIN, f64::max);
     assert!(peak > 1.2, "{peak}");
+}
+
+#[test]
+fn speed_filter_and_integrator_follow_the_closed_form_of_a_speed_step() {
+    // filter at rest (w_f = 0), shaft speed held at w from t = 0: w_f = w (1 - e^(-t/tau)),
+    // and with K_p = 0 the torque reference is the integrator
+    // x_I = K_i int (w_r - w_f) dt = K_i [(w_r - w) t + w tau (1 - e^(-t/tau))]
+    let tau = 2e-3;
+    let p = Params {
+        kp_n_m_s_per_rad: 0.0,
+        ki_n_m_per_rad: 0.5,
+        speed_filter_time_constant_s: tau,
+        ..Params::default()
+    };
+    let (w_r, w) = (30.0, 10.0);
+    let mut d = Drive::new(p).unwrap();
+    d.setpoint_rad_s = w_r;
+    d.speed_rad_s = w;
+    let mut worst: (f64, f64) = (0.0, 0.0);
+    // communication steps of 0.7 ms (70 sub-steps each) up to 7 ms = 3.5 tau
+    for k in 1..=10 {
+        d.advance(7e-4);
+        let t = k as f64 * 7e-4;
+        let decay = (-t / tau).exp();
+        let w_f = w * (1.0 - decay);
+        let x_i = p.ki_n_m_per_rad * ((w_r - w) * t + w * tau * (1.0 - decay));
+        let o = d.outputs();
+        worst.0 = worst.0.max((o.filtered_speed_rad_s - w_f).abs() / w);
+        worst.1 = worst.1.max((d.state.integral_n_m - x_i).abs() / x_i);
+        assert_eq!(o.speed_error_rad_s, w_r - o.filtered_speed_rad_s);
+        assert_eq!(o.torque_reference_n_m, d.state.integral_n_m);
+    }
+    eprintln!(
+        "speed filter step: max |w_f - closed form| / w = {:e}, max |x_I - closed form| / x_I = {:e}",
+        worst.0, worst.1
+    );
+    assert!(worst.0 < 1e-12 && worst.1 < 1e-12, "{worst:?}");
+    // a sinusoidal speed at the stage-2 mesh frequency (97 Hz) is attenuated to
+    // 1 / sqrt(1 + (w tau)^2) (0.63 at tau = 2 ms); the speed is held per 1e-5 s sub-step
+    let f = 96.7;
+    let om = 2.0 * std::f64::consts::PI * f;
+    let mut d = Drive::new(p).unwrap();
+    let h = 1e-5;
+    let mut amp: f64 = 0.0;
+    for k in 0..20_000 {
+        let t = k as f64 * h;
+        d.speed_rad_s = (om * (t + h / 2.0)).sin();
+        d.advance(h);
+        if t > 0.1 {
+            amp = amp.max(d.state.filtered_speed_rad_s.abs());
+        }
+    }
+    let expect = 1.0 / (1.0 + (om * tau).powi(2)).sqrt();
+    eprintln!("speed filter at {f} Hz: amplitude {amp:.5}, closed form {expect:.5}");
+    assert!((amp / expect - 1.0).abs() < 2e-3, "{amp} vs {expect}");
+}
+
+#[test]
+fn no_speed_filter_is_the_pi_on_the_held_speed() {
+    // tau_f = 0: the controller's error is w_r - w at once, the integrator K_i (w_r - w) t
+    let p = Params {
+        kp_n_m_s_per_rad: 0.0,
+        ki_n_m_per_rad: 0.5,
+        speed_filter_time_constant_s: 0.0,
+        ..Params::default()
+    };
+    let mut d = Drive::new(p).unwrap();
+    d.setpoint_rad_s = 30.0;
+    d.speed_rad_s = 10.0;
+    assert_eq!(d.outputs().speed_error_rad_s, 20.0);
+    d.advance(1e-3);
+    assert!((d.state.integral_n_m - 0.5 * 20.0 * 1e-3).abs() < 1e-15);
 }
 
 #[test]
@@ -206,4 +280,23 @@ fn bad_parameters_name_variable_value_and_rule() {
     values[by_name("motor.inductance").unwrap().spec.vr as usize] = Value::Real(0.0);
     let e = params_of(&values).unwrap_err().to_string();
     assert_eq!(e, "motor.inductance = 0 rejected: must be finite and > 0");
+}
+
+#[test]
+fn negative_speed_filter_time_constant_is_named() {
+    let mut values: Vec<Value> = VARS
+        .iter()
+        .map(|v| match v.spec.start {
+            Some(fmi2::Start::Real(x)) => Value::Real(x),
+            Some(fmi2::Start::Boolean(b)) => Value::Boolean(b),
+            _ => Value::Real(0.0),
+        })
+        .collect();
+    values[by_name("control.speedFilterTimeConstant").unwrap().spec.vr as usize] =
+        Value::Real(-1e-3);
+    let e = params_of(&values).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        "control.speedFilterTimeConstant = -0.001 rejected: must be finite and >= 0 (0 = no filter)"
+    );
 }
