@@ -292,6 +292,40 @@ def mesh_stats(r, t0, prefix="gb."):
              float(np.max(r[f"{prefix}stage{i}.meshForceStepMax"][m]))) for i in (1, 2)]
 
 
+# One stage-2 mesh cycle in input-shaft angle (rad): a pinion-2 tooth on the intermediate shaft
+# (2 pi / 29) times the stage-1 ratio 90 / 36. One intermediate-shaft revolution = 29 stage-2
+# cycles = 90 stage-1 cycles is the period after which both meshes repeat the same tooth pairs
+# (0.30 s at 500 rpm).
+STAGE2_CYCLE_RAD = 2 * math.pi * (90 / 36) / 29
+CYCLES_PER_REVOLUTION = 29
+
+
+def cycle_max_stats(r, t0, cycles=CYCLES_PER_REVOLUTION, prefix="gb."):
+    """Robust steady-state maximum per stage (N): the mean, over `cycles` whole stage-2 mesh
+    cycles from the first one that starts after t0 (default: one intermediate-shaft revolution,
+    every tooth pair of both meshes once), of each cycle's largest per-step maximum; also the
+    raw largest value over the same cycles. The cycles are counted from input angle 0 (steps
+    assigned by their mid-step angle), so every run covers the same teeth. Returns
+    [(mean of cycle maxima, raw max, (window start, end) s)] per stage; raises if the run is too
+    short."""
+    ang = np.concatenate([[0.0], r["gb.shaft.input.angle"]])
+    c = np.floor(0.5 * (ang[:-1] + ang[1:]) / STAGE2_CYCLE_RAD).astype(int)
+    after = c[window(r, t0)]
+    if len(after) == 0:
+        raise ValueError(f"no step after t0 = {t0} s")
+    c0 = after[0] + 1
+    if c.max() < c0 + cycles:
+        raise ValueError(f"run ends before {cycles} stage-2 mesh cycles after t0 = {t0} s")
+    m = (c >= c0) & (c < c0 + cycles)
+    span = (float(r["time"][m][0]), float(r["time"][m][-1]))
+    out = []
+    for i in (1, 2):
+        x = r[f"{prefix}stage{i}.meshForceStepMax"]
+        per = [np.max(x[c == k]) for k in range(c0, c0 + cycles)]
+        out.append((float(np.mean(per)), float(np.max(x[m])), span))
+    return out
+
+
 def initial_stored_energy(gearbox_fmu, law="constant", motor_inertia=5e-3):
     """Kinetic + potential energy (J) of the gearbox at t = 0 of the scenario (at rest, the
     static deflection under the initial load), read from an initialised, unstepped instance."""
@@ -396,7 +430,9 @@ def main(argv=None):
     p.add_argument("--drive", default=str(target / "fmu" / "DcMotorDrive.fmu"))
     p.add_argument("--stop", type=float, default=1.0, help="simulated time (s)")
     p.add_argument("--step", type=float, default=1e-3, help="communication step (s)")
-    p.add_argument("--window", type=float, default=0.2, help="steady-state window at the end (s)")
+    p.add_argument("--window", type=float, default=0.35,
+                   help="steady-state window at the end (s); >= 0.31 s: the step study's statistic needs one "
+                        "intermediate-shaft revolution (0.30 s at 500 rpm) plus a cycle")
     p.add_argument("--out", default=str(root / "out" / "cosim"))
     a = p.parse_args(argv)
     t0 = a.stop - a.window
@@ -431,7 +467,9 @@ def main(argv=None):
 
 def step_study(gearbox_fmu, drive_fmu, stop, t0, out_dir, steps=(1e-2, 5e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4)):
     """Communication-step study (libcosim, constant load): settling, steady-state mesh-force
-    maxima per step size; 'stable' = settled and maxima below 3x the static force. Plot."""
+    maxima per step size (the mean of the stage-2-cycle maxima over one intermediate-shaft
+    revolution after t0, `cycle_max_stats`, and the raw largest value over the same cycles);
+    'stable' = settled and raw maxima below 3x the static force. Plot."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -440,22 +478,30 @@ def step_study(gearbox_fmu, drive_fmu, stop, t0, out_dir, steps=(1e-2, 5e-3, 2e-
     print("communication step study (libcosim, constant load):")
     for h in steps:
         r = run_libcosim(gearbox_fmu, drive_fmu, step=h, stop=round(stop / h) * h)
-        st = mesh_stats(r, t0)
         ts = settling_time(r)
+        try:
+            st = cycle_max_stats(r, t0)
+        except ValueError:  # diverged or too short: the raw maxima only
+            st = [(float("nan"), mx, None) for _, mx in mesh_stats(r, t0)]
         stable = ts is not None and st[0][1] < 3 * 457.2 and st[1][1] < 3 * 1418.9
         rows.append((h, ts, st, stable))
         print(f"  h = {h:g} s: {'stable' if stable else 'UNSTABLE'}, settling {ts} s, "
-              f"max stage 1 {st[0][1]:.2f} N, stage 2 {st[1][1]:.2f} N")
+              f"mean of the stage-2-cycle maxima over one intermediate revolution: stage 1 {st[0][0]:.2f} N, "
+              f"stage 2 {st[1][0]:.2f} N; raw max stage 1 {st[0][1]:.2f} N, stage 2 {st[1][1]:.2f} N")
     for (h1, _, s1, ok1), (h2, _, s2, ok2) in zip(rows, rows[1:]):
         if ok1 and ok2:
-            print(f"  halving {h1:g} -> {h2:g} s changes the maxima by "
-                  f"{100 * (s1[0][1] / s2[0][1] - 1):+.2f} % / {100 * (s1[1][1] / s2[1][1] - 1):+.2f} %")
+            print(f"  halving {h1:g} -> {h2:g} s changes the cycle-max means by "
+                  f"{100 * (s1[0][0] / s2[0][0] - 1):+.2f} % / {100 * (s1[1][0] / s2[1][0] - 1):+.2f} %, "
+                  f"the raw maxima by {100 * (s1[0][1] / s2[0][1] - 1):+.2f} % / {100 * (s1[1][1] / s2[1][1] - 1):+.2f} %")
     fig, ax = plt.subplots(figsize=(7, 4))
     ok = [r for r in rows if r[3]]
     for i in (0, 1):
-        ax.semilogx([r[0] for r in ok], [r[2][i][1] for r in ok], "o-", label=f"stage {i + 1} max mesh force")
+        line, = ax.semilogx([r[0] for r in ok], [r[2][i][0] for r in ok], "o-",
+                            label=f"stage {i + 1}: mean of stage-2-cycle maxima")
+        ax.semilogx([r[0] for r in ok], [r[2][i][1] for r in ok], "s--", color=line.get_color(),
+                    label=f"stage {i + 1}: raw max")
     ax.set_xlabel("communication step (s)")
-    ax.set_ylabel(f"max mesh force, t > {t0} s (N)")
+    ax.set_ylabel(f"mesh force over one intermediate revolution after {t0} s (N)")
     ax.grid(True, alpha=0.3)
     ax.legend()
     bad = [f"{r[0]:g}" for r in rows if not r[3]]

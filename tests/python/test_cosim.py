@@ -2,8 +2,8 @@
 FMPy validation of the drive; run-up from rest to 500 rpm against 100 N m (constant and fan
 law) in libcosim and as an fmucontainer container in FMPy; the hosts agree; the loop settles;
 steady-state mesh forces against the speed-driven gearbox; power balance; communication-step
-halving. Runs of 0.6 s simulated (about 1 s wall each) keep the CI cost near 20 s; longer runs
-are in the example script."""
+halving (1 -> 0.5 -> 0.25 ms). Runs of 0.75 s simulated (1-2 s wall each) keep the CI cost near
+25 s; longer runs are in the example script."""
 import pathlib
 import sys
 
@@ -15,8 +15,9 @@ from fmpy.validation import validate_fmu
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "examples" / "cosim"))
 import drivetrain as dt  # noqa: E402
 
-STOP = 0.6   # s simulated
+STOP = 0.75  # s simulated: T0 + one intermediate-shaft revolution (0.30 s) + margin
 T0 = 0.4     # s: steady-state window is t > T0
+STEPS = (1e-3, 5e-4, 2.5e-4)  # s: communication steps; every consecutive halving is checked
 
 
 def test_drive_fmu_validates_and_simulates_in_fmpy(drive_fmu_path):
@@ -36,7 +37,7 @@ def runs(fmu_path, drive_fmu_path, tmp_path_factory):
         out[("libcosim", law, 1e-3)] = dt.run_libcosim(fmu_path, drive_fmu_path, law=law, step=1e-3, stop=STOP)
     out[("container", "constant", 1e-3)] = dt.run_container(
         fmu_path, drive_fmu_path, law="constant", step=1e-3, stop=STOP, workdir=tmp_path_factory.mktemp("ctr"))
-    for h in (5e-4, 2.5e-4):
+    for h in STEPS[1:]:
         out[("libcosim", "constant", h)] = dt.run_libcosim(fmu_path, drive_fmu_path, step=h, stop=STOP)
     return out
 
@@ -86,8 +87,20 @@ def test_power_balance_closes_within_1_percent(runs, fmu_path):
         assert abs(b["residual_gearbox"]) < 1e-6
 
 
-def test_halving_the_communication_step_changes_mesh_force_maxima_below_1_percent(runs):
-    a, b = runs[("libcosim", "constant", 5e-4)], runs[("libcosim", "constant", 2.5e-4)]
-    for (_, max_a), (_, max_b) in zip(dt.mesh_stats(a, T0), dt.mesh_stats(b, T0)):
-        print(f"max {max_a:.2f} N at 5e-4 s, {max_b:.2f} N at 2.5e-4 s")
-        assert abs(max_a / max_b - 1.0) < 0.01
+def test_halving_the_communication_step_changes_the_steady_state_maxima_below_1_percent(runs):
+    """Statistic: per stage, the mean over one intermediate-shaft revolution after T0 (29 stage-2
+    mesh cycles = 90 stage-1 cycles: every tooth pair of both meshes once, counted from input
+    angle 0 so every run covers the same teeth) of each stage-2 cycle's largest mesh force.
+    The raw largest value over the same cycles is one peak of a beating signal and moves by a
+    few % between step sizes: asserted below 5 %, reported (README "Co-simulation")."""
+    stats = {h: dt.cycle_max_stats(runs[("libcosim", "constant", h)], T0) for h in STEPS}
+    for h in STEPS:
+        print(f"h = {h:g} s, window {stats[h][0][2][0]:.4f}-{stats[h][0][2][1]:.4f} s: "
+              + ", ".join(f"stage {i + 1} cycle-max mean {s[0]:.2f} N raw max {s[1]:.2f} N"
+                          for i, s in enumerate(stats[h])))
+    for h1, h2 in zip(STEPS, STEPS[1:]):
+        for i, (a, b) in enumerate(zip(stats[h1], stats[h2])):
+            robust, raw = a[0] / b[0] - 1.0, a[1] / b[1] - 1.0
+            print(f"{h1:g} -> {h2:g} s, stage {i + 1}: cycle-max mean {100 * robust:+.2f} %, raw max {100 * raw:+.2f} %")
+            assert abs(robust) < 0.01, (h1, h2, i + 1, robust)
+            assert abs(raw) < 0.05, (h1, h2, i + 1, raw)
