@@ -300,29 +300,40 @@ STAGE2_CYCLE_RAD = 2 * math.pi * (90 / 36) / 29
 CYCLES_PER_REVOLUTION = 29
 
 
-def cycle_max_stats(r, t0, cycles=CYCLES_PER_REVOLUTION, prefix="gb."):
+def cycle_max_stats(r, t0, cycles=CYCLES_PER_REVOLUTION, prefix="gb.", phase_bins=10):
     """Robust steady-state maximum per stage (N): the mean, over `cycles` whole stage-2 mesh
     cycles from the first one that starts after t0 (default: one intermediate-shaft revolution,
     every tooth pair of both meshes once), of each cycle's largest per-step maximum; also the
-    raw largest value over the same cycles. The cycles are counted from input angle 0 (steps
-    assigned by their mid-step angle), so every run covers the same teeth. Returns
-    [(mean of cycle maxima, raw max, (window start, end) s)] per stage; raises if the run is too
-    short."""
+    raw largest value over the same cycles.
+
+    Cycles are counted in input-shaft angle from 0 (each step assigned by its mid-step angle),
+    so every run covers the same teeth; for each stage their boundaries are put at the phase of
+    the stage-2 cycle where that stage's force is lowest (the phase bin, of `phase_bins`, with
+    the smallest mean of the per-step maxima over t > t0): a boundary at a peak (the stage-2
+    tooth engagement) would split one peak over two cycles and make the statistic depend on the
+    step size.
+
+    Returns [(mean of cycle maxima, raw max, (window start, end) s, boundary phase)] per stage;
+    raises ValueError if the run is too short."""
     ang = np.concatenate([[0.0], r["gb.shaft.input.angle"]])
-    c = np.floor(0.5 * (ang[:-1] + ang[1:]) / STAGE2_CYCLE_RAD).astype(int)
-    after = c[window(r, t0)]
-    if len(after) == 0:
+    pos = 0.5 * (ang[:-1] + ang[1:]) / STAGE2_CYCLE_RAD  # stage-2 cycles since angle 0
+    w = window(r, t0)
+    if not np.any(w):
         raise ValueError(f"no step after t0 = {t0} s")
-    c0 = after[0] + 1
-    if c.max() < c0 + cycles:
-        raise ValueError(f"run ends before {cycles} stage-2 mesh cycles after t0 = {t0} s")
-    m = (c >= c0) & (c < c0 + cycles)
-    span = (float(r["time"][m][0]), float(r["time"][m][-1]))
     out = []
     for i in (1, 2):
         x = r[f"{prefix}stage{i}.meshForceStepMax"]
+        b = np.minimum((pos[w] % 1.0 * phase_bins).astype(int), phase_bins - 1)
+        profile = [np.mean(x[w][b == k]) if np.any(b == k) else np.inf for k in range(phase_bins)]
+        phase = (np.argmin(profile) + 0.5) / phase_bins
+        c = np.floor(pos - phase).astype(int)
+        c0 = c[w][0] + 1
+        if c.max() < c0 + cycles:
+            raise ValueError(f"run ends before {cycles} stage-2 mesh cycles after t0 = {t0} s")
+        m = (c >= c0) & (c < c0 + cycles)
         per = [np.max(x[c == k]) for k in range(c0, c0 + cycles)]
-        out.append((float(np.mean(per)), float(np.max(x[m])), span))
+        out.append((float(np.mean(per)), float(np.max(x[m])),
+                    (float(r["time"][m][0]), float(r["time"][m][-1])), float(phase)))
     return out
 
 
@@ -434,14 +445,21 @@ def main(argv=None):
                    help="steady-state window at the end (s); >= 0.31 s: the step study's statistic needs one "
                         "intermediate-shaft revolution (0.30 s at 500 rpm) plus a cycle")
     p.add_argument("--out", default=str(root / "out" / "cosim"))
+    p.add_argument("--speed-filter", type=float, default=None, metavar="TAU",
+                   help="drive parameter control.speedFilterTimeConstant (s) for every run (default: the FMU's, 0 = off)")
     a = p.parse_args(argv)
+    if a.window < 0.31 or a.window >= a.stop:
+        p.error(f"--window {a.window}: must be >= 0.31 s (one intermediate-shaft revolution at 500 rpm plus a cycle) "
+                f"and < --stop {a.stop}")
+    params = None if a.speed_filter is None else {"control.speedFilterTimeConstant": a.speed_filter}
     t0 = a.stop - a.window
     results = {}
     for law in ("constant", "fan"):
         for host, fn in (("libcosim", run_libcosim), ("fmucontainer+FMPy", run_container)):
             t = time.perf_counter()
             print(f"{host}, {law} load: {a.stop} s in steps of {a.step} s ...", flush=True)
-            results[f"{host}, {law} load"] = fn(a.gearbox, a.drive, law=law, step=a.step, stop=a.stop)
+            results[f"{host}, {law} load"] = fn(a.gearbox, a.drive, law=law, step=a.step, stop=a.stop,
+                                                drive_params=params)
             print(f"  {time.perf_counter() - t:.1f} s wall", flush=True)
     ref = results["libcosim, constant load"]
     speed_run = speed_driven(a.gearbox, ref, step=a.step)
@@ -461,11 +479,12 @@ def main(argv=None):
         b = power_balance(results[f"libcosim, {law} load"], initial_stored_energy(a.gearbox, law))
         print(f"power balance, {law} load: " + ", ".join(f"{k} {v:.6g}" for k, v in b.items()))
     files = plot(results, speed_run, a.out, t0)
-    files.append(step_study(a.gearbox, a.drive, a.stop, t0, a.out))
+    files.append(step_study(a.gearbox, a.drive, a.stop, t0, a.out, drive_params=params))
     print("plots:", *map(str, files))
 
 
-def step_study(gearbox_fmu, drive_fmu, stop, t0, out_dir, steps=(1e-2, 5e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4)):
+def step_study(gearbox_fmu, drive_fmu, stop, t0, out_dir, steps=(1e-2, 5e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4),
+               drive_params=None):
     """Communication-step study (libcosim, constant load): settling, steady-state mesh-force
     maxima per step size (the mean of the stage-2-cycle maxima over one intermediate-shaft
     revolution after t0, `cycle_max_stats`, and the raw largest value over the same cycles);
@@ -477,7 +496,7 @@ def step_study(gearbox_fmu, drive_fmu, stop, t0, out_dir, steps=(1e-2, 5e-3, 2e-
     rows = []
     print("communication step study (libcosim, constant load):")
     for h in steps:
-        r = run_libcosim(gearbox_fmu, drive_fmu, step=h, stop=round(stop / h) * h)
+        r = run_libcosim(gearbox_fmu, drive_fmu, step=h, stop=round(stop / h) * h, drive_params=drive_params)
         ts = settling_time(r)
         try:
             st = cycle_max_stats(r, t0)
