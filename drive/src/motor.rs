@@ -35,8 +35,8 @@
 //! leaves the steady-state mesh-force statistics at communication steps h <= 1 ms unchanged
 //! within their step-to-step scatter (so the mesh-frequency speed ripple fed back through K_p
 //! is not what makes them depend on h), but its phase lag, added to the one-step delay of the
-//! zero-order hold, destabilises the coupling at h = 2 ms (maxima +12 % / +68 % / +66 %),
-//! which is stable without it. The gearbox's input speed is the ideal speed (no encoder
+//! zero-order hold, destabilises the coupling at h = 2 ms (stage-1 maxima 12 / 68 / 66 %
+//! above those at 1 ms), which is stable without it. The gearbox's input speed is the ideal speed (no encoder
 //! quantisation to smooth), so there is nothing the filter would be needed for.
 
 /// Motor and controller parameters, SI units.

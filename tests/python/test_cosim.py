@@ -2,8 +2,8 @@
 FMPy validation of the drive; run-up from rest to 500 rpm against 100 N m (constant and fan
 law) in libcosim and as an fmucontainer container in FMPy; the hosts agree; the loop settles;
 steady-state mesh forces against the speed-driven gearbox; power balance; communication-step
-halving (1 -> 0.5 -> 0.25 ms). Runs of 0.75 s simulated (1-2 s wall each) keep the CI cost near
-25 s; longer runs are in the example script."""
+halving (2 -> 1 -> 0.5 -> 0.25 ms). Runs of 0.75 s simulated (about 1 s wall each) keep the
+file near 9 s wall; longer runs are in the example script."""
 import pathlib
 import sys
 
