@@ -34,6 +34,21 @@ def test_drive_fmu_validates_and_simulates_in_fmpy(drive_fmu_path):
     assert r["control.torqueLimited"][-1]
 
 
+def test_drive_speed_filter_through_the_fmu_is_the_first_order_step_response(drive_fmu_path):
+    # the shaft speed steps 0 -> 50 rad/s at t = 10 ms (held per 1 ms communication step):
+    # control.filteredSpeed = 50 (1 - exp(-(t - 0.01) / tau)) with tau = 2 ms
+    tau = 2e-3
+    u = np.array([(0.0, 0.0), (0.01, 0.0), (0.01, 50.0), (0.03, 50.0)],
+                 dtype=[("time", np.float64), ("shaft.speed", np.float64)])
+    r = simulate_fmu(drive_fmu_path, stop_time=0.03, output_interval=1e-3, input=u,
+                     start_values={"speed.setpoint": 50.0, "control.speedFilterTimeConstant": tau},
+                     output=["control.filteredSpeed", "control.speedError"])
+    t, wf = r["time"], r["control.filteredSpeed"]
+    expect = np.where(t > 0.01 + 1e-9, 50.0 * (1.0 - np.exp(-(t - 0.01) / tau)), 0.0)
+    assert np.max(np.abs(wf - expect)) < 1e-9 * 50.0, np.max(np.abs(wf - expect))
+    assert np.allclose(r["control.speedError"], 50.0 - wf, rtol=0, atol=1e-12)
+
+
 @pytest.fixture(scope="module")
 def runs(fmu_path, drive_fmu_path, tmp_path_factory):
     out = {}
