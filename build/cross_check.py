@@ -7,13 +7,15 @@ project's FMUs:
 <Tool> and <ToolVersion> come from the FMU's generationTool ("gearbox 0.1.0 ..."). The
 reference result of every model comes from an independent path, not from the FMI call
 sequence: for the gearbox, the library's own time stepping through the CLI
-(`gearbox simulate --inputs <Model>_in.csv --hold <StepSize>`), which reads the same input file
-and samples it at the communication points as an FMI master does.
+(`gearbox simulate --inputs <Model>_in.csv --hold <StepSize>`); for the drive, the motor model
+stepped directly by the drive crate's `drive-simulate --inputs <Model>_in.csv --step
+<StepSize>`. Both read the same input file and sample it at the communication points as an FMI
+master does.
 
 MODELS is the list of models; adding a model is one entry more (see the README section
 "Cross-check package"). Run through build/cross_check.sh, or directly:
 
-    python build/cross_check.py --out DIR [--fmu NAME=PATH ...] [--cli PATH]
+    python build/cross_check.py --out DIR [--fmu NAME=PATH ...] [--cli PATH] [--drive-cli PATH]
 """
 import argparse
 import csv
@@ -45,6 +47,17 @@ class Model:
     step_s: float  # communication step (StepSize of the .opt)
     reference: object  # reference(model, in_csv, workdir, cli) -> {column: [cell strings]}
     summary: str  # what the run is, for the README
+    cli_name: str  # the executable `reference` runs (found in <target>/release or /debug)
+    stepping: str  # how the FMU integrates a communication step, for the README
+    reference_note: str  # the reference command, for the README
+
+
+def read_columns(path):
+    """{column: [cell strings]} of a CSV file with a header."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header = rows[0]
+    return {name: [r[j] for r in rows[1:]] for j, name in enumerate(header)}
 
 
 def gearbox_reference(model, in_csv, work, cli):
@@ -55,10 +68,7 @@ def gearbox_reference(model, in_csv, work, cli):
                     "--inputs", str(in_csv), "--hold", repr(model.step_s),
                     "--duration", repr(model.stop_s - model.start_s), "--csv", str(out), "--json"],
                    check=True, stdout=subprocess.DEVNULL)
-    with open(out, newline="") as f:
-        rows = list(csv.reader(f))
-    header = rows[0]
-    return {name: [r[j] for r in rows[1:]] for j, name in enumerate(header)}
+    return read_columns(out)
 
 
 SPEED_500_RPM = 500.0 * math.pi / 30.0  # rad/s
@@ -98,9 +108,79 @@ GEARBOX = Model(
             "Outputs: both mesh forces, the second-stage transmission error, the input torque "
             "the drive needs, the intermediate and output shaft speeds and three bearing force "
             "components.",
+    cli_name="gearbox",
+    stepping="the FMU integrates internally with Newmark steps of 1e-5 s and accepts any "
+             "communication step",
+    reference_note="`gearbox simulate --set boundary.torsion=input_held --inputs "
+                   "TwoStageGearbox_in.csv --hold 0.001`: the library's own time stepping",
 )
 
-MODELS = [GEARBOX]
+
+def drive_reference(model, in_csv, work, cli):
+    """`drive-simulate`: the drive crate's motor model (drive/src/motor.rs) stepped directly,
+    every parameter at its default (= the FMU's start values), driven by the same input file
+    held per StepSize; outputs recorded at every communication point."""
+    out = work / f"{model.name}_cli.csv"
+    subprocess.run([str(cli), "--inputs", str(in_csv), "--start", repr(model.start_s),
+                    "--stop", repr(model.stop_s), "--step", repr(model.step_s), "--csv", str(out)],
+                   check=True, stdout=subprocess.DEVNULL)
+    return read_columns(out)
+
+
+def drive_inputs(t, setpoint, speed):
+    return (t, {"speed.setpoint": setpoint, "shaft.speed": speed})
+
+
+SPEED_300_RPM = 300.0 * math.pi / 30.0  # rad/s
+
+DRIVE = Model(
+    name="DcMotorDrive",
+    default_fmu=TARGET / "fmu" / "DcMotorDrive.fmu",
+    # The speed the drive would see at the gearbox input during a run-up and a slow-down: the
+    # set-point jumps to 500 rpm between 0.050 and 0.051 s, the shaft follows by a ramp
+    # (0.1-0.5 s); the set-point jumps down to 300 rpm between 0.700 and 0.701 s, the shaft
+    # follows (0.75-0.95 s). The jumps are ramps inside one communication step (1 ms), not
+    # steps (two rows at one time): a master samples 0 before and the new value after them
+    # whatever its event handling (FMPy would insert a communication point at a step's time,
+    # as the FMU can handle variable communication steps, where another master holds).
+    inputs=[drive_inputs(0.0, 0.0, 0.0), drive_inputs(0.0502, 0.0, 0.0),
+            drive_inputs(0.0508, SPEED_500_RPM, 0.0), drive_inputs(0.1, SPEED_500_RPM, 0.0),
+            drive_inputs(0.5, SPEED_500_RPM, SPEED_500_RPM),
+            drive_inputs(0.7002, SPEED_500_RPM, SPEED_500_RPM),
+            drive_inputs(0.7008, SPEED_300_RPM, SPEED_500_RPM),
+            drive_inputs(0.75, SPEED_300_RPM, SPEED_500_RPM),
+            drive_inputs(0.95, SPEED_300_RPM, SPEED_300_RPM),
+            drive_inputs(1.0, SPEED_300_RPM, SPEED_300_RPM)],
+    outputs={"shaft.torque": "shaft_torque_n_m",
+             "motor.current": "current_a",
+             "motor.voltage": "voltage_v",
+             "control.torqueReference": "torque_reference_n_m",
+             "control.speedError": "speed_error_rad_s",
+             "energy.electrical": "electrical_energy_j",
+             "energy.shaft": "shaft_energy_j",
+             "energy.copperLoss": "copper_loss_j",
+             "energy.viscousLoss": "viscous_loss_j"},
+    start_s=0.0, stop_s=1.0, step_s=1e-3,
+    reference=drive_reference,
+    summary="The DC motor drive (PI speed controller with torque limit and anti-windup, "
+            "current loop with supply-voltage limit; every parameter at its default: 0.2 Ohm, "
+            "0.5 mH, 0.5 N m/A, 48 V, K_p = 1 N m s/rad, K_i = 20 N m/rad, 30 N m limit) "
+            "driven by the shaft speed it would see at the gearbox input: the set-point jumps "
+            "from 0 to 500 rpm (a ramp from 0.0502 to 0.0508 s, inside one communication step) "
+            "while the shaft is at rest, the shaft speed ramps to 500 rpm (0.1-0.5 s); the "
+            "set-point jumps down to 300 rpm (0.7002-0.7008 s) and the shaft follows "
+            "(0.75-0.95 s), to 1 s. The run passes through the torque limit with anti-windup "
+            "(the run-up) and regenerative braking (negative torque and current, the "
+            "slow-down). Outputs: shaft torque, armature current "
+            "and voltage, the torque reference, the speed error and the four energies.",
+    cli_name="drive-simulate",
+    stepping="the FMU splits every communication step into sub-steps of at most 1e-5 s, each "
+             "exact for its regime, and accepts any communication step",
+    reference_note="`drive-simulate --inputs DcMotorDrive_in.csv --step 0.001` (the drive "
+                   "crate's motor model stepped directly)",
+)
+
+MODELS = [GEARBOX, DRIVE]
 
 
 def model_description(fmu):
@@ -161,7 +241,7 @@ def write_opt(model, path):
                 f"StepSize, {fmt(model.step_s)}\nRelTol, 0.0001\n")
 
 
-def write_readme(model, path, tool, version, cli):
+def write_readme(model, path, tool, version):
     inputs = ", ".join(model.inputs[0][1])
     outputs = ", ".join(model.outputs)
     text = f"""# {model.name}
@@ -174,11 +254,10 @@ Exported by {tool} {version} (FMI {FMI_VERSION} Co-Simulation, {PLATFORM}).
   step): {inputs}.
 - Outputs (`{model.name}_ref.csv`): {outputs}.
 - Settings (`{model.name}_ref.opt`): {model.start_s} to {model.stop_s} s, communication step
-  {model.step_s} s (the FMU integrates internally with Newmark steps of 1e-5 s and accepts any
-  communication step); parameters at their start values.
-- Reference: computed by {tool}'s own time stepping, not through the FMI interface
-  (`{pathlib.Path(str(cli)).name} simulate` with the same input file sampled at every
-  communication point and held over the step, as an FMI master applies it).
+  {model.step_s} s ({model.stepping}); parameters at their start values.
+- Reference: computed without the FMI interface, {model.reference_note}, with the same input
+  file sampled at every communication point and held over the step, as an FMI master applies
+  it.
 - Check: `fmpy.simulate_fmu` with the input file and these settings, then
   `fmpy.util.validate_result` against the reference: no variable rejected.
 
@@ -208,16 +287,28 @@ OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE SO
 """
 
 
-def generate(out, fmus=None, cli=None, models=None):
+CLI_ENV = {"gearbox": "GEARBOX_CLI", "drive-simulate": "DRIVE_CLI"}
+
+
+def find_cli(name, clis):
+    """The executable `name`: clis[name], else its environment variable (CLI_ENV), else
+    <target>/release/<name>, else <target>/debug/<name>."""
+    given = clis.get(name) or os.environ.get(CLI_ENV.get(name, ""))
+    if given:
+        return pathlib.Path(given)
+    candidates = [TARGET / "release" / name, TARGET / "debug" / name]
+    return next((p for p in candidates if p.exists()), candidates[0])
+
+
+def generate(out, fmus=None, cli=None, models=None, clis=None):
     """Writes the package into `out` and returns {model name: its directory}. `fmus` overrides
-    FMU paths by model name; `cli` is the gearbox CLI (default: GEARBOX_CLI, else
-    <target>/release/gearbox, else <target>/debug/gearbox)."""
+    FMU paths by model name; `clis` the reference executables by name ("gearbox",
+    "drive-simulate"), `cli` is short for clis["gearbox"] (defaults: see find_cli)."""
     out = pathlib.Path(out)
     fmus = fmus or {}
-    if cli is None:
-        cli = os.environ.get("GEARBOX_CLI") or next(
-            (p for p in [TARGET / "release" / "gearbox", TARGET / "debug" / "gearbox"] if p.exists()),
-            TARGET / "release" / "gearbox")
+    clis = dict(clis or {})
+    if cli is not None:
+        clis["gearbox"] = cli
     dirs = {}
     for model in models or MODELS:
         fmu = pathlib.Path(fmus.get(model.name, model.default_fmu))
@@ -236,10 +327,13 @@ def generate(out, fmus=None, cli=None, models=None):
         shutil.copyfile(fmu, d / f"{model.name}.fmu")
         write_in_csv(model, d / f"{model.name}_in.csv", variables)
         with tempfile.TemporaryDirectory() as work:
-            table = model.reference(model, d / f"{model.name}_in.csv", pathlib.Path(work), cli)
+            exe = find_cli(model.cli_name, clis)
+            if not exe.is_file():
+                raise FileNotFoundError(f"{model.name}: reference tool {exe} missing (build it first)")
+            table = model.reference(model, d / f"{model.name}_in.csv", pathlib.Path(work), exe)
         write_ref_csv(model, d / f"{model.name}_ref.csv", table, variables)
         write_opt(model, d / f"{model.name}_ref.opt")
-        write_readme(model, d / "README.md", tool, version, cli)
+        write_readme(model, d / "README.md", tool, version)
         (d / "LICENSE.txt").write_text(LICENSE)
         dirs[model.name] = d
     return dirs
@@ -253,6 +347,8 @@ def main(argv=None):
     p.add_argument("--fmu", action="append", default=[], metavar="NAME=PATH",
                    help="FMU of model NAME (default: <target>/fmu/NAME.fmu); repeatable")
     p.add_argument("--cli", help="gearbox CLI for the reference (default: <target>/release/gearbox)")
+    p.add_argument("--drive-cli", help="drive-simulate for the drive's reference "
+                                       "(default: <target>/release/drive-simulate)")
     a = p.parse_args(argv)
     fmus = {}
     for item in a.fmu:
@@ -261,7 +357,8 @@ def main(argv=None):
             p.error(f"--fmu {item!r}: must be NAME=PATH with NAME one of {[m.name for m in MODELS]}")
         fmus[name] = path
     try:
-        dirs = generate(a.out, fmus, a.cli)
+        clis = {"drive-simulate": a.drive_cli} if a.drive_cli else {}
+        dirs = generate(a.out, fmus, a.cli, clis=clis)
     except (OSError, ValueError, subprocess.CalledProcessError) as e:
         print(f"cross_check: {e}", file=sys.stderr)
         return 2

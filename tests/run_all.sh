@@ -12,7 +12,7 @@ target_dir="$(cargo metadata --format-version 1 --no-deps \
 # The FMU, packed from this profile's cdylib (the same code as the release one that
 # build/fmu.sh packs, without a second optimised build of the whole crate).
 cargo build --lib --bin package-fmu --bin gearbox 2>&1
-cargo build -p dc-motor-drive --lib --bin package-drive-fmu 2>&1
+cargo build -p dc-motor-drive --lib --bin package-drive-fmu --bin drive-simulate 2>&1
 fmu="$target_dir/fmu/TwoStageGearbox.fmu"
 drive_fmu="$target_dir/fmu/DcMotorDrive.fmu"
 "$target_dir/debug/package-fmu" --lib "$target_dir/debug/libgearbox.so" --out "$fmu"
@@ -25,7 +25,7 @@ DRIVE_FMU="$drive_fmu" cargo test -p fmi2 -p dc-motor-drive --all-targets 2>&1
 bash tests/python/venv.sh
 set +e
 GEARBOX_FMU="$fmu" DRIVE_FMU="$drive_fmu" GEARBOX_CLI="$target_dir/debug/gearbox" \
-    .venv/bin/python -m pytest tests/python -q -p no:cacheprovider
+    DRIVE_CLI="$target_dir/debug/drive-simulate" .venv/bin/python -m pytest tests/python -q -p no:cacheprovider
 rc=$?
 set -e
 if [ "$rc" -eq 5 ]; then

@@ -4,6 +4,8 @@
 //! ```text
 //! motor.rs        the physics: DC motor, speed PI with anti-windup and torque limit, current
 //!                 loop with supply-voltage limit; exact sub-steps; energies
+//! schedule.rs     input signals over time from an input CSV (interpolated, steps)
+//! simulate.rs     the run as a master runs the FMU, without FMI (`drive-simulate`)
 //! table.rs        the one variable table (value references, XML, docs, README)
 //! fmu.rs          DriveFmu: parameters -> Params at initialisation, do_step, FMU-state bytes
 //! description.rs  modelDescription.xml, documentation/index.html, README table
@@ -18,4 +20,6 @@ pub mod description;
 pub mod exports;
 pub mod fmu;
 pub mod motor;
+pub mod schedule;
+pub mod simulate;
 pub mod table;

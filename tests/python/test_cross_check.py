@@ -1,8 +1,9 @@
 """The FMI cross-check package (build/cross_check.py): generated for every model, its layout
 and CSV rules (rules 4.1, appendix B), and the FMPy re-simulation of each model with its input
 file and settings checked against the reference with fmpy.util.validate_result. The
-reference comes from the gearbox CLI, not from the FMI interface; a wrong reference or a
-re-simulation that ignores the input file is rejected.
+references come from the gearbox CLI and the drive crate's drive-simulate (DRIVE_CLI, else
+<target>/debug/drive-simulate), not from the FMI interface; a wrong reference or a
+re-simulation that ignores an input is rejected, for every model.
 
 A variable is rejected as in FMPy's cross-check (fmpy.cross_check.validate_result, which
 writes the `passed` / `failed` files): more than 10% of its samples outside the tube that
@@ -12,6 +13,7 @@ tube's resolution, so a few samples fall outside even for a result equal to the 
 (at most 2.4%, stage 1 mesh force); the limit and a perturbation that must be rejected are
 tested below."""
 import math
+import os
 import pathlib
 import re
 import sys
@@ -36,9 +38,21 @@ NUMBER = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
 
 
 @pytest.fixture(scope="session")
-def package(fmu_path, cli_path, tmp_path_factory):
+def drive_cli_path():
+    p = pathlib.Path(os.environ.get("DRIVE_CLI", cross_check.TARGET / "debug" / "drive-simulate"))
+    assert p.exists(), f"{p} missing: cargo build -p dc-motor-drive --bin drive-simulate"
+    return str(p)
+
+
+@pytest.fixture(scope="session")
+def package(fmu_path, drive_fmu_path, cli_path, drive_cli_path, tmp_path_factory):
     out = tmp_path_factory.mktemp("cross-check")
-    return cross_check.generate(out, fmus={"TwoStageGearbox": fmu_path}, cli=cli_path)
+    return cross_check.generate(out, fmus={"TwoStageGearbox": fmu_path, "DcMotorDrive": drive_fmu_path},
+                                clis={"gearbox": cli_path, "drive-simulate": drive_cli_path})
+
+
+def test_every_model_is_in_the_package(package):
+    assert sorted(package) == sorted(["TwoStageGearbox", "DcMotorDrive"])
 
 
 def resimulate(d, name, input_file=None):
@@ -124,23 +138,44 @@ def test_fmpy_resimulation_matches_the_reference(package, name):
         np.testing.assert_allclose(result[n], ref[n], rtol=0, atol=1e-6 * scale + 1e-6, err_msg=n)
 
 
-def test_a_wrong_reference_is_rejected(package):
+# Per model: the variable a perturbed reference moves, the input a wrong re-simulation holds
+# constant (column of <name>_in.csv), that constant, and variables that must then be rejected.
+TEETH = {
+    # the load-torque ramp ignored (constant 100 N m)
+    "TwoStageGearbox": ("stage2.meshForce", "output.loadTorque", "100.0",
+                        {"stage1.meshForce", "stage2.meshForce"}),
+    # the shaft speed ignored (shaft at rest): no back-emf, the speed error never closes
+    "DcMotorDrive": ("shaft.torque", "shaft.speed", "0.0",
+                     {"shaft.torque", "motor.voltage", "control.speedError", "energy.shaft"}),
+}
+
+
+def test_every_model_has_teeth():
+    assert sorted(TEETH) == sorted(NAMES)
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_a_wrong_reference_is_rejected(package, name):
     """The check has teeth: a reference that is 20% of its range off on one variable, and a
-    re-simulation that ignores the load-torque ramp (constant 100 N m), fail."""
-    name = "TwoStageGearbox"
+    re-simulation that ignores one input (held at a constant), fail."""
+    n, column, constant_value, must_fail = TEETH[name]
     d = package[name]
     result, ref, opt = resimulate(d, name)
     off = ref.copy()
-    n = "stage2.meshForce"
     off[n] = off[n] + 0.2 * np.ptp(off[n])
     assert validate_result(result, off, stop_time=opt["StopTime"]) > REJECT
     assert cross_check_result(result, off, t_start=opt["StartTime"], t_stop=opt["StopTime"]) is not None
     assert rejected(result, off) == [n]
 
-    constant = d.parent / "constant_in.csv"
+    constant = d.parent / f"{name}_constant_in.csv"
     text = (d / f"{name}_in.csv").read_text().splitlines()
-    rows = [text[0]] + [",".join(line.split(",")[:-1] + ["100.0"]) for line in text[1:]]
+    j = text[0].split(",").index(f'"{column}"')
+    rows = [text[0]]
+    for line in text[1:]:
+        cells = line.split(",")
+        cells[j] = constant_value
+        rows.append(",".join(cells))
     constant.write_text("\n".join(rows) + "\n")
     wrong, _, _ = resimulate(d, name, input_file=constant)
     bad = rejected(wrong, ref)
-    assert {"stage1.meshForce", "stage2.meshForce"} <= set(bad), outliers(wrong, ref)
+    assert must_fail <= set(bad), outliers(wrong, ref)
