@@ -176,7 +176,7 @@ DRIVE = Model(
     cli_name="drive-simulate",
     stepping="the FMU splits every communication step into sub-steps of at most 1e-5 s, each "
              "exact for its regime, and accepts any communication step",
-    reference_note="`drive-simulate --inputs DcMotorDrive_in.csv --step 0.001` (the drive "
+    reference_note="`drive-simulate --inputs DcMotorDrive_in.csv --start 0 --stop 1 --step 0.001` (the drive "
                    "crate's motor model stepped directly)",
 )
 
