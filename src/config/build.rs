@@ -14,6 +14,10 @@ use crate::model::system::Torque;
 use crate::model::{BearingSpec, GearSpec, LumpedInertia, MeshSpec, NodeRef, ShaftSpec, System};
 use std::f64::consts::PI;
 
+/// Largest element count per shaft: the system matrices are dense, so 3 x 200 elements with
+/// the Timoshenko element's 5 DOF per node (3 015 DOF) already take 70 MB per matrix.
+pub const MAX_SHAFT_ELEMENTS: usize = 200;
+
 /// Shaft keys in system order.
 pub const SHAFTS: [&str; 3] = ["input", "intermediate", "output"];
 /// Gear keys in system order, with the shaft each sits on.
@@ -204,7 +208,13 @@ impl Config {
                 let z = self.gear_by_index(STAGES[i].1).teeth;
                 MeshStiffness::Table(
                     TableStiffness::from_csv_file(std::path::Path::new(&st.table_file), Some(z))
-                        .map_err(wrap)?,
+                        .map_err(|e| {
+                            Error::invalid(
+                                format!("{ctx}.table_file"),
+                                format!("{:?}", st.table_file),
+                                format!("the stiffness table is not usable: {e}"),
+                            )
+                        })?,
                 )
             }
         })
@@ -298,11 +308,13 @@ impl Config {
             let sh = self.shaft_by_index(i);
             positive(&format!("shaft.{name}.length_m"), sh.length_m)?;
             positive(&format!("shaft.{name}.radius_m"), sh.radius_m)?;
-            if sh.elements == 0 || sh.elements > 10_000 {
+            if sh.elements == 0 || sh.elements > MAX_SHAFT_ELEMENTS {
                 return Err(Error::invalid(
                     format!("shaft.{name}.elements"),
                     sh.elements,
-                    "must be in 1..=10000",
+                    format!(
+                        "must be in 1..={MAX_SHAFT_ELEMENTS} (the matrices are dense: more elements would need gigabytes)"
+                    ),
                 ));
             }
             for b in sh.bearing_nodes {
@@ -398,11 +410,22 @@ impl Config {
                     "must be finite and >= 1",
                 ));
             }
+            if !(st.contact_ratio.is_finite() && st.contact_ratio >= 0.0) {
+                return Err(Error::invalid(
+                    format!("mesh.{name}.contact_ratio"),
+                    st.contact_ratio,
+                    "must be 0 (from the gear geometry) or in [1, 2)",
+                ));
+            }
             let geo = self.stage_geometry(i)?;
             if !(geo.contact_ratio >= 1.0 && geo.contact_ratio < 2.0) {
                 return Err(Error::invalid(
                     format!("mesh.{name}.contact_ratio"),
-                    format!("{:.4} (from the gear geometry)", geo.contact_ratio),
+                    if st.contact_ratio > 0.0 {
+                        format!("{}", st.contact_ratio)
+                    } else {
+                        format!("{:.4} (from the gear geometry)", geo.contact_ratio)
+                    },
                     "contact ratio must be in [1, 2) for a spur pair with one or two tooth pairs in contact",
                 ));
             }

@@ -31,6 +31,14 @@ use crate::solve::statics;
 use faer::Mat;
 use std::f64::consts::PI;
 
+/// Smallest accepted Newmark time step `simulation.time_step_s` (s).
+pub const MIN_TIME_STEP_S: f64 = 1e-8;
+/// A mesh deflection beyond this (m) means the integration diverged ([`Simulation::check_state`]):
+/// the teeth are a few millimetres high.
+pub const ABSURD_MESH_DEFLECTION_M: f64 = 0.1;
+/// Largest accepted Newmark time step `simulation.time_step_s` (s).
+pub const MAX_TIME_STEP_S: f64 = 1e-2;
+
 /// Everything a master or a report reads after a step (fixed size, no allocation).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Outputs {
@@ -325,6 +333,29 @@ impl Simulation {
                 ))
             }
             _ => {}
+        }
+        if !(sim.time_step_s.is_finite()
+            && (MIN_TIME_STEP_S..=MAX_TIME_STEP_S).contains(&sim.time_step_s))
+        {
+            return Err(Error::invalid(
+                "simulation.time_step_s",
+                sim.time_step_s,
+                format!("must be in [{MIN_TIME_STEP_S:e}, {MAX_TIME_STEP_S:e}] s (below, one millisecond takes over 1e5 steps; above, the mesh period of ~1 ms is not resolved)"),
+            ));
+        }
+        if !(sim.newmark_beta.is_finite() && sim.newmark_beta > 0.0 && sim.newmark_beta <= 0.5) {
+            return Err(Error::invalid(
+                "simulation.newmark_beta",
+                sim.newmark_beta,
+                "must be in (0, 0.5] (0.25 = average acceleration, unconditionally stable)",
+            ));
+        }
+        if !(sim.newmark_gamma.is_finite() && sim.newmark_gamma >= 0.5) {
+            return Err(Error::invalid(
+                "simulation.newmark_gamma",
+                sim.newmark_gamma,
+                "must be finite and >= 0.5 (below, the scheme is unstable)",
+            ));
         }
         let params = NewmarkParams::new(sim.newmark_beta, sim.newmark_gamma, sim.time_step_s)
             .map_err(|e| Error::invalid("simulation", "newmark", e.to_string()))?;
@@ -833,6 +864,59 @@ impl Simulation {
         self.update_base_load();
     }
 
+    /// Checks the state at a communication point (not per internal step): every displacement,
+    /// velocity and acceleration finite, every output finite, and each mesh deflection below
+    /// [`ABSURD_MESH_DEFLECTION_M`]. `Err` names the first offending quantity, its value and the
+    /// time: the integration diverged (e.g. `simulation.newmark_beta` < 1/4 with a time step
+    /// beyond the stability limit) or the model is singular (no mass to hold a DOF).
+    pub fn check_state(&self) -> Result<()> {
+        let t = self.stepper.time();
+        let bad = |what: String, x: f64, rule: &str| {
+            Err(Error::Numerical(format!(
+                "{what} = {x:e} at t = {t} s: {rule} (the integration diverged or the model is singular; check simulation.time_step_s, simulation.newmark_beta and the masses)"
+            )))
+        };
+        for (name, unit, xs) in [
+            ("displacement", "m or rad", self.stepper.q()),
+            ("velocity", "m/s or rad/s", self.stepper.v()),
+            ("acceleration", "m/s^2 or rad/s^2", self.stepper.a()),
+        ] {
+            if let Some((i, &x)) = xs.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+                return bad(
+                    format!("{name} of reduced DOF {i} ({unit})"),
+                    x,
+                    "not finite",
+                );
+            }
+        }
+        let o = &self.out;
+        let outputs = o
+            .mesh_force_n
+            .iter()
+            .chain(&o.transmission_error_m)
+            .chain(&o.mesh_stiffness_n_per_m)
+            .chain(o.bearing_force_n.iter().flatten())
+            .chain(o.bearing_acceleration_m_s2.iter().flatten())
+            .chain(&o.shaft_speed_rad_s)
+            .chain(&o.shaft_angle_rad)
+            .chain([&o.input_torque_n_m]);
+        if let Some(&x) = outputs.clone().find(|x| !x.is_finite()) {
+            return bad("an output".into(), x, "not finite");
+        }
+        for (i, &d) in o.transmission_error_m.iter().enumerate() {
+            if d.abs() > ABSURD_MESH_DEFLECTION_M {
+                return bad(
+                    format!("mesh deflection of stage {} (m)", i + 1),
+                    d,
+                    &format!(
+                        "|deflection| > {ABSURD_MESH_DEFLECTION_M} m is absurd for gear teeth"
+                    ),
+                );
+            }
+        }
+        Ok(())
+    }
+
     /// Current time (s).
     pub fn time(&self) -> f64 {
         self.stepper.time()
@@ -917,6 +1001,16 @@ impl Simulation {
         let f = |k: usize| f64::from_le_bytes(word(k));
         let u = |k: usize| u64::from_le_bytes(word(k));
         let vec_at = |k: usize| -> Vec<f64> { (0..n).map(|i| f(k + i)).collect() };
+        if let Some(k) = (1..7).chain(11..11 + 3 * n).find(|&k| !f(k).is_finite()) {
+            return Err(bad(&format!("value {k} is not finite ({})", f(k))));
+        }
+        if f(2) != self.dt {
+            return Err(bad(&format!(
+                "time step {} s differs from this model's {} s",
+                f(2),
+                self.dt
+            )));
+        }
         let snap = StepperSnapshot {
             epoch_time: f(1),
             dt: f(2),
@@ -936,6 +1030,6 @@ impl Simulation {
         self.in_contact = [u(9) != 0, u(10) != 0];
         self.update_base_load();
         self.compute_outputs();
-        Ok(())
+        self.check_state()
     }
 }

@@ -81,6 +81,10 @@ struct Run {
     init: InitialInputs,
     config: Config,
     sim: Simulation,
+    /// Outputs at the last communication point that passed [`Simulation::check_state`].
+    last_good: Outputs,
+    /// After a failed step: the outputs reported from then on (`last_good` at the failure).
+    failed: Option<Outputs>,
 }
 
 /// The gearbox FMU model.
@@ -115,10 +119,33 @@ pub fn var_for_key(key: &str) -> Option<&'static Var> {
     })
 }
 
+/// The table entry bound to configuration key `key` given the current `values`: for an array
+/// key, the one element changed from its start value when there is exactly one.
+fn var_for_key_in(key: &str, values: &[Value]) -> Option<&'static Var> {
+    let bound: Vec<(usize, &'static Var)> = VARS
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| matches!(v.bind, Bind::ConfigArray(k, _) if k == key))
+        .collect();
+    let changed: Vec<&'static Var> = bound
+        .iter()
+        .filter(|(i, v)| {
+            values
+                .get(*i)
+                .is_some_and(|x| !x.same_bits(&start_value(&v.spec)))
+        })
+        .map(|(_, v)| *v)
+        .collect();
+    match changed.as_slice() {
+        [one] => Some(one),
+        _ => var_for_key(key),
+    }
+}
+
 /// A library error as a model error that names the FMU variable, its value and the rule.
-fn model_error(e: Error, what: &str) -> ModelError {
+fn model_error(e: Error, what: &str, values: &[Value]) -> ModelError {
     match e {
-        Error::InvalidParameter { key, value, rule } => match var_for_key(&key) {
+        Error::InvalidParameter { key, value, rule } => match var_for_key_in(&key, values) {
             Some(v) => ModelError::invalid_value(
                 v.spec.name,
                 value,
@@ -234,9 +261,19 @@ pub fn build_config(
             .take(len)
             .map(|(_, _, v)| v.to_string())
             .collect();
+        // name the element that was changed from its start value, if only one was
+        let changed: Vec<&'static Var> = sorted
+            .iter()
+            .filter(|(_, var, v)| !v.same_bits(&start_value(&var.spec)))
+            .map(|(_, var, _)| *var)
+            .collect();
+        let named = match changed.as_slice() {
+            [one] => one,
+            _ => sorted[0].1,
+        };
         sets.push((
             format!("{key}=[{}]", parts.join(", ")),
-            sorted[0].1,
+            named,
             format!("[{}]", shown.join(", ")),
         ));
     }
@@ -289,6 +326,13 @@ pub fn build_config(
         .iter()
         .find(|v| v.bind == Bind::Input(Input::LoadTorque))
         .expect("in the table");
+    if !(init.speed.is_finite() && init.speed >= 0.0) {
+        return Err(ModelError::invalid_value(
+            speed_var.spec.name,
+            init.speed,
+            "must be finite and >= 0 rad/s at fmi2ExitInitializationMode (the static start solution runs at this nominal speed)",
+        ));
+    }
     sets.push((
         format!(
             "load.input_speed_rpm={:?}",
@@ -315,7 +359,7 @@ pub fn build_config(
                 return ModelError::invalid_value(var.spec.name, shown, &rule);
             }
         }
-        model_error(e, "configuration not built")
+        model_error(e, "configuration not built", values)
     })
 }
 
@@ -339,16 +383,31 @@ impl GearboxFmu {
 
     fn start_run(&self, init: InitialInputs) -> Result<Run, ModelError> {
         let config = build_config(&self.values, init, self.resources.as_deref())?;
-        let gearbox = Gearbox::new(&config).map_err(|e| model_error(e, "gearbox not built"))?;
-        let sim = Simulation::new(&gearbox).map_err(|e| model_error(e, "simulation not built"))?;
-        let mut run = Run { init, config, sim };
+        let gearbox =
+            Gearbox::new(&config).map_err(|e| model_error(e, "gearbox not built", &self.values))?;
+        let sim = Simulation::new(&gearbox)
+            .map_err(|e| model_error(e, "simulation not built", &self.values))?;
+        let last_good = *sim.outputs();
+        let mut run = Run {
+            init,
+            config,
+            sim,
+            last_good,
+            failed: None,
+        };
         run.apply_inputs(&self.values);
+        run.sim.check_state().map_err(|e| {
+            ModelError::new(format!(
+                "the initial (static) state is not usable, the model is singular or ill-conditioned: {e}"
+            ))
+        })?;
+        run.last_good = *run.sim.outputs();
         Ok(run)
     }
 
     fn output(&self, o: Output) -> f64 {
         let Some(run) = &self.run else { return 0.0 };
-        let out = run.sim.outputs();
+        let out = run.failed.as_ref().unwrap_or(run.sim.outputs());
         match o {
             Output::MeshForce(i) => out.mesh_force_n[i],
             Output::TransmissionError(i) => out.transmission_error_m[i],
@@ -557,12 +616,16 @@ impl CoSimModel for GearboxFmu {
             .as_mut()
             .ok_or_else(|| ModelError::new("no simulation (not initialised)"))?;
         run.apply_inputs(&self.values);
-        run.sim.advance(h).map_err(|e| {
-            ModelError::new(format!(
-                "gearbox simulation failed at t = {} s: {e}",
-                run.sim.time()
-            ))
-        })
+        let result = run.sim.advance(h).and_then(|()| run.sim.check_state());
+        if let Err(e) = result {
+            let message = format!("gearbox simulation failed at t = {} s: {e}", run.sim.time());
+            // The outputs stay those of the last communication point (finite), not the
+            // diverged ones: the instance is in state Error and only reset or freed from here.
+            run.failed = Some(run.last_good);
+            return Err(ModelError::new(message));
+        }
+        run.last_good = *run.sim.outputs();
+        Ok(())
     }
 
     fn save_state(&self) -> Vec<u8> {
@@ -635,6 +698,8 @@ impl CoSimModel for GearboxFmu {
                 run.sim
                     .restore_state(sim_bytes)
                     .map_err(|e| ModelError::new(format!("simulation state not restored: {e}")))?;
+                run.last_good = *run.sim.outputs();
+                run.failed = None;
                 Ok(run)
             })();
             match outcome {
@@ -691,7 +756,7 @@ mod tests {
         let i = table::by_name("shaft.input.length").unwrap().spec.vr as usize;
         v[i] = Value::Real(-1.0);
         let c = build_config(&v, init(), None).unwrap();
-        let e = model_error(Gearbox::new(&c).unwrap_err(), "x").to_string();
+        let e = model_error(Gearbox::new(&c).unwrap_err(), "x", &v).to_string();
         assert!(
             e.starts_with("shaft.input.length = -1") && e.contains("shaft.input.length_m"),
             "{e}"

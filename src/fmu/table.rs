@@ -231,7 +231,7 @@ macro_rules! shaft {
                 concat!("Number of equal finite elements of the ", $what, " shaft"),
             )
             .min(1.0)
-            .max(10000.0),
+            .max(crate::config::build::MAX_SHAFT_ELEMENTS as f64),
             count_at(
                 concat!("shaft.", $s, ".bearingNode[1]"),
                 concat!("shaft.", $s, ".bearing_nodes"),
