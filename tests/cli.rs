@@ -163,3 +163,119 @@ fn simulate_writes_csv_and_plots() {
     assert!(svg.starts_with("<svg") && svg.contains("f_m1"));
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// Malformed or inconsistent configuration files: one line on stderr with the key (where
+/// there is one) and the line of the file, exit code 2, no panic, nothing on stdout.
+#[test]
+fn malformed_config_files_name_key_and_line_without_a_panic() {
+    let dir = std::env::temp_dir().join(format!("gearbox-cli-cfg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // (what, file text, needles in the message)
+    let cases: [(&str, &str, &[&str]); 14] = [
+        (
+            "syntax error",
+            "[shaft]\nformulation = \"paper\"\n[gear\nmodule_m = 1e-3\n",
+            &["line 3"],
+        ),
+        (
+            "unterminated string",
+            "[shaft]\nformulation = \"paper\n",
+            &["line 2"],
+        ),
+        (
+            "duplicate key",
+            "[gear]\nmodule_m = 1e-3\nmodule_m = 2e-3\n",
+            &["line 3", "module_m"],
+        ),
+        (
+            "wrong type",
+            "[shaft.input]\nlength_m = \"long\"\n",
+            &["shaft.input.length_m", "line 2", "expected a number"],
+        ),
+        (
+            "wrong type (table for a value)",
+            "[gear]\n[gear.module_m]\nx = 1\n",
+            &["gear.module_m"],
+        ),
+        (
+            "unknown key",
+            "[shaft.input]\nradius_m = 0.0125\nlenght_m = 0.1\n",
+            &["shaft.input.lenght_m", "line 3", "unknown key"],
+        ),
+        (
+            "unknown section",
+            "[shafts]\nlength_m = 0.1\n",
+            &["shafts", "unknown key"],
+        ),
+        (
+            "unknown choice",
+            "[shaft]\nformulation = \"euler\"\n",
+            &["euler", "shaft.formulation"],
+        ),
+        (
+            "out of range",
+            "# comment\n[shaft.input]\nlength_m = -1\n",
+            &["shaft.input.length_m = -1", "> 0", "line 3"],
+        ),
+        (
+            "zero mass",
+            "[gear.pinion1]\nmass_kg = 0\n",
+            &["gear.pinion1.mass_kg = 0", "line 2"],
+        ),
+        (
+            "gear node beyond its shaft",
+            "[gear.pinion1]\n\nnode = 20\n",
+            &["gear.pinion1.node = 20", "outside its shaft", "line 3"],
+        ),
+        (
+            "bearing node beyond its shaft",
+            "[shaft.output]\nelements = 9\nbearing_nodes = [1, 11]\n",
+            &["shaft.output.bearing_nodes", "outside its shaft", "line 3"],
+        ),
+        (
+            "inconsistent bearing diameters",
+            "[bearing]\nball_diameter_m = 0.04\npitch_diameter_m = 0.03\n",
+            &["bearing.ball_diameter_m = 0.04", "pitch_diameter", "line 2"],
+        ),
+        (
+            "too many elements",
+            "[shaft.input]\nelements = 5000\n",
+            &["shaft.input.elements = 5000", "1..=200", "line 2"],
+        ),
+    ];
+    for (i, (what, text, needles)) in cases.iter().enumerate() {
+        let path = dir.join(format!("case{i}.toml"));
+        std::fs::write(&path, text).unwrap();
+        let p = path.to_str().unwrap();
+        for cmd in ["static", "config"] {
+            let (code, out, err) = gearbox(&[cmd, "--config", p]);
+            assert_eq!(code, 2, "{what} ({cmd}): exit code; stderr {err}");
+            assert!(out.is_empty(), "{what} ({cmd}): stdout {out}");
+            assert_eq!(err.lines().count(), 1, "{what} ({cmd}): {err}");
+            assert!(
+                !err.contains("panicked") && !err.contains("RUST_BACKTRACE"),
+                "{what}: {err}"
+            );
+            assert!(err.starts_with("gearbox: "), "{what}: {err}");
+            for n in *needles {
+                assert!(err.contains(n), "{what} ({cmd}): lacks {n:?}: {err}");
+            }
+        }
+    }
+    // a --set overriding the file's value is not blamed on the file's line
+    let path = dir.join("override.toml");
+    std::fs::write(&path, "[shaft.input]\nlength_m = 0.2\n").unwrap();
+    let (code, _, err) = gearbox(&[
+        "static",
+        "--config",
+        path.to_str().unwrap(),
+        "--set",
+        "shaft.input.length_m=-2",
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("shaft.input.length_m = -2") && !err.contains("line"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

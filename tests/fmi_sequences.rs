@@ -138,3 +138,53 @@ fn the_generator_covers_every_call_and_the_driver_steps() {
         "both initialisations and all steps succeeded"
     );
 }
+
+/// Writes the seed corpora of the fuzz targets `fmu_state` (real serialised states taken in
+/// Instantiated, after initialisation and after steps, each as given and as a "sealed"
+/// body) and `config_toml` (the complete default configuration) into `fuzz/seeds/`.
+/// Run by hand: `cargo test --test fmi_sequences write_fuzz_seeds -- --ignored`.
+#[test]
+#[ignore]
+fn write_fuzz_seeds() {
+    use gearbox::fmu::exports::*;
+    use std::ptr;
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/seeds");
+    std::fs::create_dir_all(dir.join("fmu_state")).unwrap();
+    std::fs::create_dir_all(dir.join("config_toml")).unwrap();
+    let mut d = Driver::new();
+    let c = d.component();
+    let mut n = 0;
+    let mut save = |tag: &str| {
+        let mut s = ptr::null_mut();
+        let mut size = 0usize;
+        unsafe {
+            assert_eq!(fmi2GetFMUstate(c, &mut s), gearbox::fmi::types::Status::OK);
+            fmi2SerializedFMUstateSize(c, s, &mut size);
+            let mut buf = vec![0u8; size];
+            fmi2SerializeFMUstate(c, s, buf.as_mut_ptr().cast(), size);
+            fmi2FreeFMUstate(c, &mut s);
+            for mode in [0u8, 1] {
+                let mut f = vec![mode];
+                f.extend_from_slice(&buf);
+                std::fs::write(dir.join(format!("fmu_state/{tag}_raw{mode}")), &f).unwrap();
+            }
+            let mut f = vec![3u8];
+            f.extend_from_slice(&buf[..buf.len() - 8]);
+            std::fs::write(dir.join(format!("fmu_state/{tag}_sealed")), &f).unwrap();
+        }
+        n += 1;
+    };
+    save("instantiated");
+    d.apply(&Op::EnterInit).unwrap();
+    d.apply(&Op::ExitInit).unwrap();
+    save("initialised");
+    d.apply(&Op::DoStep {
+        t: fmi_driver::TimeArg::Exact,
+        h: 1e-4,
+    })
+    .unwrap();
+    save("stepped");
+    assert_eq!(n, 3);
+    let config = gearbox::config::Config::default().to_documented_toml();
+    std::fs::write(dir.join("config_toml/default.toml"), config).unwrap();
+}

@@ -714,3 +714,153 @@ fn every_bad_argument_gives_an_error_naming_variable_value_and_rule() {
     assert!(missing.is_empty(), "{}", missing.join("\n"));
     assert!(report.len() >= 100, "{} cases", report.len());
 }
+
+/// A configuration that fails numerically: its settings, the communication step, and where
+/// the failure must show (`fmi2ExitInitializationMode` or the n-th `fmi2DoStep`) with which
+/// words in the log line.
+struct Numerical {
+    name: &'static str,
+    reals: &'static [(&'static str, f64)],
+    strings: &'static [(&'static str, &'static str)],
+    h: f64,
+    fails_at_init: bool,
+    needles: &'static [&'static str],
+}
+
+#[test]
+fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
+    const TINY: f64 = 1e-300;
+    let cases = [
+        Numerical {
+            name: "Newmark beta = 0.05 (conditionally stable) with a 1 ms time step",
+            reals: &[("solver.newmarkBeta", 0.05), ("solver.timeStep", 1e-3)],
+            strings: &[],
+            h: 1e-3,
+            fails_at_init: false,
+            needles: &[
+                "fmi2DoStep",
+                "integration diverged",
+                "mesh deflection of stage",
+            ],
+        },
+        Numerical {
+            name: "Newmark beta = 0.1 with a 0.1 ms time step",
+            reals: &[("solver.newmarkBeta", 0.1), ("solver.timeStep", 1e-4)],
+            strings: &[],
+            h: 1e-3,
+            fails_at_init: false,
+            needles: &["fmi2DoStep", "integration diverged", "newmark_beta"],
+        },
+        Numerical {
+            name: "no mass: shaft density and gear masses and inertias 1e-300",
+            reals: &[
+                ("shaft.density", TINY),
+                ("gear.pinion1.mass", TINY),
+                ("gear.gear1.mass", TINY),
+                ("gear.pinion2.mass", TINY),
+                ("gear.gear2.mass", TINY),
+                ("gear.pinion1.polarInertia", TINY),
+                ("gear.gear1.polarInertia", TINY),
+                ("gear.pinion2.polarInertia", TINY),
+                ("gear.gear2.polarInertia", TINY),
+            ],
+            strings: &[],
+            h: 1e-3,
+            fails_at_init: false,
+            needles: &["fmi2DoStep", "model is singular", "masses"],
+        },
+        Numerical {
+            name: "free torsion, torque drive, 1e9 N m input torque against 100 N m",
+            reals: &[("input.torque", 1e9)],
+            strings: &[("drive", "torque"), ("boundary.torsion", "free")],
+            h: 1e-3,
+            fails_at_init: false,
+            needles: &["fmi2DoStep", "absurd", "diverged"],
+        },
+        Numerical {
+            name: "load torque 1e300 N m: the static start is absurd",
+            reals: &[("output.loadTorque", 1e300)],
+            strings: &[],
+            h: 1e-3,
+            fails_at_init: true,
+            needles: &[
+                "fmi2ExitInitializationMode",
+                "initial (static) state is not usable",
+                "absurd",
+            ],
+        },
+        Numerical {
+            name: "bearing and mesh stiffness 1e300: singular effective matrix",
+            reals: &[
+                ("bearing.stiffness", 1e300),
+                ("stage1.mesh.stiffness", 1e300),
+            ],
+            strings: &[],
+            h: 1e-3,
+            fails_at_init: true,
+            needles: &["fmi2ExitInitializationMode", "singular"],
+        },
+    ];
+    for case in &cases {
+        let d = Driver::new();
+        let c = d.component();
+        for (n, s) in case.strings {
+            assert_eq!(set_s(c, n, s), Status::OK, "{n}");
+        }
+        for (n, x) in case.reals {
+            assert_eq!(set_r(c, n, *x), Status::OK, "{n}");
+        }
+        let st = init(c);
+        let mut failed_step = None;
+        if case.fails_at_init {
+            assert_eq!(st, Status::Error, "{}: init", case.name);
+        } else {
+            assert_eq!(
+                st,
+                Status::OK,
+                "{}: init {:?}",
+                case.name,
+                d.log_lines().last()
+            );
+            d.check_outputs("initialisation").unwrap();
+            let mut t = 0.0;
+            for k in 0..2000 {
+                let st = unsafe { fmi2DoStep(c, t, case.h, fmi2True) };
+                if st != Status::OK {
+                    assert_eq!(st, Status::Error, "{}", case.name);
+                    failed_step = Some(k);
+                    break;
+                }
+                t += case.h;
+                // every successful step has finite outputs
+                d.check_outputs("a step").unwrap();
+            }
+            assert!(
+                failed_step.is_some(),
+                "{}: 2000 steps without a failure",
+                case.name
+            );
+        }
+        let last = d.log_lines().last().cloned().unwrap_or_default();
+        for n in case.needles {
+            assert!(last.contains(n), "{}: log lacks {n:?}: {last}", case.name);
+        }
+        assert!(last.contains("(instance is now in state Error)"), "{last}");
+        // outputs are never NaN: after a failed step they are those of the last good point
+        d.check_outputs("the failure").unwrap();
+        unsafe {
+            assert_eq!(fmi2Reset(c), Status::OK);
+            assert_eq!(init(c), Status::OK, "{}: init after reset", case.name);
+            assert_eq!(fmi2DoStep(c, 0.0, 1e-3, fmi2True), Status::OK);
+        }
+        d.check_outputs("the step after reset").unwrap();
+        eprintln!(
+            "{}: fails at {}: {last}",
+            case.name,
+            match failed_step {
+                None => "initialisation".to_string(),
+                Some(k) => format!("step {} (t = {} s)", k + 1, (k + 1) as f64 * case.h),
+            }
+        );
+    }
+}

@@ -576,8 +576,45 @@ fn run(cli: Cli) -> Result<()> {
     Ok(())
 }
 
+/// An invalid parameter that was written in the `--config` file (and not overridden by a
+/// `--set`) gets the file and line appended to its rule.
+fn locate(e: Error) -> Error {
+    let Error::InvalidParameter { key, value, rule } = e else {
+        return e;
+    };
+    let args: Vec<String> = std::env::args().collect();
+    let mut file = None;
+    let mut set_keys = Vec::new();
+    for (i, a) in args.iter().enumerate() {
+        let next = || args.get(i + 1).cloned();
+        match a.as_str() {
+            "--config" => file = next(),
+            "--set" => set_keys.extend(next()),
+            _ => {
+                if let Some(p) = a.strip_prefix("--config=") {
+                    file = Some(p.to_string());
+                } else if let Some(s) = a.strip_prefix("--set=") {
+                    set_keys.push(s.to_string());
+                }
+            }
+        }
+    }
+    let overridden = set_keys
+        .iter()
+        .any(|s| s.split_once('=').is_some_and(|(k, _)| k.trim() == key));
+    let line = file.as_ref().filter(|_| !overridden).and_then(|f| {
+        let text = std::fs::read_to_string(f).ok()?;
+        Some((f, gearbox::config::overrides::line_of(&text, &key)?))
+    });
+    let rule = match line {
+        Some((f, n)) => format!("{rule} ({f} line {n})"),
+        None => rule,
+    };
+    Error::InvalidParameter { key, value, rule }
+}
+
 fn main() -> ExitCode {
-    match run(Cli::parse()) {
+    match run(Cli::parse()).map_err(locate) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             let kind = match e {

@@ -21,7 +21,7 @@ fn type_name(v: &Value) -> &'static str {
 }
 
 /// Line (1-based) of `key` in a TOML text, found by following `[section]` headers; best effort.
-fn line_of(text: &str, key: &str) -> Option<usize> {
+pub fn line_of(text: &str, key: &str) -> Option<usize> {
     let (section, leaf) = key.rsplit_once('.').unwrap_or(("", key));
     let mut current = String::new();
     for (i, line) in text.lines().enumerate() {
@@ -104,7 +104,25 @@ impl Config {
     /// default). `origin` names the file in errors.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Config> {
         let file: toml::Table = text.parse().map_err(|e: toml::de::Error| {
-            Error::Config(format!("{origin}: {}", e.to_string().trim()))
+            // one line: "line L, column C: message" (the TOML error's snippet is left out)
+            let at = e.span().map(|span| {
+                let before = &text[..span.start.min(text.len())];
+                let line = before.matches('\n').count() + 1;
+                let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+                format!("line {line}, column {column}: ")
+            });
+            let near = e
+                .span()
+                .and_then(|span| text.get(span))
+                .map(str::trim)
+                .filter(|t| !t.is_empty() && t.len() <= 60 && !t.contains('\n'))
+                .map(|t| format!(" (at {t:?})"))
+                .unwrap_or_default();
+            Error::Config(format!(
+                "{origin}: TOML syntax error at {}{}{near}",
+                at.unwrap_or_default(),
+                e.message().trim().replace('\n', " ")
+            ))
         })?;
         let mut tree = Value::try_from(Config::default()).expect("default serialises");
         merge(&mut tree, "", &file, text)
