@@ -140,7 +140,7 @@
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="shaft.input.elements" valueReference="20" description="Number of equal finite elements of the input shaft" causality="parameter" variability="fixed">
-      <Integer min="1" max="10000" start="12"/>
+      <Integer min="1" max="200" start="12"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="shaft.input.bearingNode[1]" valueReference="21" description="Local 1-based node of the first bearing of the input shaft" causality="parameter" variability="fixed">
@@ -160,7 +160,7 @@
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="shaft.intermediate.elements" valueReference="25" description="Number of equal finite elements of the intermediate shaft" causality="parameter" variability="fixed">
-      <Integer min="1" max="10000" start="8"/>
+      <Integer min="1" max="200" start="8"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="shaft.intermediate.bearingNode[1]" valueReference="26" description="Local 1-based node of the first bearing of the intermediate shaft" causality="parameter" variability="fixed">
@@ -180,7 +180,7 @@
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="shaft.output.elements" valueReference="30" description="Number of equal finite elements of the output shaft" causality="parameter" variability="fixed">
-      <Integer min="1" max="10000" start="9"/>
+      <Integer min="1" max="200" start="9"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="shaft.output.bearingNode[1]" valueReference="31" description="Local 1-based node of the first bearing of the output shaft" causality="parameter" variability="fixed">

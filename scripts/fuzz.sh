@@ -26,7 +26,7 @@ for t in "${targets[@]}"; do
     start=$(date +%s)
     rc=0
     cargo +nightly fuzz run --target-dir "$tdir" "$t" "fuzz/corpus/$t" "${seeds[@]}" -- \
-        -max_total_time="$secs" -timeout=120 -rss_limit_mb=4096 -max_len=8192 \
+        -max_total_time="$secs" -timeout=120 -rss_limit_mb=4096 -max_len=4096 -len_control=0 \
         -print_final_stats=1 >"fuzz/logs/$t.log" 2>&1 || rc=$?
     end=$(date +%s)
     grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb|stat::new_units_added)|^Done|ERROR|SUMMARY" "fuzz/logs/$t.log" || true

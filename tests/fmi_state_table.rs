@@ -601,3 +601,74 @@ fn every_function_in_every_state_follows_the_fmi2_cs_state_table() {
         failures.join("\n")
     );
 }
+
+/// The three functions that take no component (the 32nd-34th of the FMI 2.0 CS API):
+/// `fmi2GetTypesPlatform`, `fmi2GetVersion` and `fmi2Instantiate` are legal whatever state the
+/// other instances are in, and leave those instances in their state: in each of the 5 states
+/// (15 cells, 170 with the table above) they return "default", "2.0", a new independent
+/// instance (and NULL with a logged reason for a wrong GUID), and afterwards the instance in
+/// state S still answers `fmi2GetRealStatus` as the table says for S and is usable.
+#[test]
+fn functions_without_a_component_work_in_every_state_and_change_none() {
+    let mut cells = 0;
+    for s in STATES {
+        let mut f = Inst::in_state(s);
+        let platform = unsafe { CStr::from_ptr(fmi2GetTypesPlatform()) };
+        assert_eq!(platform.to_str().unwrap(), "default", "{s:?}");
+        cells += 1;
+        let version = unsafe { CStr::from_ptr(fmi2GetVersion()) };
+        assert_eq!(version.to_str().unwrap(), "2.0", "{s:?}");
+        cells += 1;
+        let other = Inst::new();
+        assert_eq!(
+            unsafe { fmi2SetupExperiment(other.c, fmi2False, 0.0, 0.0, fmi2False, 0.0) },
+            Status::OK
+        );
+        let log = Box::new(Log::default());
+        let fixed: FixedLogger = record;
+        let logger = unsafe { std::mem::transmute::<FixedLogger, VariadicLogger>(fixed) };
+        let cb = fmi2CallbackFunctions {
+            logger: Some(logger),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: (&*log as *const Log).cast_mut().cast(),
+        };
+        let refused = unsafe {
+            fmi2Instantiate(
+                c"x".as_ptr(),
+                fmi2CoSimulation,
+                c"{wrong}".as_ptr(),
+                ptr::null(),
+                &cb,
+                fmi2False,
+                fmi2False,
+            )
+        };
+        drop(std::panic::take_hook());
+        assert!(refused.is_null(), "{s:?}");
+        assert!(
+            log.0
+                .lock()
+                .unwrap()
+                .iter()
+                .any(|l| l.contains("does not match")),
+            "{s:?}"
+        );
+        cells += 1;
+        // the instance in state s is untouched
+        let want = expected("fmi2GetRealStatus", s);
+        let got = f.call("fmi2GetRealStatus");
+        match want {
+            E::Ok => assert_eq!(got, Status::OK, "{s:?}: {}", f.last()),
+            _ => assert!(
+                got == Status::Error && f.last().contains(&illegal_line("fmi2GetRealStatus", s)),
+                "{s:?}: {}",
+                f.last()
+            ),
+        }
+        f.check_usable_and_free().unwrap();
+        other.check_usable_and_free().unwrap();
+    }
+    assert_eq!(cells + 155, 170);
+}
