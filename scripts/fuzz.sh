@@ -23,10 +23,13 @@ for t in "${targets[@]}"; do
     seeds=()
     [ -d "fuzz/seeds/$t" ] && seeds=("fuzz/seeds/$t")
     echo "== $t: ${secs} s ($(date -u +%H:%M:%S) UTC)"
+    # serialised states of an initialised instance are 5.5 KB: room for them
+    max_len=4096
+    [ "$t" = fmu_state ] && max_len=8192
     start=$(date +%s)
     rc=0
     cargo +nightly fuzz run --target-dir "$tdir" "$t" "fuzz/corpus/$t" "${seeds[@]}" -- \
-        -max_total_time="$secs" -timeout=120 -rss_limit_mb=4096 -max_len=4096 -len_control=0 \
+        -max_total_time="$secs" -timeout=120 -rss_limit_mb=4096 -max_len="$max_len" -len_control=0 \
         -print_final_stats=1 >"fuzz/logs/$t.log" 2>&1 || rc=$?
     end=$(date +%s)
     grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb|stat::new_units_added)|^Done|ERROR|SUMMARY" "fuzz/logs/$t.log" || true
