@@ -433,6 +433,39 @@ fn cases() -> Vec<Case> {
         },
         &["fmi2SerializeFMUstate", "bytes"],
     ));
+    v.push(case(
+        "fmi2SetFMUstate(a well-formed state whose last acceleration is NaN)",
+        Running,
+        |c| unsafe {
+            let mut s: fmi2FMUstate = ptr::null_mut();
+            assert_eq!(fmi2GetFMUstate(c, &mut s), Status::OK);
+            let mut n = 0usize;
+            assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), Status::OK);
+            let mut buf = vec![0u8; n];
+            assert_eq!(
+                fmi2SerializeFMUstate(c, s, buf.as_mut_ptr().cast(), n),
+                Status::OK
+            );
+            assert_eq!(fmi2FreeFMUstate(c, &mut s), Status::OK);
+            // the body ends with the simulation state, whose last value is an acceleration
+            buf.truncate(n - 8);
+            let at = buf.len() - 8;
+            buf[at..].copy_from_slice(&f64::NAN.to_le_bytes());
+            fmi_driver::seal_state(&mut buf);
+            assert_eq!(
+                fmi2DeSerializeFMUstate(c, buf.as_ptr().cast(), buf.len(), &mut s),
+                Status::OK
+            );
+            let st = fmi2SetFMUstate(c, s);
+            assert_eq!(fmi2FreeFMUstate(c, &mut s), Status::OK);
+            st
+        },
+        &[
+            "fmi2SetFMUstate",
+            "FMU state not restored",
+            "is not finite (NaN)",
+        ],
+    ));
     let mut discard = case(
         "fmi2GetRealStatus(kind = 99)",
         Running,
@@ -712,7 +745,7 @@ fn every_bad_argument_gives_an_error_naming_variable_value_and_rule() {
     }
     eprintln!("{} cases:\n{}", report.len(), report.join("\n"));
     assert!(missing.is_empty(), "{}", missing.join("\n"));
-    assert!(report.len() >= 100, "{} cases", report.len());
+    assert!(report.len() >= 101, "{} cases", report.len());
 }
 
 /// A configuration that fails numerically: its settings, the communication step, and where
