@@ -23,9 +23,11 @@ for t in "${targets[@]}"; do
     seeds=()
     [ -d "fuzz/seeds/$t" ] && seeds=("fuzz/seeds/$t")
     echo "== $t: ${secs} s ($(date -u +%H:%M:%S) UTC)"
-    # serialised states of an initialised instance are 5.5 KB: room for them
+    # room for the seeds: serialised states of an initialised instance are 5.5 KB, the default
+    # configuration 8.9 KB
     max_len=4096
     [ "$t" = fmu_state ] && max_len=8192
+    [ "$t" = config_toml ] && max_len=16384
     start=$(date +%s)
     rc=0
     cargo +nightly fuzz run --target-dir "$tdir" "$t" "fuzz/corpus/$t" "${seeds[@]}" -- \
