@@ -41,27 +41,6 @@ proptest! {
     }
 }
 
-#[test]
-#[ignore]
-fn trace() {
-    for seed in 0u32..6 {
-        let bytes: Vec<u8> = (0..600u32)
-            .map(|i| {
-                (seed
-                    .wrapping_mul(2654435761)
-                    .wrapping_add(i.wrapping_mul(2246822519))
-                    >> 13) as u8
-            })
-            .collect();
-        let ops = decode(&bytes, 40);
-        let mut d = Driver::new();
-        for op in &ops {
-            let r = d.apply(op);
-            eprintln!("{op:?} -> {r:?} {}", d.state_name());
-        }
-    }
-}
-
 /// The decoder reaches every kind of call, and the driver's model is not vacuous: a sequence
 /// that initialises and steps does step, and a sequence of random bytes exercises states.
 #[test]

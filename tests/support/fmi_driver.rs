@@ -598,11 +598,6 @@ impl Driver {
         self.outputs_finite(after)
     }
 
-    /// The modelled state and time, for traces.
-    pub fn state_name(&self) -> String {
-        format!("{:?} t = {}", self.st, self.time)
-    }
-
     fn lines(&self) -> usize {
         self.log.0.lock().unwrap().len()
     }
