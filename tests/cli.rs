@@ -344,3 +344,37 @@ fn malformed_config_files_name_key_and_line_without_a_panic() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// No-load operation (zero output torque) is an operating point, not an error: the static
+/// solution is zero and the run is excited by the transmission error alone.
+#[test]
+fn zero_load_torque_runs_with_a_zero_static_solution() {
+    let (code, out, err) = gearbox(&["static", "--set", "load.output_torque_n_m=0", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let forces = v["mesh_forces_n"].as_array().expect("mesh_forces_n");
+    assert!(
+        forces.iter().all(|f| f.as_f64().unwrap() == 0.0),
+        "{forces:?}"
+    );
+    let (code, out, err) = gearbox(&[
+        "simulate",
+        "--set",
+        "load.output_torque_n_m=0",
+        "--duration",
+        "0.05",
+        "--discard",
+        "0.01",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let s1 = &v["stages"][0];
+    assert!(s1["dynamic_load_factor"].is_null(), "{s1}");
+    let max = s1["mesh_force_n"]["max"].as_f64().unwrap();
+    assert!(max > 0.0 && max < 100.0, "TE-excited no-load force {max} N");
+    // both ends held: no torque can act at all, still refused with the reason
+    let (code, _, err) = gearbox(&["static", "--set", "boundary.torsion=both_held"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("both_held"), "{err}");
+}

@@ -81,7 +81,8 @@ pub struct StageResult {
     pub mesh_force_n: SignalStats,
     /// Static mesh force with the mean stiffness (N).
     pub static_force_n: f64,
-    /// Dynamic load factor: max dynamic mesh force / static mesh force (-).
+    /// Dynamic load factor: max dynamic mesh force / static mesh force (-); NaN (null in
+    /// JSON) at no load, where the static mesh force is zero.
     pub dynamic_load_factor: f64,
     /// Dynamic transmission error statistics (m).
     pub transmission_error_m: SignalStats,
@@ -295,7 +296,11 @@ pub(super) fn summarise(
                 name: gb.assembly.meshes[i].name.clone(),
                 mesh_force_n: stats,
                 static_force_n: statics.mesh_forces_n[i],
-                dynamic_load_factor: stats.max / statics.mesh_forces_n[i],
+                dynamic_load_factor: if statics.mesh_forces_n[i] == 0.0 {
+                    f64::NAN
+                } else {
+                    stats.max / statics.mesh_forces_n[i]
+                },
                 transmission_error_m: SignalStats::of(&h.transmission_error_m[i]),
                 contact_loss: ContactLoss {
                     occurred: loss_n > 0,

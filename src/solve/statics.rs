@@ -101,7 +101,9 @@ pub fn solve_with_mesh_stiffness(
     asm: &Assembly,
     k_mesh: &[f64],
 ) -> Result<StaticResult> {
-    if asm.f_full.iter().all(|&f| f == 0.0) && !asm.meshes.is_empty() {
+    // Both ends held: no torque can act at all. A zero load torque asked for (no-load
+    // operation) is legitimate: its static solution is zero.
+    if sys.torques.is_empty() && asm.f_full.iter().all(|&f| f == 0.0) && !asm.meshes.is_empty() {
         return Err(Error::Numerical(
             "static load is zero: with both ends held torsionally no torque can be applied (boundary.torsion = both_held)"
                 .into(),
