@@ -647,13 +647,13 @@ fn main() -> ExitCode {
     match run(Cli::parse()).map_err(locate) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
+            // configuration and numerical errors name their kind in their own text
             let kind = match e {
-                Error::InvalidParameter { .. } => "invalid parameter",
-                Error::Config(_) => "configuration error",
-                Error::Numerical(_) => "numerical failure",
-                Error::Io { .. } => "file error",
+                Error::InvalidParameter { .. } => "invalid parameter: ",
+                Error::Io { .. } => "file error: ",
+                Error::Config(_) | Error::Numerical(_) => "",
             };
-            eprintln!("gearbox: {kind}: {e}");
+            eprintln!("gearbox: {kind}{e}");
             ExitCode::from(2)
         }
     }
