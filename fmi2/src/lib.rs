@@ -40,6 +40,7 @@
 //!   model's bytes; serialised states carry magic, version, size, GUID and a checksum.
 //! - Directional derivatives and input/output derivatives are not supported (fmi2Error).
 
+pub mod archive;
 pub mod cosim;
 pub mod ffi;
 pub mod instance;
