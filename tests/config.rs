@@ -219,11 +219,11 @@ fn rayleigh_from_ratios_hits_both_points() {
 #[test]
 fn readme_configuration_reference_is_the_printed_default() {
     let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/cli.md")).unwrap();
     let printed = Config::default().to_documented_toml();
     assert!(
         readme.contains(printed.trim()),
-        "README's configuration reference differs from `gearbox config`: regenerate it"
+        "docs/cli.md's configuration reference differs from `gearbox config`: regenerate it"
     );
 }
 

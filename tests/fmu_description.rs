@@ -35,7 +35,7 @@ fn committed_model_description_is_the_generated_one() {
 
 #[test]
 fn readme_variable_table_is_the_generated_one() {
-    let path = root().join("README.md");
+    let path = root().join("docs/fmu.md");
     let text = std::fs::read_to_string(&path).unwrap();
     let (begin, end) = (
         "<!-- fmu-variables:begin -->\n",
@@ -43,7 +43,7 @@ fn readme_variable_table_is_the_generated_one() {
     );
     let i = text
         .find(begin)
-        .expect("README has the fmu-variables markers")
+        .expect("docs/fmu.md has the fmu-variables markers")
         + begin.len();
     let j = text[i..].find(end).expect("end marker") + i;
     let generated = description::markdown_table();
@@ -53,7 +53,7 @@ fn readme_variable_table_is_the_generated_one() {
     }
     assert!(
         text[i..j] == generated,
-        "README.md's FMU variable table differs from src/fmu/table.rs; regenerate with \
+        "docs/fmu.md's FMU variable table differs from src/fmu/table.rs; regenerate with \
          GEARBOX_BLESS=1 cargo test --test fmu_description"
     );
 }

@@ -31,7 +31,7 @@ fn committed_model_description_is_the_generated_one() {
 
 #[test]
 fn readme_variable_table_is_the_generated_one() {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../README.md");
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/cosimulation.md");
     let text = std::fs::read_to_string(&path).unwrap();
     let (begin, end) = (
         "<!-- drive-variables:begin -->\n",
@@ -39,7 +39,7 @@ fn readme_variable_table_is_the_generated_one() {
     );
     let i = text
         .find(begin)
-        .expect("README has the drive-variables markers")
+        .expect("docs/cosimulation.md has the drive-variables markers")
         + begin.len();
     let j = text[i..].find(end).expect("end marker") + i;
     let generated = description::markdown_table();
@@ -49,7 +49,7 @@ fn readme_variable_table_is_the_generated_one() {
     }
     assert!(
         text[i..j] == generated,
-        "README.md's drive variable table differs from drive/src/table.rs; regenerate with \
+        "docs/cosimulation.md's drive variable table differs from drive/src/table.rs; regenerate with \
          GEARBOX_BLESS=1 cargo test -p dc-motor-drive --test description"
     );
 }

@@ -7,7 +7,7 @@ use toml::Value;
 /// Every leaf key of the configuration with its one-line comment. A test keeps this table
 /// and the [`Config`] structure in step.
 pub const KEY_DOCS: &[(&str, &str)] = &[
-    ("shaft.formulation", "shaft element: \"paper\" (seed 3.1: shear + torsion only) | \"timoshenko\" (bending, shear, rotary inertia)"),
+    ("shaft.formulation", "shaft element: \"paper\" (the paper's element: transverse shear and torsion only) | \"timoshenko\" (bending, shear, rotary inertia)"),
     ("shaft.youngs_modulus_pa", "Young's modulus E (Pa); used by the Timoshenko element only (the paper gives none)"),
     ("shaft.shear_modulus_pa", "shear modulus G (Pa), Table 1"),
     ("shaft.density_kg_m3", "density rho (kg/m^3), Table 1"),
