@@ -24,5 +24,7 @@ pub mod model;
 pub mod paper;
 pub mod plot;
 pub mod report;
+pub mod shape_plots;
 pub mod solve;
 pub mod studies;
+pub mod words;

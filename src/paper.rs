@@ -100,3 +100,44 @@ pub const TABLE10_PEAKS: [(&str, f64, &str); 2] = [
     ("A", 1700.0, "2 f_m1"),
     ("B", 2200.0, "f_m1, 2 f_m1, 3 f_m2"),
 ];
+
+/// Differences of this size or less count as agreement in the printed reasons (%).
+pub const AGREEMENT_PCT: f64 = 5.0;
+
+/// One line saying why the model's mode `order` (1-based) differs from Table 4 by
+/// `diff_pct` (%), given the mode's share of strain energy in the meshes (-).
+pub fn table4_reason(order: usize, diff_pct: f64, mesh_energy_share: f64) -> &'static str {
+    if diff_pct.abs() <= AGREEMENT_PCT {
+        return "agrees within 5%";
+    }
+    match order {
+        2 => "the paper's 205 Hz does not follow from its data: as a translational mode it needs a support ~300x softer than one bearing",
+        3..=8 => "the paper's modes 2-8 do not follow from its own data with either shaft element",
+        _ if mesh_energy_share >= 0.1 => "mesh-coupled mode: the paper gives no mesh stiffness, the model's is assumed",
+        _ => "shaft and bearing mode: not traced to one input; the paper's transverse modes do not follow from its data",
+    }
+}
+
+/// One line saying why the rigid-shaft frequency differs from Table 6 by `diff_pct` (%),
+/// with the model's stiffness multiplier `rigid_factor` (-).
+pub fn table6_reason(diff_pct: f64, rigid_factor: f64) -> String {
+    if diff_pct.abs() <= AGREEMENT_PCT {
+        "agrees within 5%".into()
+    } else {
+        format!("the paper does not say how much stiffer its rigid shafts are (here x{rigid_factor})")
+    }
+}
+
+/// Why the static deflection of shaft `shaft` (0 input, 1 intermediate, 2 output) differs
+/// from Section 5.1 (the nodes agree).
+pub fn static_deflection_reason(shaft: usize) -> &'static str {
+    if shaft == 1 {
+        "the paper contradicts itself: its Table 8 gives 7.5-9.6 um for this shaft"
+    } else {
+        "the paper's magnitude does not follow from its data (its values for the intermediate shaft disagree by 4x)"
+    }
+}
+
+/// Why Table 5 is shown and not matched.
+pub const TABLE5_REASON: &str =
+    "not radial loads: per shaft they sum to 154 / 161 / -319 N, while the shafts carry the 457 / 1419 N mesh forces";

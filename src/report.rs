@@ -11,9 +11,8 @@ use crate::solve::ste::SteCurve;
 use std::fmt::Write;
 use std::path::Path;
 
-/// Writes `text` to `path` atomically: a temporary file beside it, then a rename, so a
-/// failed run never leaves a half-written result.
-pub fn write_atomic(path: &Path, text: &str) -> Result<()> {
+/// Writes `bytes` to `path` atomically: a temporary file beside it, then a rename.
+pub fn write_atomic_bytes(path: &Path, bytes: &[u8]) -> Result<()> {
     let io = |e: std::io::Error| Error::Io {
         path: path.display().to_string(),
         message: e.to_string(),
@@ -28,19 +27,25 @@ pub fn write_atomic(path: &Path, text: &str) -> Result<()> {
         path.file_name().and_then(|s| s.to_str()).unwrap_or("out"),
         std::process::id()
     ));
-    std::fs::write(&tmp, text).map_err(io)?;
+    std::fs::write(&tmp, bytes).map_err(io)?;
     std::fs::rename(&tmp, path).map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
         io(e)
     })
 }
 
+/// Writes `text` to `path` atomically: a temporary file beside it, then a rename, so a
+/// failed run never leaves a half-written result.
+pub fn write_atomic(path: &Path, text: &str) -> Result<()> {
+    write_atomic_bytes(path, text.as_bytes())
+}
+
 fn header(g: &Gearbox) -> String {
     let c = &g.config;
     format!(
-        "# {} element, torsion {:?}, shaft stiffness factor {}{}, phase angle {} deg, {} DOF\n",
+        "# {} element, torsion: {}, shaft stiffness factor {}{}, phase angle {} deg, {} DOF\n",
         c.shaft.formulation.name(),
-        c.boundary.torsion,
+        crate::words::choice(&c.boundary.torsion),
         c.shaft.stiffness_factor,
         if c.shaft.rigid {
             format!(" x rigid {}", c.shaft.rigid_factor)
@@ -81,19 +86,25 @@ pub fn statics_table(g: &Gearbox, r: &StaticResult) -> String {
     }
     let _ = writeln!(
         s,
-        "\n{:<13} {:>18} {:>6} {:>18} {:>11}",
-        "shaft", "max defl. (um)", "node", "paper (um)", "paper node"
+        "\n{:<13} {:>15} {:>6} {:>11} {:>11}  {}",
+        "shaft", "max defl. (um)", "node", "paper (um)", "paper node", "why the paper differs"
     );
     for (i, sh) in r.shafts.iter().enumerate() {
         let (_, pd, pn) = paper::STATIC_MAXIMA[i.min(2)];
+        let agree = (sh.max_deflection_m - pd).abs() <= paper::AGREEMENT_PCT / 100.0 * pd;
         let _ = writeln!(
             s,
-            "{:<13} {:>18.4} {:>6} {:>18.2} {:>11}",
+            "{:<13} {:>15.4} {:>6} {:>11.2} {:>11}  {}",
             sh.name,
             sh.max_deflection_m * 1e6,
             sh.node,
             pd * 1e6,
-            pn
+            pn,
+            if agree {
+                "agrees within 5%"
+            } else {
+                paper::static_deflection_reason(i)
+            }
         );
     }
     let _ = writeln!(
@@ -122,8 +133,13 @@ pub fn statics_table(g: &Gearbox, r: &StaticResult) -> String {
     );
     let _ = writeln!(
         s,
-        "paper Table 5 (\"mean radial loads\", N): {:?} -- they do not balance the mesh forces (MODEL.md 7), shown only",
+        "paper Table 5 (\"mean radial loads\", N), shown only: {} -- {}",
         paper::TABLE5_BEARING_LOADS_N
+            .iter()
+            .map(|p| format!("{} / {}", p[0], p[1]))
+            .collect::<Vec<_>>()
+            .join(", "),
+        paper::TABLE5_REASON
     );
     s
 }
@@ -144,7 +160,7 @@ pub fn modes_table(g: &Gearbox, r: &ModalResult) -> String {
     );
     let _ = writeln!(
         s,
-        "{:>5} {:>13} {:>11} {:>9} {:<14} {:<13} {:>10} {:>10} {:>10} {:>8}",
+        "{:>5} {:>10} {:>10} {:>8}  {:<18} {:<13} {:>7} {:>9} {:>10} {:>7}  {}",
         "order",
         "freq (Hz)",
         "paper (Hz)",
@@ -154,29 +170,36 @@ pub fn modes_table(g: &Gearbox, r: &ModalResult) -> String {
         "mesh E",
         "bearing E",
         "torsion KE",
-        "zeta"
+        "zeta",
+        "why the paper differs"
     );
     for m in &r.modes {
-        let (p, d) = match ptab.get(m.order - 1) {
-            Some(&p) => (
-                format!("{p:.0}"),
-                format!("{:.1}", 100.0 * (m.frequency_hz - p) / p),
-            ),
-            None => ("-".into(), "-".into()),
+        let (p, d, why) = match ptab.get(m.order - 1) {
+            Some(&p) => {
+                let d = 100.0 * (m.frequency_hz - p) / p;
+                let why = if c.shaft.rigid {
+                    paper::table6_reason(d, c.shaft.rigid_factor)
+                } else {
+                    paper::table4_reason(m.order, d, m.mesh_energy_share).to_string()
+                };
+                (format!("{p:.0}"), format!("{d:.1}"), why)
+            }
+            None => ("-".into(), "-".into(), String::new()),
         };
         let _ = writeln!(
             s,
-            "{:>5} {:>13.2} {:>11} {:>9} {:<14} {:<13} {:>10.4} {:>10.4} {:>10.4} {:>8.4}",
+            "{:>5} {:>10.2} {:>10} {:>8}  {:<18} {:<13} {:>7.4} {:>9.4} {:>10.4} {:>7.4}  {}",
             m.order,
             m.frequency_hz,
             p,
             d,
-            format!("{:?} ({})", m.kind, m.kind.paper_code()),
+            crate::words::mode_kind(m.kind),
             m.shaft,
             m.mesh_energy_share,
             m.bearing_energy_share,
             m.torsional_kinetic_share,
-            m.damping_ratio
+            m.damping_ratio,
+            why
         );
     }
     s
@@ -303,8 +326,11 @@ pub fn simulation_table(g: &Gearbox, r: &crate::dynamics::RunResult) -> String {
     );
     let _ = writeln!(
         s,
-        "# mesh frequencies {:.2} / {:.2} Hz; mesh models {:?} / {:?}\n",
-        fm[0], fm[1], c.mesh.stage1.model, c.mesh.stage2.model
+        "# mesh frequencies {:.2} / {:.2} Hz; mesh stiffness: {} / {}\n",
+        fm[0],
+        fm[1],
+        crate::words::choice(&c.mesh.stage1.model),
+        crate::words::choice(&c.mesh.stage2.model)
     );
     let _ = writeln!(
         s,
@@ -370,9 +396,10 @@ pub fn simulation_table(g: &Gearbox, r: &crate::dynamics::RunResult) -> String {
     s
 }
 
-/// SVG plots of a run: mesh force histories and spectra.
+/// Plots of a run (SVG and PNG): mesh force histories with the static force, and their
+/// spectra (linear and in dB) with the largest lines named.
 pub fn simulation_plots(g: &Gearbox, r: &crate::dynamics::RunResult, dir: &Path) -> Result<()> {
-    use crate::plot::{Chart, Marker};
+    use crate::plot::{Chart, Legend};
     use crate::solve::spectrum;
     let h = &r.histories;
     let rpm = g.config.load.input_speed_rpm;
@@ -388,16 +415,29 @@ pub fn simulation_plots(g: &Gearbox, r: &crate::dynamics::RunResult, dir: &Path)
             .collect()
     };
     for i in 0..2 {
-        Chart::new(
-            &format!("stage {} dynamic mesh force, {rpm} rpm", i + 1),
+        let mut c = Chart::new(
+            &format!("stage {} dynamic mesh force, {rpm} rpm, last five stage-2 mesh periods", i + 1),
             "time (s)",
             "mesh force (N)",
         )
-        .with("mesh force", window(&h.time_s, &h.mesh_force_n[i]))
-        .write(&dir.join(format!("stage{}_mesh_force.svg", i + 1)))?;
+        .with("dynamic mesh force", window(&h.time_s, &h.mesh_force_n[i]))
+        .with_reference(
+            &format!("static force {:.1} N", r.stages[i].static_force_n),
+            r.stages[i].static_force_n,
+        );
+        c.legend = Legend::LowerRight;
+        c.write(&dir.join(format!("stage{}_mesh_force.svg", i + 1)))?;
         let sp = spectrum::amplitude_spectrum(&h.mesh_force_n[i], h.dt());
-        let fmax = 6.0 * fm[0];
-        let mut chart = Chart::new(
+        let fmax = 12.5 * fm[0].max(fm[1]);
+        let keep = sp.frequency_hz.iter().take_while(|f| **f <= fmax).count();
+        let sp = spectrum::Spectrum {
+            frequency_hz: sp.frequency_hz[..keep].to_vec(),
+            amplitude: sp.amplitude[..keep].to_vec(),
+            resolution_hz: sp.resolution_hz,
+        };
+        let lines = crate::studies::spectra::named_lines(g, rpm, fmax);
+        let peaks = spectrum::peaks(&sp, &lines, 10, 1.5 * sp.resolution_hz);
+        let chart = Chart::new(
             &format!("stage {} mesh force spectrum, {rpm} rpm", i + 1),
             "frequency (Hz)",
             "amplitude (N)",
@@ -406,22 +446,17 @@ pub fn simulation_plots(g: &Gearbox, r: &crate::dynamics::RunResult, dir: &Path)
             "amplitude",
             sp.frequency_hz
                 .iter()
-                .zip(&sp.amplitude)
-                .filter(|(f, _)| **f <= fmax)
-                .map(|(a, b)| (*a, *b))
+                .copied()
+                .zip(sp.amplitude.iter().copied())
                 .collect(),
         );
-        for k in 1..=5 {
-            for (j, f) in fm.iter().enumerate() {
-                if k as f64 * f <= fmax {
-                    chart.markers.push(Marker {
-                        label: format!("{k}f_m{}", j + 1),
-                        x: k as f64 * f,
-                    });
-                }
-            }
-        }
+        let mut chart = chart;
+        chart.markers = crate::studies::spectra::peak_markers(&peaks);
+        chart.legend = Legend::MiddleRight;
         chart.write(&dir.join(format!("stage{}_mesh_force_spectrum.svg", i + 1)))?;
+        let mut db = chart.in_db(1.0, "N", 80.0);
+        db.title = format!("stage {} mesh force spectrum in dB, {rpm} rpm", i + 1);
+        db.write(&dir.join(format!("stage{}_mesh_force_spectrum_db.svg", i + 1)))?;
     }
     Ok(())
 }

@@ -152,6 +152,13 @@ enum Command {
         /// Write the shapes of the printed modes per node to this CSV file.
         #[arg(long, value_name = "FILE")]
         shapes: Option<PathBuf>,
+        /// Write mode-shape plots (v, w, theta along each shaft; SVG and PNG) of the first
+        /// --plot-count printed modes into this directory.
+        #[arg(long, value_name = "DIR")]
+        plot: Option<PathBuf>,
+        /// Number of modes plotted with --plot.
+        #[arg(long, value_name = "N", default_value_t = 8, requires = "plot")]
+        plot_count: usize,
     },
     /// Dynamic response (Newmark): mesh and bearing loads, statistics, contact loss.
     Simulate {
@@ -275,8 +282,8 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },
-    /// Performance suite (issue 5): Newmark steps/s, real-time factor, modal/static wall
-    /// time, element scaling, the 951-speed sweep, modal-reduction error; medians of repeats.
+    /// Performance figures: Newmark steps/s, real-time factor, modal/static wall time,
+    /// element scaling, the 951-speed sweep, modal-reduction error; medians of repeats.
     Bench {
         /// Print a JSON document instead of tables.
         #[arg(long)]
@@ -290,6 +297,28 @@ enum Command {
         /// Skip the 951-speed sweep.
         #[arg(long)]
         no_sweep: bool,
+    },
+    /// Run-up: the input speed ramped from --from to --to rpm in --duration s (speed drive);
+    /// short-time spectra of the mesh forces against speed (waterfall) with the mesh
+    /// harmonics and natural frequencies overlaid, and each mesh harmonic order-tracked.
+    Runup {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Input speed at the start of the ramp (rpm).
+        #[arg(long, value_name = "RPM", default_value_t = 500.0)]
+        from: f64,
+        /// Input speed at the end of the ramp (rpm).
+        #[arg(long, value_name = "RPM", default_value_t = 3000.0)]
+        to: f64,
+        /// Ramp duration (s).
+        #[arg(long, value_name = "S", default_value_t = 2.0)]
+        duration: f64,
+        /// Mesh harmonics tracked per stage.
+        #[arg(long, value_name = "N", default_value_t = 3)]
+        orders: usize,
+        /// Write the waterfalls and order tracks (SVG, PNG) and runup_orders.csv here.
+        #[arg(long, value_name = "DIR")]
+        plot: Option<PathBuf>,
     },
     /// Static transmission error over one mesh cycle of each stage.
     Ste {
@@ -335,6 +364,8 @@ fn run(cli: Cli) -> Result<()> {
             model,
             count,
             shapes,
+            plot,
+            plot_count,
         } => {
             let g = Gearbox::new(&load(&model)?)?;
             let mut r = g.modes()?;
@@ -343,6 +374,11 @@ fn run(cli: Cli) -> Result<()> {
             }
             if let Some(p) = shapes {
                 report::write_atomic(&p, &report::mode_shapes_csv(&g, &r))?;
+            }
+            if let Some(dir) = plot {
+                let mut first = r.clone();
+                first.modes.truncate(plot_count);
+                gearbox::shape_plots::write(&g, &first, &dir)?;
             }
             if model.json {
                 println!(
@@ -581,6 +617,36 @@ fn run(cli: Cli) -> Result<()> {
                 );
             } else {
                 print!("{}", bench::table(&r));
+            }
+        }
+        Command::Runup {
+            model,
+            from,
+            to,
+            duration,
+            orders,
+            plot,
+        } => {
+            use gearbox::studies::runup;
+            let cfg = load(&model)?;
+            let bar = report::progress_bar(!model.json, "run-up");
+            let tick = |f: f64| bar.set_position((f * 100.0) as u64);
+            let o = runup::RunupOptions {
+                from_rpm: from,
+                to_rpm: to,
+                duration_s: duration,
+                orders: orders.clamp(1, 20),
+                ..Default::default()
+            };
+            let r = runup::runup(&cfg, &o, Some(&tick))?;
+            bar.finish_and_clear();
+            if let Some(dir) = plot {
+                runup::plots(&r, &dir)?;
+            }
+            if model.json {
+                print_json(&r)
+            } else {
+                print!("{}", runup::table(&r))
             }
         }
         Command::Ste {

@@ -193,11 +193,14 @@ pub fn plots(s: &BearingStudy, dir: &Path) -> Result<()> {
             "{} spectrum, {} rpm, with and without k_a",
             s.spectra[0].signal, s.rpm
         );
-        super::spectra::chart(
+        let full = super::spectra::chart(
             &title,
             &[("k_a on", &s.spectra[0]), ("k_a = 0", &s.spectra[1])],
-        )
-        .write(&dir.join("bearing_spectrum.svg"))?;
+        );
+        full.write(&dir.join("bearing_spectrum.svg"))?;
+        let mut db = full.in_db(1.0, &s.spectra[0].unit, 120.0);
+        db.title = format!("{title}, in dB");
+        db.write(&dir.join("bearing_spectrum_db.svg"))?;
         let fm = s.spectra[0].mesh_hz[0];
         let zoom = |a: &SpectrumAnalysis| {
             let mut z = a.clone();
@@ -215,15 +218,21 @@ pub fn plots(s: &BearingStudy, dir: &Path) -> Result<()> {
         );
         let fb = s.spectra[0].ballpass_hz;
         c.markers.retain(|m| (m.x - fm).abs() <= 0.25 * fm);
-        for (j, n) in ["in", "int", "out"].iter().enumerate() {
+        for (j, n) in ["input", "intermediate", "output"].iter().enumerate() {
             for sgn in [-1.0, 1.0] {
-                c.markers.push(crate::plot::Marker {
-                    label: format!("{}fb_{n}", if sgn < 0.0 { "-" } else { "+" }),
-                    x: fm + sgn * fb[j],
-                });
+                let label = format!("f_m1 {} f_b({n})", if sgn < 0.0 { "-" } else { "+" });
+                if !c.markers.iter().any(|m| m.label == label) {
+                    c.markers.push(crate::plot::Marker {
+                        label,
+                        x: fm + sgn * fb[j],
+                    });
+                }
             }
         }
         c.write(&dir.join("bearing_spectrum_fm1.svg"))?;
+        let mut db = c.in_db(1.0, &s.spectra[0].unit, 120.0);
+        db.title = format!("{title}: around f_m1, in dB");
+        db.write(&dir.join("bearing_spectrum_fm1_db.svg"))?;
     }
     Ok(())
 }

@@ -17,6 +17,7 @@ pub mod mounting;
 pub mod paper;
 pub mod phase;
 pub mod rigid;
+pub mod runup;
 pub mod spectra;
 pub mod stiffness;
 pub mod sweep;
@@ -136,11 +137,11 @@ impl Signal {
 /// stiffness factor, phase angle, damping, bearing fluctuation, load).
 pub fn config_summary(c: &Config) -> String {
     format!(
-        "{} element, torsion {:?}, mesh {:?}/{:?} k_mean {:.3e}/{:.3e} N/m ratio {}/{}, TE {:?}/{:?} m, shaft factor {}{}, phase angle {} deg, bearing k_bs {:.3e} k_a {:.3e} N/m, Rayleigh zeta {} at {} Hz / {} at {} Hz, output torque {} N m, dt {} s",
+        "{} element, torsion: {}, mesh stiffness {} / {}, k_mean {:.3e}/{:.3e} N/m ratio {}/{}, TE {:?}/{:?} m, shaft factor {}{}, phase angle {} deg, bearing k_bs {:.3e} k_a {:.3e} N/m, Rayleigh zeta {} at {} Hz / {} at {} Hz, output torque {} N m, dt {} s",
         c.shaft.formulation.name(),
-        c.boundary.torsion,
-        c.mesh.stage1.model,
-        c.mesh.stage2.model,
+        crate::words::choice(&c.boundary.torsion),
+        crate::words::choice(&c.mesh.stage1.model),
+        crate::words::choice(&c.mesh.stage2.model),
         c.mesh.stage1.stiffness_n_per_m,
         c.mesh.stage2.stiffness_n_per_m,
         c.mesh.stage1.stiffness_ratio,

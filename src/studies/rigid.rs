@@ -98,20 +98,23 @@ pub fn table(s: &RigidStudy) -> String {
     );
     let _ = writeln!(
         o,
-        "{:<6} {:>14} {:>12} {:>14} {:>12}",
-        "order", "rigid (Hz)", "paper", "flexible (Hz)", "paper"
+        "{:<6} {:>10} {:<4} {:>11} {:>13} {:<4} {:>11}  {}",
+        "order", "rigid (Hz)", "kind", "paper (Hz)", "flexible (Hz)", "kind", "paper (Hz)", "why the paper's rigid value differs"
     );
     for i in 0..10 {
+        let rigid = s.models[1].frequencies_hz[i];
+        let d = 100.0 * (rigid - paper::TABLE6_RIGID_HZ[i]) / paper::TABLE6_RIGID_HZ[i];
         let _ = writeln!(
             o,
-            "{:<6} {:>10.1} {:<3} {:>12.0} {:>10.1} {:<3} {:>12.0}",
+            "{:<6} {:>10.1} {:<4} {:>11.0} {:>13.1} {:<4} {:>11.0}  {}",
             i + 1,
-            s.models[1].frequencies_hz[i],
+            rigid,
             s.models[1].kinds[i],
             paper::TABLE6_RIGID_HZ[i],
             s.models[0].frequencies_hz[i],
             s.models[0].kinds[i],
-            paper::TABLE4_FREQUENCIES_HZ[i]
+            paper::TABLE4_FREQUENCIES_HZ[i],
+            paper::table6_reason(d, s.rigid_factor)
         );
     }
     let _ = writeln!(
@@ -159,6 +162,11 @@ pub fn plots(s: &RigidStudy, dir: &Path, span_s: f64) -> Result<()> {
                 c = c.with(&m.name, pts);
             }
         }
+        if let Some(r) = s.models.iter().find_map(|m| m.run.as_ref()) {
+            let f = r.stages[i].static_force_n;
+            c = c.with_reference(&format!("static force {f:.1} N"), f);
+        }
+        c.legend = crate::plot::Legend::LowerRight;
         c.write(&dir.join(format!("rigid_stage{}_mesh_force.svg", i + 1)))?;
     }
     Ok(())

@@ -173,13 +173,17 @@ pub fn mesh_markers(
             let x = k as f64 * f;
             if x <= f_max {
                 m.push(Marker {
-                    label: format!("{k}f_m{}", j + 1),
+                    label: if k == 1 {
+                        format!("f_m{}", j + 1)
+                    } else {
+                        format!("{k} f_m{}", j + 1)
+                    },
                     x,
                 });
             }
         }
     }
-    for (j, name) in ["fb_in", "fb_int", "fb_out"].iter().enumerate() {
+    for (j, name) in ["f_b(input)", "f_b(intermediate)", "f_b(output)"].iter().enumerate() {
         if ballpass_hz[j] <= fb_below_hz.min(f_max) {
             m.push(Marker {
                 label: name.to_string(),
@@ -188,6 +192,21 @@ pub fn mesh_markers(
         }
     }
     m
+}
+
+/// Markers at the given peaks (largest first), each named by its line ("10 f_m2") or, where
+/// no line is near, by its frequency.
+pub fn peak_markers(peaks: &[Peak]) -> Vec<Marker> {
+    peaks
+        .iter()
+        .map(|p| Marker {
+            label: p
+                .line
+                .clone()
+                .unwrap_or_else(|| format!("{:.0} Hz", p.frequency_hz)),
+            x: p.frequency_hz,
+        })
+        .collect()
 }
 
 /// The spectrum chart of one or more analyses of the same signal (e.g. with and without a
@@ -207,15 +226,25 @@ pub fn chart(title: &str, curves: &[(&str, &SpectrumAnalysis)]) -> Chart {
                 .collect(),
         );
     }
-    c.markers = mesh_markers(a0.mesh_hz, a0.ballpass_hz, f_max, f64::MAX);
+    // the largest lines first, whatever their order, then the low mesh harmonics
+    c.markers = peak_markers(&a0.peaks);
+    for m in mesh_markers(a0.mesh_hz, a0.ballpass_hz, f_max, f64::MAX) {
+        if !c.markers.iter().any(|p| p.label == m.label) {
+            c.markers.push(m);
+        }
+    }
+    c.legend = crate::plot::Legend::MiddleRight;
     c
 }
 
-/// Writes `spectrum.svg` into `dir`.
+/// Writes `spectrum` and `spectrum_db` (SVG and PNG) into `dir`.
 pub fn plots(a: &SpectrumAnalysis, dir: &Path) -> Result<()> {
-    chart(
+    let c = chart(
         &format!("{} spectrum, {} rpm", a.signal, a.rpm),
         &[("amplitude", a)],
-    )
-    .write(&dir.join("spectrum.svg"))
+    );
+    c.write(&dir.join("spectrum.svg"))?;
+    let mut db = c.in_db(1.0, &a.unit, 80.0);
+    db.title = format!("{} spectrum in dB, {} rpm", a.signal, a.rpm);
+    db.write(&dir.join("spectrum_db.svg"))
 }

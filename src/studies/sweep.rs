@@ -605,7 +605,7 @@ pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
     let speed_markers: Vec<Marker> = res
         .iter()
         .map(|p| Marker {
-            label: format!("{:.0}", p.peak.rpm),
+            label: format!("{:.0} rpm", p.peak.rpm),
             x: p.peak.rpm,
         })
         .collect();
@@ -625,6 +625,7 @@ pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
         }
     }
     c.markers = speed_markers;
+    c.legend = crate::plot::Legend::MiddleRight;
     c.write(&dir.join(format!("{prefix}sweep_mesh_force.svg")))?;
     if let Some(cv) = r.curve("bearing acceleration RMS") {
         let mut c = Chart::new(
@@ -637,7 +638,7 @@ pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
             .peaks
             .iter()
             .map(|p| Marker {
-                label: format!("{:.0}", p.peak.rpm),
+                label: format!("{:.0} rpm", p.peak.rpm),
                 x: p.peak.rpm,
             })
             .collect();
@@ -670,18 +671,24 @@ pub fn campbell(r: &SweepResult) -> Chart {
             };
             if b_clip > a {
                 c = c.with(
-                    &format!("{k} f_m{}", s + 1),
+                    &if k == 1 {
+                        format!("f_m{}", s + 1)
+                    } else {
+                        format!("{k} f_m{}", s + 1)
+                    },
                     vec![(a, f(a)), (b_clip, f(b_clip))],
                 );
             }
         }
     }
-    c = c.with("", vec![(a, 0.0), (a, f_top)]);
+    // room above the top mode for the resonance-speed labels
+    c.y_range = Some((0.0, 1.1 * f_top));
+    c.x_range = Some((a, b));
     c.h_markers = r
         .modes
         .iter()
         .map(|m| Marker {
-            label: format!("f{} {:.0} {}", m.order, m.frequency_hz, m.kind),
+            label: format!("mode {} {:.0} Hz {}", m.order, m.frequency_hz, m.kind),
             x: m.frequency_hz,
         })
         .collect();
@@ -689,10 +696,12 @@ pub fn campbell(r: &SweepResult) -> Chart {
         .resonance_speeds()
         .iter()
         .map(|p| Marker {
-            label: format!("{:.0}", p.peak.rpm),
+            label: format!("{:.0} rpm", p.peak.rpm),
             x: p.peak.rpm,
         })
         .collect();
     c.size = (1000, 700);
+    c.legend = crate::plot::Legend::AtLineEnds;
+    c.h_labels_left = true;
     c
 }
