@@ -30,7 +30,7 @@ fn register_font() {
 }
 
 /// Line colours, in order of the series.
-pub const PALETTE: [RGBColor; 8] = [
+pub const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
@@ -39,6 +39,8 @@ pub const PALETTE: [RGBColor; 8] = [
     RGBColor(140, 86, 75),
     RGBColor(227, 119, 194),
     RGBColor(23, 190, 207),
+    RGBColor(188, 189, 34),
+    RGBColor(127, 127, 127),
 ];
 
 /// How a series is drawn.
@@ -332,8 +334,11 @@ impl Chart {
         for m in &self.markers {
             let (w, _) = size(&m.label)?;
             let x = chart.backend_coord(&(m.x, y1)).0 - base.0;
+            // centred on the marker, kept inside the plotting area
+            let lo = (px.start - base.0) as f64;
+            let hi = (px.end - base.0) as f64 - w as f64;
             slots.push(Slot {
-                start: x as f64 - w as f64 / 2.0,
+                start: (x as f64 - w as f64 / 2.0).min(hi).max(lo),
                 length: w as f64,
             });
         }
@@ -344,7 +349,7 @@ impl Chart {
         {
             let Some(lane) = lane else { continue };
             let y = py.start - base.1 + 3 + 13 * lane as i32;
-            let x = (s.start as i32).clamp(px.start - base.0, px.end - base.0 - s.length as i32);
+            let x = s.start as i32;
             area.draw(&Text::new(m.label.clone(), (x, y), font.clone()))
                 .map_err(e)?;
         }

@@ -215,7 +215,7 @@ pub fn plots(s: &MountingStudy, dir: &Path) -> Result<()> {
         );
         for i in 0..10 {
             c = c.with(
-                &format!("f{}", i + 1),
+                &format!("mode {}", i + 1),
                 t.positions
                     .iter()
                     .map(|p| (100.0 * p.lambda, p.frequencies_hz[i]))

@@ -221,7 +221,7 @@ pub fn plots(s: &StiffnessStudy, dir: &Path) -> Result<()> {
     );
     for i in 0..10 {
         c = c.with(
-            &format!("f{}", i + 1),
+            &format!("mode {}", i + 1),
             s.cases
                 .iter()
                 .map(|k| {
