@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TwoStageGearbox" guid="{2b9f6d14-e8a3-4c57-b0d2-6a1e93f4c8b5}" description="Finite-element dynamic model of the two-stage spur gear transmission of &apos;Finite Element Modeling of Two-Stage Spur Gear Transmission Systems&apos;: three shafts, four spur gears, two time-varying gear meshes with transmission error, six ball bearings with varying stiffness, Rayleigh damping, Newmark time integration. Speed drive: input.speed prescribed, drive.inputTorque the torque needed; torque drive: input.torque applied, shaft.input.speed integrated. output.loadTorque acts at the output in both." version="0.1.0" license="MIT" generationTool="gearbox 0.1.0 (Rust, generated from src/fmu/table.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TwoStageGearbox" guid="{53a36269-82ca-4a74-a3ca-ec01a7139d30}" description="Finite-element dynamic model of the two-stage spur gear transmission of &apos;Finite Element Modeling of Two-Stage Spur Gear Transmission Systems&apos;: three shafts, four spur gears, two time-varying gear meshes with transmission error, six ball bearings with varying stiffness, Rayleigh damping, Newmark time integration. Speed drive: input.speed prescribed, drive.inputTorque the torque needed; torque drive: input.torque applied, shaft.input.speed integrated. output.loadTorque acts at the output in both." version="0.1.0" license="MIT" generationTool="gearbox 0.1.0 (Rust, generated from src/fmu/table.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TwoStageGearbox" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -53,6 +53,9 @@
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -313,377 +316,416 @@
       <Real unit="deg" min="54.0" max="306.0" start="180.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="mesh.separation" valueReference="62" description="Tooth separation: the mesh force is zero while the mesh deflection opens" causality="parameter" variability="fixed">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="stage1.mesh.model" valueReference="63" description="Mesh stiffness model of stage 1: constant, rectangular, iso6336, potential_energy or table" causality="parameter" variability="fixed">
+    <ScalarVariable name="stage1.mesh.model" valueReference="62" description="Mesh stiffness model of stage 1: constant, rectangular, iso6336, potential_energy or table" causality="parameter" variability="fixed">
       <String start="rectangular"/>
     </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="stage1.mesh.stiffness" valueReference="64" description="Mean mesh stiffness of stage 1 (constant and rectangular models)" causality="parameter" variability="fixed">
+    <!-- index 64 -->
+    <ScalarVariable name="stage1.mesh.stiffness" valueReference="63" description="Mean mesh stiffness of stage 1 (constant and rectangular models)" causality="parameter" variability="fixed">
       <Real unit="N/m" min="0.0" start="240000000.0"/>
     </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="stage1.mesh.stiffnessRatio" valueReference="65" description="Double-contact / single-contact stiffness ratio of stage 1 (rectangular model)" causality="parameter" variability="fixed">
+    <!-- index 65 -->
+    <ScalarVariable name="stage1.mesh.stiffnessRatio" valueReference="64" description="Double-contact / single-contact stiffness ratio of stage 1 (rectangular model)" causality="parameter" variability="fixed">
       <Real min="1.0" start="1.8"/>
     </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="stage1.mesh.contactRatio" valueReference="66" description="Contact ratio of stage 1; 0 = from the gear geometry" causality="parameter" variability="fixed">
+    <!-- index 66 -->
+    <ScalarVariable name="stage1.mesh.contactRatio" valueReference="65" description="Contact ratio of stage 1; 0 = from the gear geometry" causality="parameter" variability="fixed">
       <Real min="0.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="stage1.mesh.tableFile" valueReference="67" description="CSV file of the table mesh stiffness model of stage 1 (relative paths: in the FMU&apos;s resources)" causality="parameter" variability="fixed">
+    <!-- index 67 -->
+    <ScalarVariable name="stage1.mesh.tableFile" valueReference="66" description="CSV file of the table mesh stiffness model of stage 1 (relative paths: in the FMU&apos;s resources)" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="stage1.mesh.phase" valueReference="68" description="Mesh phase of stage 1: position in the mesh cycle at zero pinion angle (fraction of a cycle)" causality="parameter" variability="fixed">
+    <!-- index 68 -->
+    <ScalarVariable name="stage1.mesh.phase" valueReference="67" description="Mesh phase of stage 1: position in the mesh cycle at zero pinion angle (fraction of a cycle)" causality="parameter" variability="fixed">
       <Real start="0.0"/>
     </ScalarVariable>
-    <!-- index 70 -->
-    <ScalarVariable name="stage1.mesh.dampingRatio" valueReference="69" description="Mesh damping ratio of stage 1 (torsional mesh mode of the pair); 0 = none" causality="parameter" variability="fixed">
+    <!-- index 69 -->
+    <ScalarVariable name="stage1.mesh.dampingRatio" valueReference="68" description="Mesh damping ratio of stage 1 (torsional mesh mode of the pair); 0 = none" causality="parameter" variability="fixed">
       <Real min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 71 -->
-    <ScalarVariable name="stage1.te.amplitude[1]" valueReference="70" description="Transmission error amplitude of the first mesh harmonic, stage 1" causality="parameter" variability="fixed">
+    <!-- index 70 -->
+    <ScalarVariable name="stage1.te.amplitude[1]" valueReference="69" description="Transmission error amplitude of the first mesh harmonic, stage 1" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" start="2e-6"/>
     </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="stage1.te.amplitude[2]" valueReference="70" description="Transmission error amplitude of the second mesh harmonic, stage 1" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0"/>
+    </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="stage1.te.amplitude[2]" valueReference="71" description="Transmission error amplitude of the second mesh harmonic, stage 1" causality="parameter" variability="fixed">
+    <ScalarVariable name="stage1.te.amplitude[3]" valueReference="71" description="Transmission error amplitude of the third mesh harmonic, stage 1" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="stage1.te.amplitude[3]" valueReference="72" description="Transmission error amplitude of the third mesh harmonic, stage 1" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.0"/>
+    <ScalarVariable name="stage1.te.phase[1]" valueReference="72" description="Transmission error phase of the first mesh harmonic, stage 1" causality="parameter" variability="fixed">
+      <Real unit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="stage1.te.phase[1]" valueReference="73" description="Transmission error phase of the first mesh harmonic, stage 1" causality="parameter" variability="fixed">
+    <ScalarVariable name="stage1.te.phase[2]" valueReference="73" description="Transmission error phase of the second mesh harmonic, stage 1" causality="parameter" variability="fixed">
       <Real unit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="stage1.te.phase[2]" valueReference="74" description="Transmission error phase of the second mesh harmonic, stage 1" causality="parameter" variability="fixed">
+    <ScalarVariable name="stage1.te.phase[3]" valueReference="74" description="Transmission error phase of the third mesh harmonic, stage 1" causality="parameter" variability="fixed">
       <Real unit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="stage1.te.phase[3]" valueReference="75" description="Transmission error phase of the third mesh harmonic, stage 1" causality="parameter" variability="fixed">
-      <Real unit="deg" start="0.0"/>
+    <ScalarVariable name="stage1.mesh.contact" valueReference="75" description="Tooth contact of stage 1: backlash (drive flank, free flight inside the backlash, back flank beyond it), single_flank (the teeth separate, no back flank) or linear (the linear spring that also pulls)" causality="parameter" variability="fixed">
+      <String start="backlash"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="stage2.mesh.model" valueReference="76" description="Mesh stiffness model of stage 2: constant, rectangular, iso6336, potential_energy or table" causality="parameter" variability="fixed">
-      <String start="rectangular"/>
+    <ScalarVariable name="stage1.mesh.backlash" valueReference="76" description="Normal backlash of stage 1 along the line of action (default: the ISO/TR 10064-2 minimum for these gears; j_n = j_t cos(alpha) from a circumferential backlash j_t)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0001015"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="stage2.mesh.stiffness" valueReference="77" description="Mean mesh stiffness of stage 2 (constant and rectangular models)" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="240000000.0"/>
+    <ScalarVariable name="stage1.mesh.backFlankStiffnessRatio" valueReference="77" description="Back-flank over drive-flank mesh stiffness of stage 1 (1 = symmetric teeth)" causality="parameter" variability="fixed">
+      <Real min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="stage2.mesh.stiffnessRatio" valueReference="78" description="Double-contact / single-contact stiffness ratio of stage 2 (rectangular model)" causality="parameter" variability="fixed">
-      <Real min="1.0" start="1.8"/>
+    <ScalarVariable name="stage2.mesh.model" valueReference="78" description="Mesh stiffness model of stage 2: constant, rectangular, iso6336, potential_energy or table" causality="parameter" variability="fixed">
+      <String start="rectangular"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="stage2.mesh.contactRatio" valueReference="79" description="Contact ratio of stage 2; 0 = from the gear geometry" causality="parameter" variability="fixed">
-      <Real min="0.0" start="0.0"/>
+    <ScalarVariable name="stage2.mesh.stiffness" valueReference="79" description="Mean mesh stiffness of stage 2 (constant and rectangular models)" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="0.0" start="240000000.0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="stage2.mesh.tableFile" valueReference="80" description="CSV file of the table mesh stiffness model of stage 2 (relative paths: in the FMU&apos;s resources)" causality="parameter" variability="fixed">
-      <String start=""/>
+    <ScalarVariable name="stage2.mesh.stiffnessRatio" valueReference="80" description="Double-contact / single-contact stiffness ratio of stage 2 (rectangular model)" causality="parameter" variability="fixed">
+      <Real min="1.0" start="1.8"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="stage2.mesh.phase" valueReference="81" description="Mesh phase of stage 2: position in the mesh cycle at zero pinion angle (fraction of a cycle)" causality="parameter" variability="fixed">
-      <Real start="0.0"/>
+    <ScalarVariable name="stage2.mesh.contactRatio" valueReference="81" description="Contact ratio of stage 2; 0 = from the gear geometry" causality="parameter" variability="fixed">
+      <Real min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="stage2.mesh.dampingRatio" valueReference="82" description="Mesh damping ratio of stage 2 (torsional mesh mode of the pair); 0 = none" causality="parameter" variability="fixed">
-      <Real min="0.0" max="1.0" start="0.0"/>
+    <ScalarVariable name="stage2.mesh.tableFile" valueReference="82" description="CSV file of the table mesh stiffness model of stage 2 (relative paths: in the FMU&apos;s resources)" causality="parameter" variability="fixed">
+      <String start=""/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="stage2.te.amplitude[1]" valueReference="83" description="Transmission error amplitude of the first mesh harmonic, stage 2" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="2e-6"/>
+    <ScalarVariable name="stage2.mesh.phase" valueReference="83" description="Mesh phase of stage 2: position in the mesh cycle at zero pinion angle (fraction of a cycle)" causality="parameter" variability="fixed">
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="stage2.te.amplitude[2]" valueReference="84" description="Transmission error amplitude of the second mesh harmonic, stage 2" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.0"/>
+    <ScalarVariable name="stage2.mesh.dampingRatio" valueReference="84" description="Mesh damping ratio of stage 2 (torsional mesh mode of the pair); 0 = none" causality="parameter" variability="fixed">
+      <Real min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="stage2.te.amplitude[3]" valueReference="85" description="Transmission error amplitude of the third mesh harmonic, stage 2" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.0"/>
+    <ScalarVariable name="stage2.te.amplitude[1]" valueReference="85" description="Transmission error amplitude of the first mesh harmonic, stage 2" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="2e-6"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="stage2.te.phase[1]" valueReference="86" description="Transmission error phase of the first mesh harmonic, stage 2" causality="parameter" variability="fixed">
-      <Real unit="deg" start="0.0"/>
+    <ScalarVariable name="stage2.te.amplitude[2]" valueReference="86" description="Transmission error amplitude of the second mesh harmonic, stage 2" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="stage2.te.phase[2]" valueReference="87" description="Transmission error phase of the second mesh harmonic, stage 2" causality="parameter" variability="fixed">
-      <Real unit="deg" start="0.0"/>
+    <ScalarVariable name="stage2.te.amplitude[3]" valueReference="87" description="Transmission error amplitude of the third mesh harmonic, stage 2" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="stage2.te.phase[3]" valueReference="88" description="Transmission error phase of the third mesh harmonic, stage 2" causality="parameter" variability="fixed">
+    <ScalarVariable name="stage2.te.phase[1]" valueReference="88" description="Transmission error phase of the first mesh harmonic, stage 2" causality="parameter" variability="fixed">
       <Real unit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="bearing.stiffness" valueReference="89" description="Static radial stiffness of each ball bearing" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="858000000.0"/>
-    </ScalarVariable>
-    <!-- index 91 -->
-    <ScalarVariable name="bearing.fluctuation" valueReference="90" description="Bearing stiffness fluctuation amplitude (ball passage)" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="37000000.0"/>
-    </ScalarVariable>
-    <!-- index 92 -->
-    <ScalarVariable name="bearing.balls" valueReference="91" description="Number of balls per bearing" causality="parameter" variability="fixed">
-      <Integer min="1" start="8"/>
-    </ScalarVariable>
-    <!-- index 93 -->
-    <ScalarVariable name="bearing.ballDiameter" valueReference="92" description="Ball diameter" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.0087"/>
-    </ScalarVariable>
-    <!-- index 94 -->
-    <ScalarVariable name="bearing.pitchDiameter" valueReference="93" description="Pitch diameter" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.03765"/>
-    </ScalarVariable>
-    <!-- index 95 -->
-    <ScalarVariable name="bearing.phase" valueReference="94" description="Initial phase of the bearing stiffness fluctuation" causality="parameter" variability="fixed">
+    <ScalarVariable name="stage2.te.phase[2]" valueReference="89" description="Transmission error phase of the second mesh harmonic, stage 2" causality="parameter" variability="fixed">
       <Real unit="deg" start="0.0"/>
     </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="stage2.te.phase[3]" valueReference="90" description="Transmission error phase of the third mesh harmonic, stage 2" causality="parameter" variability="fixed">
+      <Real unit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="stage2.mesh.contact" valueReference="91" description="Tooth contact of stage 2: backlash (drive flank, free flight inside the backlash, back flank beyond it), single_flank (the teeth separate, no back flank) or linear (the linear spring that also pulls)" causality="parameter" variability="fixed">
+      <String start="backlash"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="stage2.mesh.backlash" valueReference="92" description="Normal backlash of stage 2 along the line of action (default: the ISO/TR 10064-2 minimum for these gears; j_n = j_t cos(alpha) from a circumferential backlash j_t)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.00010224999999999998"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="stage2.mesh.backFlankStiffnessRatio" valueReference="93" description="Back-flank over drive-flank mesh stiffness of stage 2 (1 = symmetric teeth)" causality="parameter" variability="fixed">
+      <Real min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="bearing.stiffness" valueReference="94" description="Static radial stiffness of each ball bearing" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="0.0" start="858000000.0"/>
+    </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="damping.mode" valueReference="95" description="Rayleigh damping given as coefficients (damping.alpha, damping.beta) or ratios (two frequency / ratio pairs)" causality="parameter" variability="fixed">
-      <String start="ratios"/>
+    <ScalarVariable name="bearing.fluctuation" valueReference="95" description="Bearing stiffness fluctuation amplitude (ball passage)" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="0.0" start="37000000.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="damping.alpha" valueReference="96" description="Rayleigh alpha (mode coefficients)" causality="parameter" variability="fixed">
-      <Real unit="1/s" min="0.0" start="0.0"/>
+    <ScalarVariable name="bearing.balls" valueReference="96" description="Number of balls per bearing" causality="parameter" variability="fixed">
+      <Integer min="1" start="8"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="damping.beta" valueReference="97" description="Rayleigh beta (mode coefficients)" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.0" start="0.0"/>
+    <ScalarVariable name="bearing.ballDiameter" valueReference="97" description="Ball diameter" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.0087"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="damping.f1" valueReference="98" description="First frequency (mode ratios)" causality="parameter" variability="fixed">
-      <Real unit="Hz" min="0.0" start="100.0"/>
+    <ScalarVariable name="bearing.pitchDiameter" valueReference="98" description="Pitch diameter" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="0.03765"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="damping.zeta1" valueReference="99" description="Damping ratio at damping.f1 (mode ratios)" causality="parameter" variability="fixed">
-      <Real min="0.0" max="1.0" start="0.02"/>
+    <ScalarVariable name="bearing.phase" valueReference="99" description="Initial phase of the bearing stiffness fluctuation" causality="parameter" variability="fixed">
+      <Real unit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="damping.f2" valueReference="100" description="Second frequency (mode ratios)" causality="parameter" variability="fixed">
-      <Real unit="Hz" min="0.0" start="5000.0"/>
+    <ScalarVariable name="damping.mode" valueReference="100" description="Rayleigh damping given as coefficients (damping.alpha, damping.beta) or ratios (two frequency / ratio pairs)" causality="parameter" variability="fixed">
+      <String start="ratios"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="damping.zeta2" valueReference="101" description="Damping ratio at damping.f2 (mode ratios)" causality="parameter" variability="fixed">
-      <Real min="0.0" max="1.0" start="0.02"/>
+    <ScalarVariable name="damping.alpha" valueReference="101" description="Rayleigh alpha (mode coefficients)" causality="parameter" variability="fixed">
+      <Real unit="1/s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="stage1.meshForce" valueReference="102" description="Dynamic mesh force of stage 1 along its line of action (positive = compressive)" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="damping.beta" valueReference="102" description="Rayleigh beta (mode coefficients)" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="stage1.transmissionError" valueReference="103" description="Dynamic transmission error of stage 1 (mesh deflection along the line of action)" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="damping.f1" valueReference="103" description="First frequency (mode ratios)" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="stage1.meshStiffness" valueReference="104" description="Current mesh stiffness of stage 1" causality="output" variability="continuous">
-      <Real unit="N/m" min="0.0"/>
+    <ScalarVariable name="damping.zeta1" valueReference="104" description="Damping ratio at damping.f1 (mode ratios)" causality="parameter" variability="fixed">
+      <Real min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="stage2.meshForce" valueReference="105" description="Dynamic mesh force of stage 2 along its line of action (positive = compressive)" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="damping.f2" valueReference="105" description="Second frequency (mode ratios)" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0.0" start="5000.0"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="stage2.transmissionError" valueReference="106" description="Dynamic transmission error of stage 2 (mesh deflection along the line of action)" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="damping.zeta2" valueReference="106" description="Damping ratio at damping.f2 (mode ratios)" causality="parameter" variability="fixed">
+      <Real min="0.0" max="1.0" start="0.02"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="stage2.meshStiffness" valueReference="107" description="Current mesh stiffness of stage 2" causality="output" variability="continuous">
-      <Real unit="N/m" min="0.0"/>
+    <ScalarVariable name="stage1.meshForce" valueReference="107" description="Dynamic mesh force of stage 1 along its line of action (positive = compressive)" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="bearing[1].force.y" valueReference="108" description="Force of bearing 1 on its shaft, y (v) component" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="stage1.transmissionError" valueReference="108" description="Dynamic transmission error of stage 1 (mesh deflection along the line of action)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="bearing[1].force.z" valueReference="109" description="Force of bearing 1 on its shaft, z (w) component" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="stage1.meshStiffness" valueReference="109" description="Current mesh stiffness of stage 1" causality="output" variability="continuous">
+      <Real unit="N/m" min="0.0"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="bearing[1].acceleration.y" valueReference="110" description="Acceleration of the shaft node at bearing 1, y (v) component" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 112 -->
-    <ScalarVariable name="bearing[1].acceleration.z" valueReference="111" description="Acceleration of the shaft node at bearing 1, z (w) component" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 113 -->
-    <ScalarVariable name="bearing[2].force.y" valueReference="112" description="Force of bearing 2 on its shaft, y (v) component" causality="output" variability="continuous">
+    <ScalarVariable name="stage2.meshForce" valueReference="110" description="Dynamic mesh force of stage 2 along its line of action (positive = compressive)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="stage2.transmissionError" valueReference="111" description="Dynamic transmission error of stage 2 (mesh deflection along the line of action)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="stage2.meshStiffness" valueReference="112" description="Current mesh stiffness of stage 2" causality="output" variability="continuous">
+      <Real unit="N/m" min="0.0"/>
+    </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="bearing[2].force.z" valueReference="113" description="Force of bearing 2 on its shaft, z (w) component" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[1].force.y" valueReference="113" description="Force of bearing 1 on its shaft, y (v) component" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="bearing[2].acceleration.y" valueReference="114" description="Acceleration of the shaft node at bearing 2, y (v) component" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="bearing[1].force.z" valueReference="114" description="Force of bearing 1 on its shaft, z (w) component" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="bearing[2].acceleration.z" valueReference="115" description="Acceleration of the shaft node at bearing 2, z (w) component" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[1].acceleration.y" valueReference="115" description="Acceleration of the shaft node at bearing 1, y (v) component" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="bearing[3].force.y" valueReference="116" description="Force of bearing 3 on its shaft, y (v) component" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="bearing[1].acceleration.z" valueReference="116" description="Acceleration of the shaft node at bearing 1, z (w) component" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="bearing[3].force.z" valueReference="117" description="Force of bearing 3 on its shaft, z (w) component" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[2].force.y" valueReference="117" description="Force of bearing 2 on its shaft, y (v) component" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="bearing[3].acceleration.y" valueReference="118" description="Acceleration of the shaft node at bearing 3, y (v) component" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="bearing[2].force.z" valueReference="118" description="Force of bearing 2 on its shaft, z (w) component" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="bearing[3].acceleration.z" valueReference="119" description="Acceleration of the shaft node at bearing 3, z (w) component" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[2].acceleration.y" valueReference="119" description="Acceleration of the shaft node at bearing 2, y (v) component" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="bearing[4].force.y" valueReference="120" description="Force of bearing 4 on its shaft, y (v) component" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="bearing[2].acceleration.z" valueReference="120" description="Acceleration of the shaft node at bearing 2, z (w) component" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="bearing[4].force.z" valueReference="121" description="Force of bearing 4 on its shaft, z (w) component" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[3].force.y" valueReference="121" description="Force of bearing 3 on its shaft, y (v) component" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="bearing[4].acceleration.y" valueReference="122" description="Acceleration of the shaft node at bearing 4, y (v) component" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="bearing[3].force.z" valueReference="122" description="Force of bearing 3 on its shaft, z (w) component" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="bearing[4].acceleration.z" valueReference="123" description="Acceleration of the shaft node at bearing 4, z (w) component" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[3].acceleration.y" valueReference="123" description="Acceleration of the shaft node at bearing 3, y (v) component" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="bearing[5].force.y" valueReference="124" description="Force of bearing 5 on its shaft, y (v) component" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="bearing[3].acceleration.z" valueReference="124" description="Acceleration of the shaft node at bearing 3, z (w) component" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="bearing[5].force.z" valueReference="125" description="Force of bearing 5 on its shaft, z (w) component" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[4].force.y" valueReference="125" description="Force of bearing 4 on its shaft, y (v) component" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="bearing[5].acceleration.y" valueReference="126" description="Acceleration of the shaft node at bearing 5, y (v) component" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="bearing[4].force.z" valueReference="126" description="Force of bearing 4 on its shaft, z (w) component" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="bearing[5].acceleration.z" valueReference="127" description="Acceleration of the shaft node at bearing 5, z (w) component" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[4].acceleration.y" valueReference="127" description="Acceleration of the shaft node at bearing 4, y (v) component" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="bearing[6].force.y" valueReference="128" description="Force of bearing 6 on its shaft, y (v) component" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="bearing[4].acceleration.z" valueReference="128" description="Acceleration of the shaft node at bearing 4, z (w) component" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="bearing[6].force.z" valueReference="129" description="Force of bearing 6 on its shaft, z (w) component" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[5].force.y" valueReference="129" description="Force of bearing 5 on its shaft, y (v) component" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="bearing[6].acceleration.y" valueReference="130" description="Acceleration of the shaft node at bearing 6, y (v) component" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="bearing[5].force.z" valueReference="130" description="Force of bearing 5 on its shaft, z (w) component" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="bearing[6].acceleration.z" valueReference="131" description="Acceleration of the shaft node at bearing 6, z (w) component" causality="output" variability="continuous">
+    <ScalarVariable name="bearing[5].acceleration.y" valueReference="131" description="Acceleration of the shaft node at bearing 5, y (v) component" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="shaft.input.speed" valueReference="132" description="Rotational speed of the input shaft (magnitude sense of the drive)" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="bearing[5].acceleration.z" valueReference="132" description="Acceleration of the shaft node at bearing 5, z (w) component" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="shaft.input.angle" valueReference="133" description="Rotation angle of the input shaft since the start" causality="output" variability="continuous">
-      <Real unit="rad"/>
+    <ScalarVariable name="bearing[6].force.y" valueReference="133" description="Force of bearing 6 on its shaft, y (v) component" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="shaft.intermediate.speed" valueReference="134" description="Rotational speed of the intermediate shaft (magnitude sense of the drive)" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="bearing[6].force.z" valueReference="134" description="Force of bearing 6 on its shaft, z (w) component" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="shaft.intermediate.angle" valueReference="135" description="Rotation angle of the intermediate shaft since the start" causality="output" variability="continuous">
-      <Real unit="rad"/>
+    <ScalarVariable name="bearing[6].acceleration.y" valueReference="135" description="Acceleration of the shaft node at bearing 6, y (v) component" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="shaft.output.speed" valueReference="136" description="Rotational speed of the output shaft (magnitude sense of the drive)" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="bearing[6].acceleration.z" valueReference="136" description="Acceleration of the shaft node at bearing 6, z (w) component" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="shaft.output.angle" valueReference="137" description="Rotation angle of the output shaft since the start" causality="output" variability="continuous">
-      <Real unit="rad"/>
+    <ScalarVariable name="shaft.input.speed" valueReference="137" description="Rotational speed of the input shaft (magnitude sense of the drive)" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="drive.inputTorque" valueReference="138" description="Torque at the input end: in speed drive the torque needed to hold the prescribed speed, in torque drive the applied input torque" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="shaft.input.angle" valueReference="138" description="Rotation angle of the input shaft since the start" causality="output" variability="continuous">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="mesh.contactLoss" valueReference="139" description="True when a mesh of either stage lost contact (zero force, opening deflection) at the end of the last step" causality="output" variability="discrete">
-      <Boolean/>
+    <ScalarVariable name="shaft.intermediate.speed" valueReference="139" description="Rotational speed of the intermediate shaft (magnitude sense of the drive)" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="energy.input" valueReference="140" description="Work of input.torque on the input end since the start (torque drive; 0 in speed drive)" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="shaft.intermediate.angle" valueReference="140" description="Rotation angle of the intermediate shaft since the start" causality="output" variability="continuous">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="energy.output" valueReference="141" description="Work delivered against output.loadTorque at the output end since the start (torque drive)" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="shaft.output.speed" valueReference="141" description="Rotational speed of the output shaft (magnitude sense of the drive)" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="energy.damping" valueReference="142" description="Energy dissipated by Rayleigh and mesh damping since the start (torque drive)" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="shaft.output.angle" valueReference="142" description="Rotation angle of the output shaft since the start" causality="output" variability="continuous">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="energy.excitation" valueReference="143" description="Work of the internal excitation (transmission-error forces, time-varying mesh and bearing stiffness) since the start (torque drive)" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="drive.inputTorque" valueReference="143" description="Torque at the input end: in speed drive the torque needed to hold the prescribed speed, in torque drive the applied input torque" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="energy.kinetic" valueReference="144" description="Kinetic energy now, rigid rotation and boundary inertias included (torque drive)" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="mesh.contactLoss" valueReference="144" description="True when the drive flanks of either stage are apart (free flight or back-flank contact) at the end of the last step, or the linear contact model&apos;s force is negative" causality="output" variability="discrete">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="energy.potential" valueReference="145" description="Strain energy of shafts, meshes and bearings now (torque drive); input - output - damping + excitation = change of kinetic + potential" causality="output" variability="continuous">
+    <ScalarVariable name="energy.input" valueReference="145" description="Work of input.torque on the input end since the start (torque drive; 0 in speed drive)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="power.input" valueReference="146" description="Input power: input.torque times the input-end speed (torque drive)" causality="output" variability="continuous">
-      <Real unit="W"/>
+    <ScalarVariable name="energy.output" valueReference="146" description="Work delivered against output.loadTorque at the output end since the start (torque drive)" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="power.output" valueReference="147" description="Output power: output.loadTorque times the output-end speed (torque drive)" causality="output" variability="continuous">
-      <Real unit="W"/>
+    <ScalarVariable name="energy.damping" valueReference="147" description="Energy dissipated by Rayleigh and mesh damping since the start (torque drive)" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="stage1.meshForceStepMax" valueReference="148" description="Largest stage-1 mesh force over the internal steps of the last communication step" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="energy.excitation" valueReference="148" description="Work of the internal excitation (transmission-error forces, time-varying mesh and bearing stiffness) since the start (torque drive)" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="stage1.meshForceStepMean" valueReference="149" description="Time mean of the stage-1 mesh force over the last communication step (trapezoidal over the internal steps)" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="energy.kinetic" valueReference="149" description="Kinetic energy now, rigid rotation and boundary inertias included (torque drive)" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="stage2.meshForceStepMax" valueReference="150" description="Largest stage-2 mesh force over the internal steps of the last communication step" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="energy.potential" valueReference="150" description="Strain energy of shafts, meshes and bearings now (torque drive); input - output - damping + excitation = change of kinetic + potential" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="stage2.meshForceStepMean" valueReference="151" description="Time mean of the stage-2 mesh force over the last communication step (trapezoidal over the internal steps)" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="power.input" valueReference="151" description="Input power: input.torque times the input-end speed (torque drive)" causality="output" variability="continuous">
+      <Real unit="W"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="energy.accounting" valueReference="152" description="Energy accounting of the torque drive (outputs energy.* and power.*; they stay 0 when false): about +34 % time per step" causality="parameter" variability="fixed">
+    <ScalarVariable name="power.output" valueReference="152" description="Output power: output.loadTorque times the output-end speed (torque drive)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="stage1.meshForceStepMax" valueReference="153" description="Largest stage-1 mesh force over the internal steps of the last communication step" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="stage1.meshForceStepMean" valueReference="154" description="Time mean of the stage-1 mesh force over the last communication step (trapezoidal over the internal steps)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="stage2.meshForceStepMax" valueReference="155" description="Largest stage-2 mesh force over the internal steps of the last communication step" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="stage2.meshForceStepMean" valueReference="156" description="Time mean of the stage-2 mesh force over the last communication step (trapezoidal over the internal steps)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="stage1.contactState" valueReference="157" description="Contact state of stage 1 at the end of the last step: 1 drive flanks, 0 free flight inside the backlash, -1 back flanks" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="stage1.impacts" valueReference="158" description="Tooth impacts of stage 1 since the start (drive-flank contact made again after a separation, and back-flank hits)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="stage1.separationFraction" valueReference="159" description="Fraction of the last communication step that stage 1 spent without drive-flank contact" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="stage2.contactState" valueReference="160" description="Contact state of stage 2 at the end of the last step: 1 drive flanks, 0 free flight inside the backlash, -1 back flanks" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="stage2.impacts" valueReference="161" description="Tooth impacts of stage 2 since the start (drive-flank contact made again after a separation, and back-flank hits)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="stage2.separationFraction" valueReference="162" description="Fraction of the last communication step that stage 2 spent without drive-flank contact" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="energy.accounting" valueReference="163" description="Energy accounting of the torque drive (outputs energy.* and power.*; they stay 0 when false): about +34 % time per step" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
@@ -729,13 +771,19 @@
       <Unknown index="150"/>
       <Unknown index="151"/>
       <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
@@ -781,6 +829,17 @@
       <Unknown index="150"/>
       <Unknown index="151"/>
       <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -21,6 +21,10 @@ pub enum Error {
     /// A linear-algebra or integration failure, with the cause.
     #[error("numerical failure: {0}")]
     Numerical(String),
+    /// The response grew without bound: the linear model is unstable at this operating
+    /// point (parametric instability of the time-varying mesh stiffness).
+    #[error("unbounded response: {0}")]
+    Unbounded(String),
     /// File input/output failed.
     #[error("{path}: {message}")]
     Io {

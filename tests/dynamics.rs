@@ -2,7 +2,7 @@
 //! static one, time-varying stiffness amplifies it, spectra show the mesh harmonics, bearing
 //! stiffness variation shows in the bearings only, the state replays, drives agree.
 
-use gearbox::config::{Config, Drive, MeshModel, TorsionBoundary};
+use gearbox::config::{Config, ContactModel, Drive, MeshModel, TorsionBoundary};
 use gearbox::dynamics::{run, RunOptions, Simulation};
 use gearbox::gearbox::Gearbox;
 use gearbox::solve::spectrum::{amplitude_near, amplitude_spectrum};
@@ -221,6 +221,8 @@ fn contact_loss_is_reported_and_separation_keeps_forces_non_negative() {
     short(&mut c);
     c.load.output_torque_n_m = 5.0; // light load
     c.mesh.stage1.te_amplitudes_m = vec![20e-6]; // large error: the linear mesh would pull
+    c.mesh.stage1.contact = ContactModel::Linear;
+    c.mesh.stage2.contact = ContactModel::Linear;
     let g = Gearbox::new(&c).unwrap();
     let r = run(&g, &RunOptions::from_config(&g), None).unwrap();
     assert!(
@@ -228,7 +230,8 @@ fn contact_loss_is_reported_and_separation_keeps_forces_non_negative() {
         "linear model reports loss of contact"
     );
     assert!(r.stages[0].mesh_force_n.min < 0.0);
-    c.mesh.separation = true;
+    c.mesh.stage1.contact = ContactModel::SingleFlank;
+    c.mesh.stage2.contact = ContactModel::SingleFlank;
     let g = Gearbox::new(&c).unwrap();
     let r = run(&g, &RunOptions::from_config(&g), None).unwrap();
     assert!(

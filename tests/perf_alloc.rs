@@ -48,7 +48,9 @@ fn check(c: &Config, integrator: Integrator) {
 fn simulation_step_and_advance_allocate_nothing() {
     let mut c = Config::default();
     c.mesh.stage1.damping_ratio = 0.02;
-    c.mesh.separation = true;
+    c.mesh.stage1.te_amplitudes_m = vec![30e-6];
+    c.load.output_torque_n_m = 2.0;
+    c.mesh.stage1.backlash_m = 5e-6;
     check(&c, Integrator::Banded);
     check(&c, Integrator::Dense);
     check(&c, Integrator::Modal(20));

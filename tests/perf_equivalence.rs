@@ -3,7 +3,7 @@
 //! part) on the gearbox, for both shaft elements and with every excitation source on; and the
 //! modal reduction keeps the mesh forces within 1% of the full model at 500 rpm.
 
-use gearbox::config::{Config, Drive, TorsionBoundary};
+use gearbox::config::{ContactModel, Config, Drive, TorsionBoundary};
 use gearbox::dynamics::{Integrator, Simulation};
 use gearbox::gearbox::Gearbox;
 use gearbox::model::Formulation;
@@ -88,7 +88,8 @@ fn banded_path_equals_dense_path_torque_drive() {
 #[test]
 fn banded_path_equals_dense_path_with_separation_and_input_held() {
     let mut c = Config::default();
-    c.mesh.separation = true;
+    c.mesh.stage1.contact = ContactModel::SingleFlank;
+    c.mesh.stage2.contact = ContactModel::SingleFlank;
     c.boundary.torsion = TorsionBoundary::InputHeld;
     c.load.output_torque_n_m = 5.0;
     let g = Gearbox::new(&c).unwrap();
@@ -96,6 +97,22 @@ fn banded_path_equals_dense_path_with_separation_and_input_held() {
     assert!(
         worst < 1e-9,
         "separation: max relative difference {worst:e}"
+    );
+}
+
+#[test]
+fn banded_path_equals_dense_path_with_back_flank_impacts() {
+    // a light load and a large TE: the teeth cross a small backlash and hit the back flanks
+    let mut c = Config::default();
+    c.boundary.torsion = TorsionBoundary::InputHeld;
+    c.load.output_torque_n_m = 2.0;
+    c.mesh.stage1.te_amplitudes_m = vec![30e-6];
+    c.mesh.stage1.backlash_m = 5e-6;
+    let g = Gearbox::new(&c).unwrap();
+    let worst = max_rel_difference(&g, 3000);
+    assert!(
+        worst < 1e-9,
+        "backlash: max relative difference {worst:e}"
     );
 }
 

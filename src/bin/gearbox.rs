@@ -651,7 +651,7 @@ fn main() -> ExitCode {
             let kind = match e {
                 Error::InvalidParameter { .. } => "invalid parameter: ",
                 Error::Io { .. } => "file error: ",
-                Error::Config(_) | Error::Numerical(_) => "",
+                Error::Config(_) | Error::Numerical(_) | Error::Unbounded(_) => "",
             };
             eprintln!("gearbox: {kind}{e}");
             ExitCode::from(2)

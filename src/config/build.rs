@@ -437,6 +437,18 @@ impl Config {
                 ));
             }
             self.transmission_error(i)?;
+            crate::dynamics::contact::ContactLaw::new(
+                st.contact,
+                st.backlash_m,
+                &format!("mesh.{name}.backlash_m"),
+            )?;
+            if !(st.back_flank_stiffness_ratio.is_finite() && st.back_flank_stiffness_ratio > 0.0) {
+                return Err(Error::invalid(
+                    format!("mesh.{name}.back_flank_stiffness_ratio"),
+                    st.back_flank_stiffness_ratio,
+                    "must be finite and > 0 (back-flank over drive-flank mesh stiffness)",
+                ));
+            }
         }
         let b = &self.bearing;
         positive("bearing.stiffness_n_per_m", b.stiffness_n_per_m)?;

@@ -9,6 +9,8 @@ pub mod build;
 pub mod docs;
 pub mod overrides;
 
+pub use crate::dynamics::contact::ContactModel;
+use crate::dynamics::contact::recommended_backlash_m;
 use crate::model::Formulation;
 use serde::{Deserialize, Serialize};
 
@@ -207,8 +209,6 @@ pub enum MeshModel {
 pub struct MeshesConfig {
     /// Two-stage phase angle beta (deg), 54..=306: alpha_2 = beta - 90 deg + alpha.
     pub phase_angle_deg: f64,
-    /// Tooth separation: the mesh force is zero while the deflection opens (dynamics).
-    pub separation: bool,
     /// First stage.
     pub stage1: StageConfig,
     /// Second stage.
@@ -242,6 +242,17 @@ pub struct StageConfig {
     pub te_amplitudes_m: Vec<f64>,
     /// Transmission error phases of those harmonics (deg).
     pub te_phases_deg: Vec<f64>,
+    /// Tooth contact in the dynamics: "backlash" (drive flank, free flight inside the
+    /// backlash, back flank beyond it), "single_flank" (the teeth separate and never meet
+    /// the back flank) or "linear" (the paper's spring that also pulls).
+    pub contact: ContactModel,
+    /// Normal backlash along the line of action (m). Default: the ISO/TR 10064-2 minimum
+    /// for the default gears, 2/3 (0.06 + 0.0005 a + 0.03 m_n) mm. From a circumferential
+    /// backlash j_t on the pitch circle: j_n = j_t cos(alpha).
+    pub backlash_m: f64,
+    /// Back-flank mesh stiffness over drive-flank mesh stiffness (-), > 0: 1 for symmetric
+    /// teeth (the same stiffness curve, traversed the other way, see the model guide).
+    pub back_flank_stiffness_ratio: f64,
 }
 
 impl Default for StageConfig {
@@ -258,6 +269,9 @@ impl Default for StageConfig {
             damping_ratio: 0.0,
             te_amplitudes_m: vec![2e-6],
             te_phases_deg: vec![0.0],
+            contact: ContactModel::Backlash,
+            backlash_m: recommended_backlash_m(1.5e-3, 1.5e-3 * (36.0 + 90.0) / 2.0),
+            back_flank_stiffness_ratio: 1.0,
         }
     }
 }
@@ -266,9 +280,14 @@ impl Default for MeshesConfig {
     fn default() -> Self {
         MeshesConfig {
             phase_angle_deg: 180.0,
-            separation: false,
-            stage1: StageConfig::default(),
-            stage2: StageConfig::default(),
+            stage1: StageConfig {
+                backlash_m: recommended_backlash_m(1.5e-3, 1.5e-3 * (36.0 + 90.0) / 2.0),
+                ..StageConfig::default()
+            },
+            stage2: StageConfig {
+                backlash_m: recommended_backlash_m(1.5e-3, 1.5e-3 * (29.0 + 100.0) / 2.0),
+                ..StageConfig::default()
+            },
         }
     }
 }

@@ -59,7 +59,8 @@ pub struct EnergyAccount {
     c: SymBand,
     k_shaft: SymBand,
     springs: Vec<SparseVec>,
-    /// mesh dashpot along u_i (N s/m), per spring (0 for bearings)
+    /// dashpot along u_i at t_n (N s/m), per spring (0 for bearings; mesh dashpots switch
+    /// with the contact)
     dash: Vec<f64>,
     /// dense damping terms coef * w w^T
     dense: Vec<(Vec<f64>, f64)>,
@@ -117,8 +118,17 @@ impl EnergyAccount {
     }
 
     /// Records the equilibrium at t_n: state, full spring stiffnesses k, TE force magnitudes
-    /// k e sigma per spring (0 for bearings), the torques.
-    pub fn mark(&mut self, q: &[f64], v: &[f64], k: &[f64], te_force: &[f64], at: Instant) {
+    /// k e sigma per spring (0 for bearings), the dashpots along the springs, the torques.
+    pub fn mark(
+        &mut self,
+        q: &[f64],
+        v: &[f64],
+        k: &[f64],
+        te_force: &[f64],
+        dash: &[f64],
+        at: Instant,
+    ) {
+        self.dash.copy_from_slice(dash);
         self.q_prev.copy_from_slice(q);
         self.v_prev.copy_from_slice(v);
         self.k_prev.copy_from_slice(k);
@@ -129,21 +139,35 @@ impl EnergyAccount {
         self.at_prev = at;
     }
 
-    /// Adds the step from the marked t_n to t_{n+1} = (q, v, k, te_force, at) of length h,
-    /// then marks t_{n+1}.
+    /// Adds the step from the marked t_n to t_{n+1} = (q, v, k, te_force, dash, at) of
+    /// length h, then marks t_{n+1}.
     #[allow(clippy::too_many_arguments)]
-    pub fn step(&mut self, h: f64, q: &[f64], v: &[f64], k: &[f64], te_force: &[f64], at: Instant) {
-        // damping: h/4 s^T C s, s = v_n + v_{n+1}
+    pub fn step(
+        &mut self,
+        h: f64,
+        q: &[f64],
+        v: &[f64],
+        k: &[f64],
+        te_force: &[f64],
+        dash: &[f64],
+        at: Instant,
+    ) {
+        // damping: h/4 s^T C s, s = v_n + v_{n+1}; a dashpot that switched within the step
+        // enters with its value at each end: h/4 (u.s)(c_n u.v_n + c_{n+1} u.v_{n+1})
         for ((s, a), b) in self.work.iter_mut().zip(&self.v_prev).zip(v) {
             *s = a + b;
         }
         self.work2.fill(0.0);
         self.c.mul_add(&mut self.work2, &self.work, 1.0);
         let mut scs: f64 = self.work.iter().zip(&self.work2).map(|(a, b)| a * b).sum();
-        for (u, &c) in self.springs.iter().zip(&self.dash) {
-            if c != 0.0 {
+        for ((u, &c0), &c1) in self.springs.iter().zip(&self.dash).zip(dash) {
+            if c0 != 0.0 || c1 != 0.0 {
                 let us = u.dot(&self.work);
-                scs += c * us * us;
+                if c0 == c1 {
+                    scs += c0 * us * us;
+                } else {
+                    scs += us * (c0 * u.dot(&self.v_prev) + c1 * u.dot(v));
+                }
             }
         }
         for (w, coef) in &self.dense {
@@ -169,7 +193,7 @@ impl EnergyAccount {
             self.acc.excitation_j +=
                 te * (uq - self.uq_prev[i]) + 0.5 * (k[i] - self.k_prev[i]) * self.uq_prev[i] * uq;
         }
-        self.mark(q, v, k, te_force, at);
+        self.mark(q, v, k, te_force, dash, at);
     }
 
     /// Energies at the marked instant (stored energies computed now, O(n)).

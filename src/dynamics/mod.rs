@@ -9,11 +9,14 @@
 //! - [`schedule`]: a run driven by input signals from a table, sampled and held per
 //!   communication step like a co-simulation master drives the FMU.
 
+pub mod contact;
 pub mod energy;
+pub mod growth;
 pub mod run;
 pub mod schedule;
 pub mod simulation;
 
+pub use contact::{ContactModel, ContactState, ContactStats};
 pub use energy::Energies;
 pub use run::{run, RunOptions, RunResult, SignalStats};
 pub use schedule::{run_scheduled, InputSchedule};

@@ -68,8 +68,56 @@ pub struct ContactLoss {
     pub fraction: f64,
     /// First time (s), if any.
     pub first_time_s: Option<f64>,
-    /// Most negative mesh force (N) of the linear model (0 with separation on).
+    /// Most negative mesh force (N): back-flank contact, or tension in the linear model.
     pub min_force_n: f64,
+}
+
+/// How the teeth of a stage touched over the recorded window.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ContactReport {
+    /// Contact model: "backlash", "single_flank" or "linear".
+    pub model: &'static str,
+    /// Time with the drive flanks in contact (s).
+    pub drive_flank_s: f64,
+    /// Time in free flight inside the backlash (s); for the linear model the time its force
+    /// was negative.
+    pub free_s: f64,
+    /// Time with the back flanks in contact (s).
+    pub back_flank_s: f64,
+    /// Fraction of the window without drive-flank contact (-).
+    pub separation_fraction: f64,
+    /// Separations (drive-flank contact lost).
+    pub separations: u64,
+    /// Back-flank impacts.
+    pub back_impacts: u64,
+    /// Drive-flank impacts (contact made again after a separation).
+    pub drive_impacts: u64,
+    /// Largest closing speed at an impact (m/s).
+    pub max_impact_speed_m_s: f64,
+    /// First separation (s), if any.
+    pub first_separation_s: Option<f64>,
+    /// Steps whose contact states cycled and were closed with the teeth taken as free.
+    pub unresolved_steps: u64,
+}
+
+impl ContactReport {
+    /// From the simulation's statistics of stage `i`.
+    pub fn of(sim: &Simulation, i: usize) -> ContactReport {
+        let c = &sim.contact_statistics()[i];
+        ContactReport {
+            model: sim.contact_models()[i].name(),
+            drive_flank_s: c.time_in_state_s[2],
+            free_s: c.time_in_state_s[1],
+            back_flank_s: c.time_in_state_s[0],
+            separation_fraction: c.separation_fraction(),
+            separations: c.separations,
+            back_impacts: c.back_impacts,
+            drive_impacts: c.drive_impacts,
+            max_impact_speed_m_s: c.max_impact_speed_m_s,
+            first_separation_s: Some(c.first_separation_s).filter(|t| t.is_finite()),
+            unresolved_steps: c.unresolved_steps,
+        }
+    }
 }
 
 /// Result of one stage.
@@ -88,6 +136,8 @@ pub struct StageResult {
     pub transmission_error_m: SignalStats,
     /// Contact-loss report.
     pub contact_loss: ContactLoss,
+    /// Contact states, separations and impacts.
+    pub contact: ContactReport,
 }
 
 /// Result of one bearing.
@@ -256,6 +306,9 @@ pub fn run(gb: &Gearbox, opt: &RunOptions, progress: Option<&dyn Fn(f64)>) -> Re
     let tick = (total / 100).max(1);
     for k in 1..=total {
         sim.step()?;
+        if k == skip {
+            sim.reset_contact_statistics();
+        }
         if k > skip && (k - skip) % every == 0 {
             h.push(sim.outputs());
         }
@@ -281,17 +334,17 @@ pub(super) fn summarise(
     let stages = (0..2)
         .map(|i| {
             let f = &h.mesh_force_n[i];
-            let stats = SignalStats::of(f);
-            let loss_n = f.iter().zip(&h.time_s).filter(|(x, _)| **x < 0.0).count()
-                + if gb.config.mesh.separation {
-                    f.iter().filter(|x| **x == 0.0).count()
-                } else {
-                    0
-                };
-            let first = f
-                .iter()
-                .zip(&h.time_s)
-                .find(|(x, _)| **x < 0.0 || (gb.config.mesh.separation && **x == 0.0));
+            let mut stats = SignalStats::of(f);
+            // extremes inside the steps (stiffness jumps) since the recorded window began
+            let [lo, hi] = sim.force_range()[i];
+            if !f.is_empty() && lo <= hi {
+                stats.max = stats.max.max(hi);
+                stats.min = stats.min.min(lo);
+            }
+            let contact = ContactReport::of(sim, i);
+            let linear = contact.model == "linear";
+            let lost = |x: f64| if linear { x < 0.0 } else { x <= 0.0 };
+            let loss_n = f.iter().filter(|x| lost(**x)).count();
             StageResult {
                 name: gb.assembly.meshes[i].name.clone(),
                 mesh_force_n: stats,
@@ -303,12 +356,17 @@ pub(super) fn summarise(
                 },
                 transmission_error_m: SignalStats::of(&h.transmission_error_m[i]),
                 contact_loss: ContactLoss {
-                    occurred: loss_n > 0,
+                    occurred: loss_n > 0 || contact.separation_fraction > 0.0,
                     samples: loss_n,
-                    fraction: loss_n as f64 / f.len().max(1) as f64,
-                    first_time_s: first.map(|(_, t)| *t),
+                    fraction: if contact.separation_fraction.is_finite() {
+                        contact.separation_fraction
+                    } else {
+                        loss_n as f64 / f.len().max(1) as f64
+                    },
+                    first_time_s: contact.first_separation_s,
                     min_force_n: stats.min.min(0.0),
                 },
+                contact,
             }
         })
         .collect();

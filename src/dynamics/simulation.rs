@@ -18,7 +18,12 @@
 //! deviations per step) is kept as the reference; `simulation.reduction = "modal"` steps a
 //! modal reduction ([`ReducedStepper`]). The physics is the same in all three.
 
+use super::contact::{
+    back_flank_direction, back_flank_phase_cycles, consistent_step, ContactLaw, ContactModel,
+    ContactState, ContactStats, ContactStepper, MeshEnd,
+};
 use super::energy::{Energies, EnergyAccount, Instant};
+use super::growth::{GrowthAlarm, GrowthMonitor};
 use crate::config::{Drive, Reduction, TorsionBoundary};
 use crate::error::{Error, Result};
 use crate::excitation::{BearingStiffness, MeshStiffness, MeshStiffnessModel, TransmissionError};
@@ -32,6 +37,9 @@ use crate::solve::statics;
 use faer::Mat;
 use std::f64::consts::PI;
 
+/// Floats of the contact part of a saved state: gaps 4, step advance 2, statistics states
+/// 2, statistics 4 x 9, step extremes 4, growth monitor.
+const CONTACT_FLOATS: usize = 48 + GrowthMonitor::FLOATS;
 /// Smallest accepted Newmark time step `simulation.time_step_s` (s).
 pub const MIN_TIME_STEP_S: f64 = 1e-8;
 /// A mesh deflection beyond this (m) means the integration diverged ([`Simulation::check_state`]):
@@ -45,9 +53,14 @@ pub const MAX_TIME_STEP_S: f64 = 1e-2;
 pub struct Outputs {
     /// Simulation time (s).
     pub time_s: f64,
-    /// Dynamic mesh force per stage along the line of action, k (delta - e) + c delta' (N);
-    /// positive = contact; 0 while the teeth are separated (separation on).
+    /// Dynamic mesh force per stage along the line of action (N): on the drive flanks
+    /// k (delta - e) + c delta' (> 0), on the back flanks k_b (delta_b - e_b + B) + c
+    /// delta_b' (< 0), 0 in free flight. c is the mesh's whole dashpot (its share of the
+    /// Rayleigh damping beta k_mean plus the mesh damping). The linear model's force may be
+    /// negative (tension, reported as contact loss).
     pub mesh_force_n: [f64; 2],
+    /// Contact state per stage: back flank, free, drive flank.
+    pub contact_state: [ContactState; 2],
     /// Dynamic transmission error per stage: elastic deflection along the line of action
     /// sigma u^T q (m).
     pub transmission_error_m: [f64; 2],
@@ -66,7 +79,8 @@ pub struct Outputs {
     /// output-held speed drive) or the reaction needed to hold the prescribed speed
     /// (input-held speed drive).
     pub input_torque_n_m: f64,
-    /// True when any mesh force is negative (linear model) or the teeth are separated.
+    /// True when the drive flanks of any stage are apart (free flight or back flank), or the
+    /// linear model's force is negative.
     pub contact_loss: bool,
 }
 
@@ -76,12 +90,28 @@ struct MeshRuntime {
     te: TransmissionError,
     k_mean: f64,
     sigma: f64,
-    /// mesh damping along the line of action (N s/m), already in C
+    /// mesh damping along the line of action (N s/m)
     damping: f64,
+    /// the mesh's whole dashpot along its line of action while in contact: beta k_mean +
+    /// damping (N s/m)
+    dash: f64,
+    law: ContactLaw,
+    /// back-flank contact (backlash model only)
+    back: Option<BackFlank>,
     cycles_per_input_rev: f64,
     phase_cycles: f64,
     /// shaft of the pinion (its angle drives the position in torque drive)
     pinion_shaft: usize,
+}
+
+/// The back flanks of a stage: their spring (line of action mirrored about the line of
+/// centres), stiffness k_b(s) = ratio k(s_b) and TE e(s_b) at the back-flank mesh position
+/// s_b = origin - s (the back-flank path is traversed the other way).
+#[derive(Debug, Clone)]
+struct BackFlank {
+    spring: usize,
+    origin_cycles: f64,
+    ratio: f64,
 }
 
 #[derive(Debug, Clone)]
@@ -125,6 +155,21 @@ impl Engine {
             Engine::Banded(s) => s.step(d, f),
             Engine::Dense(s) => s.step(d, f),
             Engine::Modal(s) => s.step(d, f),
+        }
+    }
+    /// Sets the dashpot along spring `i` beyond what the constant part holds (N s/m).
+    fn set_spring_damping(&mut self, i: usize, c: f64) {
+        match self {
+            Engine::Banded(s) => s.set_spring_damping(i, c),
+            Engine::Dense(s) => s.set_spring_damping(i, c),
+            Engine::Modal(s) => s.set_spring_damping(i, c),
+        }
+    }
+    fn undo_step(&mut self) {
+        match self {
+            Engine::Banded(s) => s.undo_step(),
+            Engine::Dense(s) => s.undo_step(),
+            Engine::Modal(s) => s.undo_step(),
         }
     }
     fn set_state(
@@ -248,9 +293,14 @@ impl Engine {
 struct Excitation {
     angles: [f64; 3],
     valid: bool,
-    /// mesh stiffness and transmission error per stage
+    /// mesh stiffness (mean over the step's dual cell) and transmission error per stage
     k: [f64; 2],
     e: [f64; 2],
+    /// back-flank stiffness and TE per stage (0 without back flanks)
+    k_back: [f64; 2],
+    e_back: [f64; 2],
+    /// mesh position per stage (cycles, not reduced)
+    s: [f64; 2],
     /// bearing stiffness per shaft
     kb: [f64; 3],
 }
@@ -268,8 +318,11 @@ pub struct Simulation {
     bearing_offset: f64,
     dt: f64,
     drive: Drive,
-    separation: bool,
     meshes: Vec<MeshRuntime>,
+    /// contact laws per stage (copies of the meshes', for the state iteration)
+    laws: [ContactLaw; 2],
+    /// dashpot along each spring that the integrator's constant part already holds (N s/m)
+    dash_const: Vec<f64>,
     bearing_law: BearingStiffness,
     bearings: Vec<BearingRuntime>,
     /// speed ratio of each shaft to the input (magnitude) and rotation sense
@@ -286,8 +339,31 @@ pub struct Simulation {
     speed_in: f64,
     input_torque: f64,
     load_torque: f64,
-    /// contact state of each mesh for the next step (separation model)
-    in_contact: [bool; 2],
+    /// contact state of each mesh at the current time (the guess for the next step)
+    contact: [ContactState; 2],
+    /// contact state whose dashpots the integrator currently holds, per mesh
+    dash_state: [ContactState; 2],
+    /// shaft angles and length of the step being taken (state iteration)
+    pending: ([f64; 3], f64),
+    /// drive and back gaps per mesh at the current time (m), for impact speeds
+    gaps: [[f64; 2]; 2],
+    /// mesh advance per stage of the last step (cycles): width of the stiffness cell mean
+    last_ds: [f64; 2],
+    /// contact statistics since the start (or the last reset) and over the last
+    /// communication step
+    contact_total: [ContactStats; 2],
+    contact_window: [ContactStats; 2],
+    /// smallest and largest mesh force per stage inside the last step, stiffness jumps and
+    /// end points included (N)
+    step_extremes: [[f64; 2]; 2],
+    growth: GrowthMonitor,
+    /// mesh force per stage at the current time (N) and the state the statistics use (the
+    /// linear model: where single-flank teeth would be)
+    forces: [f64; 2],
+    stat_state: [ContactState; 2],
+    force_range: [[f64; 2]; 2],
+    /// dashpot per spring of the last load (energy accounting, N s/m)
+    spring_c: Vec<f64>,
     /// constant load in model DOFs, and in the integrator's coordinates
     f_base_full: Vec<f64>,
     f_base: Vec<f64>,
@@ -416,12 +492,20 @@ impl Simulation {
                     }
                 }
             }
+            let law = ContactLaw::new(
+                st.contact,
+                st.backlash_m,
+                &format!("mesh.{}.backlash_m", md.name),
+            )?;
             meshes.push(MeshRuntime {
                 stiffness: gb.mesh_stiffness[i].clone(),
                 te: gb.transmission_error[i].clone(),
                 k_mean: md.k_mean,
                 sigma: md.sigma,
                 damping,
+                dash: sys.rayleigh_beta_s * md.k_mean + damping,
+                law,
+                back: None,
                 cycles_per_input_rev: cycles[i],
                 phase_cycles: st.phase_cycles,
                 pinion_shaft: p.at.shaft,
@@ -441,6 +525,40 @@ impl Simulation {
                 shaft: sys.bearings[bi].at.shaft,
                 dof: [dv, dw],
             });
+        }
+        // back flanks (backlash model): springs after the bearings
+        for (i, md) in asm.meshes.iter().enumerate() {
+            if meshes[i].law.model != ContactModel::Backlash {
+                continue;
+            }
+            let st = cfg.stage_by_index(i);
+            let ms = &sys.meshes[i];
+            let (p, g) = (&sys.gears[ms.pinion], &sys.gears[ms.gear]);
+            let alpha = cfg.pressure_angle_rad();
+            let u6 = crate::model::mesh::line_of_action(
+                back_flank_direction(ms.direction_rad, alpha),
+                p.base_radius_m,
+                g.base_radius_m,
+            );
+            let entries: Vec<(usize, f64)> = md
+                .full
+                .iter()
+                .zip(u6)
+                .filter_map(|(&f, x)| d.reduced_of_full(f).map(|r| (r, x)))
+                .collect();
+            let geo = cfg.pair_geometry(i)?;
+            let pitch = PI * geo.module();
+            let origin = 2.0 * geo.pitch_point_position()
+                + back_flank_phase_cycles(st.backlash_m, pitch, alpha);
+            meshes[i].back = Some(BackFlank {
+                spring: springs.len(),
+                origin_cycles: origin,
+                ratio: st.back_flank_stiffness_ratio,
+            });
+            springs.push(
+                SparseVec::new(n, &entries)
+                    .map_err(|e| Error::Numerical(format!("back flank of {}: {e}", md.name)))?,
+            );
         }
         let mut dense_damping: Vec<(Vec<f64>, f64)> = Vec::new();
         if drive == Drive::Torque && sys.rayleigh_alpha_per_s > 0.0 {
@@ -493,10 +611,15 @@ impl Simulation {
         let bearing_offset =
             bearing_k.first().copied().unwrap_or(0.0) - gb.bearing_stiffness.mean();
         let mut base = Vec::with_capacity(springs.len());
+        let mut dash_const = vec![0.0; springs.len()];
         let stepper = match integrator {
             Integrator::Dense => {
                 base.extend(meshes.iter().map(|m| m.k_mean));
                 base.extend(bearing_k.iter().flat_map(|&k| [k, k]));
+                base.resize(springs.len(), 0.0);
+                for (i, m) in meshes.iter().enumerate() {
+                    dash_const[i] = m.dash;
+                }
                 Engine::Dense(
                     NewmarkStepper::new(
                         asm.m.as_ref(),
@@ -536,6 +659,11 @@ impl Simulation {
             Integrator::Modal(modes) => {
                 base.extend(meshes.iter().map(|m| m.k_mean));
                 base.extend(bearing_k.iter().flat_map(|&k| [k, k]));
+                base.resize(springs.len(), 0.0);
+                // the modal damping holds the meshes' beta k_mean (projected exactly)
+                for (i, m) in meshes.iter().enumerate() {
+                    dash_const[i] = m.dash - m.damping;
+                }
                 let mut dash = vec![0.0; springs.len()];
                 for (i, m) in meshes.iter().enumerate() {
                     dash[i] = m.damping;
@@ -600,6 +728,23 @@ impl Simulation {
         };
         let t_out = cfg.load.output_torque_n_m;
         let dim = stepper.dim();
+        let laws = std::array::from_fn(|i| {
+            meshes.get(i).map_or(
+                ContactLaw {
+                    model: ContactModel::Linear,
+                    backlash_m: 0.0,
+                },
+                |m| m.law,
+            )
+        });
+        // static mesh forces of the configured load (N): the scale of the growth check
+        let static_force = {
+            let t_in = t_out.abs() / cfg.overall_ratio();
+            let r1 = gb.system.gears[gb.system.meshes[0].pinion].base_radius_m;
+            let r2 = gb.system.gears[gb.system.meshes[1].pinion].base_radius_m;
+            let u1 = cfg.gear.gear1.teeth as f64 / cfg.gear.pinion1.teeth as f64;
+            [t_in / r1, t_in * u1 / r2]
+        };
         let mut this = Simulation {
             stepper,
             integrator,
@@ -607,8 +752,9 @@ impl Simulation {
             bearing_offset,
             dt: sim.time_step_s,
             drive,
-            separation: cfg.mesh.separation,
             meshes,
+            laws,
+            dash_const,
             bearing_law: gb.bearing_stiffness,
             bearings,
             ratio,
@@ -621,7 +767,19 @@ impl Simulation {
             speed_in: cfg.load.input_speed_rpm * 2.0 * PI / 60.0,
             input_torque: t_out / cfg.overall_ratio(),
             load_torque: t_out,
-            in_contact: [true; 2],
+            contact: [ContactState::Drive; 2],
+            dash_state: [ContactState::Drive; 2],
+            pending: ([0.0; 3], 0.0),
+            gaps: [[0.0; 2]; 2],
+            last_ds: [0.0; 2],
+            contact_total: [ContactStats::default(); 2],
+            contact_window: [ContactStats::default(); 2],
+            step_extremes: [[0.0; 2]; 2],
+            growth: GrowthMonitor::new(static_force),
+            forces: [0.0; 2],
+            stat_state: [ContactState::Drive; 2],
+            force_range: [[f64::INFINITY, f64::NEG_INFINITY]; 2],
+            spring_c: vec![0.0; springs.len()],
             f_base_full: vec![0.0; n],
             f_base: vec![0.0; dim],
             d: vec![0.0; springs.len()],
@@ -643,6 +801,16 @@ impl Simulation {
         let n = gb.assembly.n();
         self.update_base_load();
         let angles = self.nominal_angles(0.0);
+        // first guess of the contact states from the sign of the load
+        let reversed = self.load_torque < 0.0;
+        for (c, m) in self.contact.iter_mut().zip(&self.meshes) {
+            *c = match (m.law.model, reversed) {
+                (ContactModel::Backlash, true) => ContactState::Back,
+                (ContactModel::SingleFlank, true) => ContactState::Free,
+                _ => ContactState::Drive,
+            };
+        }
+        self.apply_dashpots();
         self.load_at(angles);
         match self.drive {
             Drive::Speed => {
@@ -682,13 +850,93 @@ impl Simulation {
                     .map_err(|e| Error::Numerical(format!("initial state: {e}")))?;
             }
         }
+        // the states the start implies (gaps closed or open); a0 again if they changed
+        let guess = self.contact;
+        for i in 0..self.meshes.len().min(2) {
+            let end = self.mesh_end_now(i);
+            self.contact[i] = self.laws[i].implied(ContactState::Free, &end);
+        }
+        if self.contact != guess {
+            self.apply_dashpots();
+            self.exc.valid = false;
+            self.load_at(angles);
+            let (q, v) = (self.stepper.q().to_vec(), self.stepper.v().to_vec());
+            self.stepper
+                .set_state(&q, &v, &self.d, &self.f)
+                .map_err(|e| Error::Numerical(format!("initial state: {e}")))?;
+        }
+        self.note_end_point();
         self.mark_energy();
-        self.update_contact();
         self.compute_outputs();
+        self.step_extremes = [[self.out.mesh_force_n[0]; 2], [self.out.mesh_force_n[1]; 2]];
+        self.growth.restart(self.stepper.time());
         Ok(())
     }
 
-    /// Full spring stiffnesses and TE force magnitudes of the last load (energy accounting).
+    /// Records the gaps and the statistics state of the current end point.
+    fn note_end_point(&mut self) {
+        for i in 0..self.meshes.len().min(2) {
+            let e = self.mesh_end_now(i);
+            self.gaps[i] = [e.gap_m, e.back_gap_m];
+            self.forces[i] = force_in(self.contact[i], &e);
+            self.stat_state[i] = match self.meshes[i].law.model {
+                ContactModel::Linear => self.laws[i].would_be(&e),
+                _ => self.contact[i],
+            };
+        }
+    }
+
+    /// The integrator's dashpots for the current contact states: a mesh's dashpot acts
+    /// along the flank in contact and nowhere in free flight.
+    fn apply_dashpots(&mut self) {
+        for i in 0..self.meshes.len().min(2) {
+            let st = self.contact[i];
+            if self.dash_state[i] == st {
+                continue;
+            }
+            let m = &self.meshes[i];
+            let on = |flank: ContactState| if st == flank { m.dash } else { 0.0 };
+            let (drive, back) = (on(ContactState::Drive), on(ContactState::Back));
+            self.stepper
+                .set_spring_damping(i, drive - self.dash_const[i]);
+            if let Some(b) = &m.back {
+                self.stepper
+                    .set_spring_damping(b.spring, back - self.dash_const[b.spring]);
+            }
+            self.dash_state[i] = st;
+        }
+    }
+
+    /// Gaps, rates and flank forces of mesh `i` at the integrator's current state with the
+    /// excitation last evaluated.
+    #[inline]
+    fn mesh_end_now(&self, i: usize) -> MeshEnd {
+        let m = &self.meshes[i];
+        let x = &self.exc;
+        let (uq, uv) = self.stepper.spring_q_v(i);
+        let gap = m.sigma * uq - x.e[i];
+        let drive_force_n = x.k[i] * gap + m.dash * (m.sigma * uv);
+        let (back_gap_m, back_force_n) = match &m.back {
+            Some(b) => {
+                let (bq, bv) = self.stepper.spring_q_v(b.spring);
+                let g = m.sigma * bq - x.e_back[i];
+                (
+                    g,
+                    x.k_back[i] * (g + m.law.backlash_m) + m.dash * (m.sigma * bv),
+                )
+            }
+            None => (gap, 0.0),
+        };
+        MeshEnd {
+            gap_m: gap,
+            back_gap_m,
+            drive_force_n,
+            back_force_n,
+        }
+    }
+
+    /// Full spring stiffnesses, TE force magnitudes and dashpots of the last load (energy
+    /// accounting).
     fn spring_values(&mut self) {
         for (i, (k, (d, b))) in self
             .spring_k
@@ -698,10 +946,24 @@ impl Simulation {
         {
             *k = d + b;
             self.spring_te[i] = 0.0;
+            self.spring_c[i] = 0.0;
         }
         for i in 0..self.meshes.len().min(2) {
-            if !(self.separation && !self.in_contact[i]) {
-                self.spring_te[i] = self.exc.k[i] * self.exc.e[i] * self.meshes[i].sigma;
+            let m = &self.meshes[i];
+            match self.contact[i] {
+                ContactState::Drive => {
+                    self.spring_te[i] = self.exc.k[i] * self.exc.e[i] * m.sigma;
+                    self.spring_c[i] = m.dash;
+                }
+                ContactState::Back => {
+                    if let Some(b) = &m.back {
+                        self.spring_te[b.spring] = self.exc.k_back[i]
+                            * (self.exc.e_back[i] - m.law.backlash_m)
+                            * m.sigma;
+                        self.spring_c[b.spring] = m.dash;
+                    }
+                }
+                ContactState::Free => {}
             }
         }
     }
@@ -726,6 +988,7 @@ impl Simulation {
                 self.stepper.v(),
                 &self.spring_k,
                 &self.spring_te,
+                &self.spring_c,
                 at,
             );
         }
@@ -783,8 +1046,9 @@ impl Simulation {
             + m.phase_cycles
     }
 
-    /// Mesh stiffness and TE per stage, bearing stiffness per shaft at `angles` (cached:
-    /// one bearing-law sine per shaft, one TE evaluation per stage per instant).
+    /// Mesh stiffness (mean over the dual cell of the last step's mesh advance) and TE per
+    /// stage, on both flanks, and the bearing stiffness per shaft at `angles` (cached: one
+    /// evaluation per instant, reused by the state iteration and the outputs).
     #[inline]
     fn excitation(&mut self, angles: [f64; 3]) -> Excitation {
         if self.exc.valid && self.exc.angles == angles {
@@ -797,8 +1061,15 @@ impl Simulation {
         };
         for (i, m) in self.meshes.iter().enumerate().take(2) {
             let s = self.position(m, angles);
-            x.k[i] = m.stiffness.stiffness_at(s);
+            let ds = self.last_ds[i];
+            x.s[i] = s;
+            x.k[i] = m.stiffness.cell_mean(s, ds);
             x.e[i] = m.te.value_at(s);
+            if let Some(b) = &m.back {
+                let sb = b.origin_cycles - s;
+                x.k_back[i] = b.ratio * m.stiffness.cell_mean(sb, ds);
+                x.e_back[i] = m.te.value_at(sb);
+            }
         }
         for (kb, &a) in x.kb.iter_mut().zip(&angles) {
             *kb = self.bearing_law.stiffness_at(a) + self.bearing_offset;
@@ -808,21 +1079,33 @@ impl Simulation {
     }
 
     /// Fills the integrator's spring stiffnesses (k_i(t) minus what its constant matrix
-    /// holds) and the load vector for the given angles.
+    /// holds) and the load vector for the given angles and the current contact states.
     fn load_at(&mut self, angles: [f64; 3]) {
         let x = self.excitation(angles);
         self.f.copy_from_slice(&self.f_base);
         let nm = self.meshes.len();
         for i in 0..nm.min(2) {
             let m = &self.meshes[i];
-            if self.separation && !self.in_contact[i] {
-                self.d[i] = -self.base[i];
-            } else {
+            let st = self.contact[i];
+            if st == ContactState::Drive {
                 let k = x.k[i];
                 self.d[i] = k - self.base[i];
                 let e = x.e[i];
                 if e != 0.0 {
                     self.stepper.spring_axpy(i, k * e * m.sigma, &mut self.f);
+                }
+            } else {
+                self.d[i] = -self.base[i];
+            }
+            if let Some(b) = &m.back {
+                let j = b.spring;
+                if st == ContactState::Back {
+                    let k = x.k_back[i];
+                    self.d[j] = k - self.base[j];
+                    let off = x.e_back[i] - m.law.backlash_m;
+                    self.stepper.spring_axpy(j, k * off * m.sigma, &mut self.f);
+                } else {
+                    self.d[j] = -self.base[j];
                 }
             }
         }
@@ -850,14 +1133,38 @@ impl Simulation {
         Ok(())
     }
 
-    /// One step of `h` s without the outputs: load, Newmark step, time and contact update.
-    /// The stepper checks that the new state is finite.
+    /// One step of `h` s without the outputs: load, Newmark step with contact states
+    /// consistent with its end point, time, statistics and growth check. The stepper checks
+    /// that the new state is finite.
     #[inline]
     fn advance_state(&mut self, h: f64) -> Result<()> {
+        let nm = self.meshes.len().min(2);
+        let now = self.angles_after(0.0);
         let angles = self.angles_after(h);
-        self.load_at(angles);
-        let r = self.stepper.step(&self.d, &self.f);
-        r.map_err(|e| Error::Numerical(e.to_string()))?;
+        let mut s_old = [0.0; 2];
+        let mut dq_old = [(0.0, 0.0); 2];
+        for i in 0..nm {
+            let m = &self.meshes[i];
+            s_old[i] = if self.exc.valid && self.exc.angles == now {
+                self.exc.s[i]
+            } else {
+                self.position(m, now)
+            };
+            let ds = self.position(m, angles) - s_old[i];
+            if ds != self.last_ds[i] {
+                self.last_ds[i] = ds;
+                self.exc.valid = false;
+            }
+            let (uq, uv) = self.stepper.spring_q_v(i);
+            dq_old[i] = (m.sigma * uq, m.sigma * uv);
+        }
+        self.pending = (angles, h);
+        let from = self.stat_state;
+        let f_old = self.forces;
+        let laws = self.laws;
+        let mut states = self.contact;
+        let report = consistent_step(self, &laws[..nm], &mut states[..nm])?;
+        self.contact = states;
         if self.energy.is_some() {
             // the load of this step (k, e at t_{n+1}) is still in d and exc
             self.spring_values();
@@ -869,6 +1176,7 @@ impl Simulation {
                     self.stepper.v(),
                     &self.spring_k,
                     &self.spring_te,
+                    &self.spring_c,
                     at,
                 );
             }
@@ -876,29 +1184,100 @@ impl Simulation {
         if self.drive == Drive::Speed {
             self.angle_in += self.speed_in * h;
         }
-        self.update_contact();
+        let t = self.stepper.time();
+        let gaps_old = self.gaps;
+        self.note_end_point();
+        for i in 0..nm {
+            let to = self.stat_state[i];
+            let flank = if to == ContactState::Back { 1 } else { 0 };
+            let closing = (self.gaps[i][flank] - gaps_old[i][flank]) / h;
+            for st in [&mut self.contact_total[i], &mut self.contact_window[i]] {
+                st.record(h, t, from[i], to, closing, report.consistent);
+            }
+            // extremes inside the step: end points and the stiffness jumps crossed in contact
+            let (f0, f1) = (f_old[i], self.forces[i]);
+            let mut ext = [f0.min(f1), f0.max(f1)];
+            if from[i] == ContactState::Drive && self.contact[i] == ContactState::Drive {
+                let s_new = self.exc.s[i];
+                if let Some(sj) = self.meshes[i].stiffness.jump_in(s_old[i], s_new) {
+                    let m = &self.meshes[i];
+                    let (uq, uv) = self.stepper.spring_q_v(i);
+                    let th = (sj - s_old[i]) / (s_new - s_old[i]);
+                    let (d, dd) = hermite(dq_old[i], (m.sigma * uq, m.sigma * uv), h, th);
+                    let g = d - m.te.value_at(sj);
+                    for k in [
+                        m.stiffness.stiffness_at(sj - 1e-9),
+                        m.stiffness.stiffness_at(sj + 1e-9),
+                    ] {
+                        let f = k * g + m.dash * dd;
+                        ext = [ext[0].min(f), ext[1].max(f)];
+                    }
+                }
+            }
+            self.step_extremes[i] = ext;
+            let r = &mut self.force_range[i];
+            *r = [r[0].min(ext[0]), r[1].max(ext[1])];
+        }
+        if let Some(a) = self.growth.observe(t, self.forces) {
+            return Err(self.unbounded_error(&a));
+        }
         self.update_step_window(h);
         Ok(())
     }
 
-    /// Adds the mesh forces of the state just reached (after a step of `h` s) to the
-    /// statistics of the current communication step (trapezoidal mean from the forces of the
-    /// previous step).
+    /// The error of an unbounded response, naming the stage, the time, the speed and the
+    /// forces seen.
+    fn unbounded_error(&self, a: &GrowthAlarm) -> Error {
+        let rad_s = match self.drive {
+            Drive::Speed => self.speed_in,
+            Drive::Torque => self.shaft_speed_now(0),
+        };
+        let rpm = rad_s * 60.0 / (2.0 * PI);
+        let model = self.meshes[a.stage].law.model;
+        let maxima: Vec<String> = a
+            .maxima_n
+            .iter()
+            .filter(|x| **x > 0.0)
+            .map(|x| format!("{x:.3e}"))
+            .collect();
+        Error::Unbounded(format!(
+            "stage {} mesh force grew without bound at t = {:.4} s, input speed {:.1} rpm (window maxima {} N over {} ms windows, static force {:.1} N; contact model {}){}",
+            a.stage + 1,
+            a.time_s,
+            rpm,
+            maxima.join(", "),
+            super::growth::WINDOW_S * 1e3,
+            a.scale_n,
+            model.name(),
+            if model == ContactModel::Linear {
+                ": the linear mesh is parametrically unstable here; with contact = \"backlash\" the teeth separate and the response stays bounded"
+            } else {
+                ""
+            }
+        ))
+    }
+
+    /// Speed of shaft `s` now (rad/s): nominal plus vibration in the speed drive, the
+    /// computed one in the torque drive.
+    fn shaft_speed_now(&self, s: usize) -> f64 {
+        let dev = self.shaft_theta[s].map_or(0.0, |i| self.sense[s] * self.stepper.v()[i]);
+        match self.drive {
+            Drive::Speed => self.ratio[s] * self.speed_in + dev,
+            Drive::Torque => dev,
+        }
+    }
+
+    /// Adds the mesh forces of the step just taken (after a step of `h` s) to the statistics
+    /// of the current communication step (trapezoidal mean from the forces of the previous
+    /// step; extremes including the stiffness jumps inside the step).
     #[inline]
     fn update_step_window(&mut self, h: f64) {
-        let angles = self.angles_after(0.0);
-        let x = self.excitation(angles);
         let w = &mut self.step_window;
-        for (i, m) in self.meshes.iter().enumerate().take(2) {
-            let f = mesh_force(
-                m,
-                self.stepper.spring_q_v(i),
-                x.k[i],
-                x.e[i],
-                self.separation && !self.in_contact[i],
-            );
-            w.max_n[i] = w.max_n[i].max(f);
-            w.min_n[i] = w.min_n[i].min(f);
+        for i in 0..self.meshes.len().min(2) {
+            let f = self.forces[i];
+            let [lo, hi] = self.step_extremes[i];
+            w.max_n[i] = w.max_n[i].max(hi);
+            w.min_n[i] = w.min_n[i].min(lo);
             w.mean_n[i] += 0.5 * h * (self.window_last_n[i] + f);
             self.window_last_n[i] = f;
         }
@@ -920,6 +1299,7 @@ impl Simulation {
             mean_n: [0.0; 2],
             duration_s: 0.0,
         };
+        self.contact_window = [ContactStats::default(); 2];
         let whole = (h / self.dt * (1.0 + 1e-12)).floor();
         let rest = h - whole * self.dt;
         let whole = whole as u64;
@@ -960,17 +1340,41 @@ impl Simulation {
         &self.step_window
     }
 
-    fn update_contact(&mut self) {
-        if !self.separation {
-            return;
-        }
-        let angles = self.angles_after(0.0);
-        let x = self.excitation(angles);
-        for i in 0..self.meshes.len().min(2) {
-            let m = &self.meshes[i];
-            let delta = m.sigma * self.stepper.spring_q_v(i).0 - x.e[i];
-            self.in_contact[i] = delta > 0.0;
-        }
+    /// Contact statistics per stage since the start or the last
+    /// [`Self::reset_contact_statistics`].
+    pub fn contact_statistics(&self) -> &[ContactStats; 2] {
+        &self.contact_total
+    }
+
+    /// Contact statistics per stage over the last [`Self::advance`] (one communication
+    /// step).
+    pub fn contact_statistics_window(&self) -> &[ContactStats; 2] {
+        &self.contact_window
+    }
+
+    /// Starts the contact statistics and the force range afresh (e.g. after a discarded
+    /// transient).
+    pub fn reset_contact_statistics(&mut self) {
+        self.contact_total = [ContactStats::default(); 2];
+        self.force_range = [[f64::INFINITY, f64::NEG_INFINITY]; 2];
+    }
+
+    /// Smallest and largest mesh force per stage since the start or the last
+    /// [`Self::reset_contact_statistics`], inside the steps included (N); [inf, -inf]
+    /// before the first step.
+    pub fn force_range(&self) -> &[[f64; 2]; 2] {
+        &self.force_range
+    }
+
+    /// Smallest and largest mesh force per stage inside the last internal step, the
+    /// stiffness jumps it crossed included (N).
+    pub fn step_extremes(&self) -> &[[f64; 2]; 2] {
+        &self.step_extremes
+    }
+
+    /// Contact model of each stage.
+    pub fn contact_models(&self) -> [ContactModel; 2] {
+        self.laws.map(|l| l.model)
     }
 
     fn compute_outputs(&mut self) {
@@ -982,17 +1386,20 @@ impl Simulation {
             ..Outputs::default()
         };
         let mut loss = false;
-        for (i, m) in self.meshes.iter().enumerate().take(2) {
-            let (uq, uv) = self.stepper.spring_q_v(i);
-            let k = x.k[i];
-            let defl = m.sigma * uq;
-            let open = self.separation && !self.in_contact[i];
-            loss |= open;
-            let force = mesh_force(m, (uq, uv), k, x.e[i], open);
-            loss |= force < 0.0;
+        for i in 0..self.meshes.len().min(2) {
+            let m = &self.meshes[i];
+            let (uq, _) = self.stepper.spring_q_v(i);
+            let end = self.mesh_end_now(i);
+            let force = force_in(self.contact[i], &end);
+            loss |= self.contact[i] != ContactState::Drive || force < 0.0;
             o.mesh_force_n[i] = force;
-            o.transmission_error_m[i] = defl;
-            o.mesh_stiffness_n_per_m[i] = k;
+            o.contact_state[i] = self.contact[i];
+            o.transmission_error_m[i] = m.sigma * uq;
+            o.mesh_stiffness_n_per_m[i] = if self.contact[i] == ContactState::Back {
+                x.k_back[i]
+            } else {
+                x.k[i]
+            };
         }
         let (q, v, a) = (self.stepper.q(), self.stepper.v(), self.stepper.a());
         for (b, br) in self.bearings.iter().enumerate().take(6) {
@@ -1157,7 +1564,7 @@ impl Simulation {
     pub fn save_state(&self) -> Vec<u8> {
         let s = self.stepper.snapshot();
         let mut b = Vec::with_capacity(16 + 8 * (12 + 3 * s.q.len()));
-        b.extend_from_slice(b"GBSIM002");
+        b.extend_from_slice(b"GBSIM003");
         b.extend_from_slice(&(s.q.len() as u64).to_le_bytes());
         for x in [
             s.epoch_time,
@@ -1172,8 +1579,8 @@ impl Simulation {
         for x in [
             s.epoch_step,
             s.steps,
-            self.in_contact[0] as u64,
-            self.in_contact[1] as u64,
+            self.contact[0].index() as u64,
+            self.contact[1].index() as u64,
         ] {
             b.extend_from_slice(&x.to_le_bytes());
         }
@@ -1209,14 +1616,86 @@ impl Simulation {
         {
             b.extend_from_slice(&x.to_le_bytes());
         }
+        // contact: gaps, step advance, statistics (total, window), step extremes, growth
+        for x in self.contact_floats() {
+            b.extend_from_slice(&x.to_le_bytes());
+        }
         b
+    }
+
+    /// The contact part of the state as floats (counts are exact in f64 below 2^53).
+    fn contact_floats(&self) -> impl Iterator<Item = f64> + '_ {
+        let stats = |s: &ContactStats| {
+            [
+                s.time_in_state_s[0],
+                s.time_in_state_s[1],
+                s.time_in_state_s[2],
+                s.separations as f64,
+                s.back_impacts as f64,
+                s.drive_impacts as f64,
+                s.max_impact_speed_m_s,
+                s.first_separation_s,
+                s.unresolved_steps as f64,
+            ]
+        };
+        let g = self.growth.to_floats();
+        self.gaps
+            .into_iter()
+            .flatten()
+            .chain(self.last_ds)
+            .chain(self.stat_state.map(|s| s.as_i32() as f64))
+            .chain(self.contact_total.iter().flat_map(stats))
+            .chain(self.contact_window.iter().flat_map(stats))
+            .chain(self.step_extremes.into_iter().flatten())
+            .chain(g)
+    }
+
+    /// Reads [`Self::contact_floats`] back; `x` has exactly [`CONTACT_FLOATS`] values.
+    /// Checks everything before it changes anything.
+    fn set_contact_floats(&mut self, x: &[f64]) -> std::result::Result<(), String> {
+        let mut growth = self.growth.clone();
+        growth.set_floats(&x[48..])?;
+        let stats = |y: &[f64]| -> std::result::Result<ContactStats, String> {
+            let count = |v: f64| {
+                if v >= 0.0 && v.fract() == 0.0 {
+                    Ok(v as u64)
+                } else {
+                    Err(format!("contact count {v} is not a whole number >= 0"))
+                }
+            };
+            Ok(ContactStats {
+                time_in_state_s: [y[0], y[1], y[2]],
+                separations: count(y[3])?,
+                back_impacts: count(y[4])?,
+                drive_impacts: count(y[5])?,
+                max_impact_speed_m_s: y[6],
+                first_separation_s: y[7],
+                unresolved_steps: count(y[8])?,
+            })
+        };
+        let state = |v: f64| {
+            ContactState::from_i64(v as i64)
+                .filter(|_| v.fract() == 0.0)
+                .ok_or(format!("contact state {v} is not -1, 0 or 1"))
+        };
+        let stat_state = [state(x[6])?, state(x[7])?];
+        let total = [stats(&x[8..17])?, stats(&x[17..26])?];
+        let window = [stats(&x[26..35])?, stats(&x[35..44])?];
+        self.gaps = [[x[0], x[1]], [x[2], x[3]]];
+        self.last_ds = [x[4], x[5]];
+        self.stat_state = stat_state;
+        self.contact_total = total;
+        self.contact_window = window;
+        self.step_extremes = [[x[44], x[45]], [x[46], x[47]]];
+        self.growth = growth;
+        Ok(())
     }
 
     /// Restores a state from [`Self::save_state`] of a simulation of the same model.
     pub fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
         let n = self.stepper.dim();
         let bad = |why: &str| Error::Numerical(format!("simulation state rejected: {why}"));
-        if bytes.len() < 16 || &bytes[..8] != b"GBSIM002" {
+        if bytes.len() < 16 || &bytes[..8] != b"GBSIM003" {
             return Err(bad("unknown format or version"));
         }
         let word = |k: usize| -> [u8; 8] { bytes[8 + 8 * k..16 + 8 * k].try_into().unwrap() };
@@ -1224,14 +1703,22 @@ impl Simulation {
             return Err(bad("DOF count differs from this model"));
         }
         let r = self.d.len();
-        let words = 11 + 3 * n + 6 + 2 * r + 7;
+        let words = 11 + 3 * n + 6 + 2 * r + 7 + CONTACT_FLOATS;
         if bytes.len() != 8 + 8 * words {
             return Err(bad("wrong size"));
         }
         let f = |k: usize| f64::from_le_bytes(word(k));
         let u = |k: usize| u64::from_le_bytes(word(k));
         let vec_at = |k: usize| -> Vec<f64> { (0..n).map(|i| f(k + i)).collect() };
-        if let Some(k) = (1..7).chain(11..words).find(|&k| !f(k).is_finite()) {
+        // the first separation time is NaN until one happens (statistics, 2 x 2 places)
+        let c0 = words - CONTACT_FLOATS;
+        let may_be_nan = |k: usize| {
+            k >= c0 && [15, 24, 33, 42].contains(&(k - c0))
+        };
+        if let Some(k) = (1..7)
+            .chain(11..words)
+            .find(|&k| !f(k).is_finite() && !may_be_nan(k))
+        {
             return Err(bad(&format!("value {k} is not finite ({})", f(k))));
         }
         if f(2) != self.dt {
@@ -1250,14 +1737,25 @@ impl Simulation {
             v: vec_at(11 + n),
             a: vec_at(11 + 2 * n),
         };
-        self.stepper
-            .restore(&snap)
-            .map_err(|e| bad(&e.to_string()))?;
+        let state = |v: u64| {
+            ContactState::from_i64(v as i64 - 1)
+                .ok_or_else(|| bad(&format!("contact state word {v} is not 0, 1 or 2")))
+        };
+        let contact = [state(u(9))?, state(u(10))?];
+        let floats: Vec<f64> = (c0..words).map(f).collect();
+        let kept = self.clone();
+        self.set_contact_floats(&floats).map_err(|why| bad(&why))?;
+        if let Err(e) = self.stepper.restore(&snap) {
+            *self = kept;
+            return Err(bad(&e.to_string()));
+        }
+        self.contact = contact;
         self.angle_in = f(3);
         self.speed_in = f(4);
         self.input_torque = f(5);
         self.load_torque = f(6);
-        self.in_contact = [u(9) != 0, u(10) != 0];
+        self.apply_dashpots();
+        self.exc.valid = false;
         self.update_base_load();
         let e0 = 11 + 3 * n;
         let (acc, at) = (
@@ -1267,8 +1765,20 @@ impl Simulation {
         if let Some(a) = self.energy.as_mut() {
             let k: Vec<f64> = (0..r).map(|i| f(e0 + 6 + i)).collect();
             let te: Vec<f64> = (0..r).map(|i| f(e0 + 6 + r + i)).collect();
+            let mut c = vec![0.0; r];
+            for (i, m) in self.meshes.iter().enumerate().take(2) {
+                match self.contact[i] {
+                    ContactState::Drive => c[i] = m.dash,
+                    ContactState::Back => {
+                        if let Some(b) = &m.back {
+                            c[b.spring] = m.dash;
+                        }
+                    }
+                    ContactState::Free => {}
+                }
+            }
             let (q, v) = (self.stepper.q(), self.stepper.v());
-            a.mark(q, v, &k, &te, Instant::default());
+            a.mark(q, v, &k, &te, &c, Instant::default());
             a.set_accumulated(acc);
             a.set_last_torques(at);
         }
@@ -1284,13 +1794,49 @@ impl Simulation {
     }
 }
 
-/// Mesh force (N) of mesh `m` from its spring coordinate and rate `(uq, uv)` (m, m/s), the
-/// stiffness `k` (N/m) and transmission error `e` (m); zero while the teeth are `open`.
+/// The force of a mesh in contact state `st` from its end point (N).
 #[inline]
-fn mesh_force(m: &MeshRuntime, (uq, uv): (f64, f64), k: f64, e: f64, open: bool) -> f64 {
-    if open {
-        0.0
-    } else {
-        k * (m.sigma * uq - e) + m.damping * (m.sigma * uv)
+fn force_in(st: ContactState, e: &MeshEnd) -> f64 {
+    match st {
+        ContactState::Drive => e.drive_force_n,
+        ContactState::Back => e.back_force_n,
+        ContactState::Free => 0.0,
+    }
+}
+
+/// Cubic Hermite interpolation of (x, x') between (x0, v0) and (x1, v1) over a step `h`
+/// at the fraction `th` in [0, 1]: value and rate.
+#[inline]
+fn hermite((x0, v0): (f64, f64), (x1, v1): (f64, f64), h: f64, th: f64) -> (f64, f64) {
+    let (t2, t3) = (th * th, th * th * th);
+    let x = (2.0 * t3 - 3.0 * t2 + 1.0) * x0
+        + (t3 - 2.0 * t2 + th) * h * v0
+        + (-2.0 * t3 + 3.0 * t2) * x1
+        + (t3 - t2) * h * v1;
+    let dx = ((6.0 * t2 - 6.0 * th) * x0
+        + (3.0 * t2 - 4.0 * th + 1.0) * h * v0
+        + (-6.0 * t2 + 6.0 * th) * x1
+        + (3.0 * t2 - 2.0 * th) * h * v1)
+        / h;
+    (x, dx)
+}
+
+/// The state iteration of [`consistent_step`] on the gearbox: a step is the Newmark step
+/// of the pending step length and angles with the given contact states.
+impl ContactStepper for Simulation {
+    fn take_step(&mut self, states: &[ContactState]) -> Result<()> {
+        self.contact[..states.len()].copy_from_slice(states);
+        self.apply_dashpots();
+        let angles = self.pending.0;
+        self.load_at(angles);
+        self.stepper
+            .step(&self.d, &self.f)
+            .map_err(|e| Error::Numerical(e.to_string()))
+    }
+    fn undo_step(&mut self) {
+        self.stepper.undo_step();
+    }
+    fn mesh_end(&self, i: usize) -> MeshEnd {
+        self.mesh_end_now(i)
     }
 }

@@ -23,6 +23,7 @@ pub mod geometry;
 pub mod iso6336;
 pub mod mesh_stiffness;
 pub mod potential_energy;
+pub mod stiffness_jumps;
 pub mod transmission_error;
 
 pub use bearing::{BallBearingGeometry, BearingStiffness};

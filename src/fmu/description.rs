@@ -43,7 +43,7 @@ const fn u(name: &'static str, kg: i32, m: i32, s: i32, rad: i32, factor: f64) -
 }
 
 /// Every unit the table may use.
-pub const UNITS: [UnitDef; 17] = [
+pub const UNITS: [UnitDef; 18] = [
     u("rad/s", 0, 0, -1, 1, 1.0),
     u("N.m", 1, 2, -2, 0, 1.0),
     u("N", 1, 1, -2, 0, 1.0),
@@ -61,6 +61,7 @@ pub const UNITS: [UnitDef; 17] = [
     u("deg", 0, 0, 0, 1, 0.017453292519943295),
     u("J", 1, 2, -2, 0, 1.0),
     u("W", 1, 2, -3, 0, 1.0),
+    u("1", 0, 0, 0, 0, 1.0),
 ];
 
 /// The units the table uses, in the order of [`UNITS`].

@@ -25,6 +25,7 @@ use std::path::{Path, PathBuf};
 use crate::config::{Config, Drive};
 pub use crate::dynamics::{Outputs, Simulation};
 use crate::error::Error;
+use crate::dynamics::contact::ContactState;
 use crate::fmi::variables::Value;
 use crate::fmi::{CoSimModel, ModelError, Phase, Start, ValueRef, VarType, VariableSpec};
 use crate::gearbox::Gearbox;
@@ -36,11 +37,11 @@ pub const MODEL_IDENTIFIER: &str = "TwoStageGearbox";
 /// The FMU's GUID. Make a new one whenever the variable table changes (the test
 /// `fmu_description::guid_follows_the_table` then fails until [`TABLE_FINGERPRINT`] is
 /// updated too).
-pub const GUID: &str = "{2b9f6d14-e8a3-4c57-b0d2-6a1e93f4c8b5}";
+pub const GUID: &str = "{53a36269-82ca-4a74-a3ca-ec01a7139d30}";
 
 /// FNV-1a 64 of the table's names, value references, types, causalities and variabilities
 /// ([`table_fingerprint`]) for which [`GUID`] was made.
-pub const TABLE_FINGERPRINT: u64 = 0x8864_199c_4171_011a;
+pub const TABLE_FINGERPRINT: u64 = 0x655b_943a_97af_bc03;
 
 /// FNV-1a 64 over what identifies the interface (see [`TABLE_FINGERPRINT`]).
 pub fn table_fingerprint() -> u64 {
@@ -427,6 +428,17 @@ impl GearboxFmu {
             Output::ContactLoss => f64::from(u8::from(out.contact_loss)),
             Output::MeshForceStepMax(i) => run.sim.step_window().max_n[i],
             Output::MeshForceStepMean(i) => run.sim.step_window().mean_n[i],
+            Output::ContactState(i) => f64::from(out.contact_state[i].as_i32()),
+            Output::Impacts(i) => run.sim.contact_statistics()[i].impacts() as f64,
+            Output::SeparationFraction(i) => {
+                let f = run.sim.contact_statistics_window()[i].separation_fraction();
+                if f.is_finite() {
+                    f
+                } else {
+                    // no step yet: the state now
+                    f64::from(u8::from(out.contact_state[i] != ContactState::Drive))
+                }
+            }
             Output::Energy(e) => {
                 let x = run.sim.energies();
                 match e {
@@ -581,7 +593,10 @@ impl CoSimModel for GearboxFmu {
     }
 
     fn get_integer(&self, vr: ValueRef) -> Result<i32, ModelError> {
-        Self::entry(VarType::Integer, vr)?;
+        let var = Self::entry(VarType::Integer, vr)?;
+        if let Bind::Output(o) = var.bind {
+            return Ok(self.output(o).clamp(i32::MIN as f64, i32::MAX as f64) as i32);
+        }
         match self.values[vr as usize] {
             Value::Integer(i) => Ok(i),
             _ => Err(ModelError::unknown_vr(VarType::Integer, vr)),
@@ -589,7 +604,13 @@ impl CoSimModel for GearboxFmu {
     }
 
     fn set_integer(&mut self, vr: ValueRef, value: i32, _phase: Phase) -> Result<(), ModelError> {
-        Self::entry(VarType::Integer, vr)?;
+        let var = Self::entry(VarType::Integer, vr)?;
+        if matches!(var.bind, Bind::Output(_)) {
+            return Err(ModelError::new(format!(
+                "{} is an output",
+                var.spec.label()
+            )));
+        }
         self.values[vr as usize] = Value::Integer(value);
         Ok(())
     }

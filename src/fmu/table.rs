@@ -55,6 +55,13 @@ pub enum Output {
     MeshForceStepMax(usize),
     /// Time mean of a stage's mesh force over the last communication step.
     MeshForceStepMean(usize),
+    /// Contact state of a stage: -1 back flank, 0 free, 1 drive flank (Integer).
+    ContactState(usize),
+    /// Impacts of a stage (drive-flank re-contacts and back-flank hits) since the start
+    /// (Integer).
+    Impacts(usize),
+    /// Fraction of the last communication step without drive-flank contact.
+    SeparationFraction(usize),
 }
 
 /// The energy accounting outputs ([`crate::dynamics::Energies`]; torque drive only).
@@ -200,6 +207,14 @@ const fn input(
     }
 }
 
+/// Integer output without a unit (states and counts).
+const fn output_integer(name: &'static str, which: Output, d: &'static str) -> Var {
+    Var {
+        spec: VariableSpec::integer(0, name, d).output(),
+        bind: Bind::Output(which),
+    }
+}
+
 const fn output(name: &'static str, which: Output, unit: &'static str, d: &'static str) -> Var {
     Var {
         spec: VariableSpec::real(0, name, d).output().unit(unit),
@@ -332,7 +347,7 @@ macro_rules! gear {
 }
 
 macro_rules! stage {
-    ($n:literal) => {
+    ($n:literal, $backlash:expr) => {
         [
             choice(
                 concat!("stage", $n, ".mesh.model"),
@@ -479,6 +494,39 @@ macro_rules! stage {
                     $n
                 ),
             ),
+            choice(
+                concat!("stage", $n, ".mesh.contact"),
+                concat!("mesh.stage", $n, ".contact"),
+                "backlash",
+                concat!(
+                    "Tooth contact of stage ",
+                    $n,
+                    ": backlash (drive flank, free flight inside the backlash, back flank beyond it), single_flank (the teeth separate, no back flank) or linear (the linear spring that also pulls)"
+                ),
+            ),
+            real(
+                concat!("stage", $n, ".mesh.backlash"),
+                concat!("mesh.stage", $n, ".backlash_m"),
+                "m",
+                $backlash,
+                concat!(
+                    "Normal backlash of stage ",
+                    $n,
+                    " along the line of action (default: the ISO/TR 10064-2 minimum for these gears; j_n = j_t cos(alpha) from a circumferential backlash j_t)"
+                ),
+            )
+            .min(0.0),
+            ratio(
+                concat!("stage", $n, ".mesh.backFlankStiffnessRatio"),
+                concat!("mesh.stage", $n, ".back_flank_stiffness_ratio"),
+                1.0,
+                concat!(
+                    "Back-flank over drive-flank mesh stiffness of stage ",
+                    $n,
+                    " (1 = symmetric teeth)"
+                ),
+            )
+            .min(0.0),
         ]
     };
 }
@@ -579,6 +627,13 @@ macro_rules! shaft_outputs {
         ]
     };
 }
+
+/// Default normal backlash of stage 1 (m): the ISO/TR 10064-2 minimum
+/// 2/3 (0.06 + 0.0005 a + 0.03 m_n) mm at a = 94.5 mm, m_n = 1.5 mm (the configuration's
+/// default, checked by a test).
+pub const STAGE1_BACKLASH_M: f64 = 2.0 / 3.0 * (0.06 + 0.0005 * 94.5 + 0.03 * 1.5) * 1e-3;
+/// Default normal backlash of stage 2 (m), a = 96.75 mm.
+pub const STAGE2_BACKLASH_M: f64 = 2.0 / 3.0 * (0.06 + 0.0005 * 96.75 + 0.03 * 1.5) * 1e-3;
 
 /// 500 rpm in rad/s.
 pub const DEFAULT_SPEED_RAD_S: f64 = 500.0 * std::f64::consts::PI / 30.0;
@@ -682,11 +737,9 @@ const ALL: [Var; N] = numbered(cat![
     [
         real("mesh.phaseAngle", "mesh.phase_angle_deg", "deg", 180.0,
             "Two-stage phase angle beta between the stage centre lines").min(54.0).max(306.0),
-        flag("mesh.separation", "mesh.separation", false,
-            "Tooth separation: the mesh force is zero while the mesh deflection opens"),
     ],
-    stage!(1),
-    stage!(2),
+    stage!(1, STAGE1_BACKLASH_M),
+    stage!(2, STAGE2_BACKLASH_M),
     [
         real("bearing.stiffness", "bearing.stiffness_n_per_m", "N/m", 8.58e8,
             "Static radial stiffness of each ball bearing").min(0.0),
@@ -721,7 +774,7 @@ const ALL: [Var; N] = numbered(cat![
             "Torque at the input end: in speed drive the torque needed to hold the prescribed speed, in torque drive the applied input torque"),
         Var {
             spec: VariableSpec::boolean(0, "mesh.contactLoss",
-                "True when a mesh of either stage lost contact (zero force, opening deflection) at the end of the last step")
+                "True when the drive flanks of either stage are apart (free flight or back-flank contact) at the end of the last step, or the linear contact model's force is negative")
                 .output(),
             bind: Bind::Output(Output::ContactLoss),
         },
@@ -749,6 +802,18 @@ const ALL: [Var; N] = numbered(cat![
             "Largest stage-2 mesh force over the internal steps of the last communication step"),
         output("stage2.meshForceStepMean", Output::MeshForceStepMean(1), "N",
             "Time mean of the stage-2 mesh force over the last communication step (trapezoidal over the internal steps)"),
+        output_integer("stage1.contactState", Output::ContactState(0),
+            "Contact state of stage 1 at the end of the last step: 1 drive flanks, 0 free flight inside the backlash, -1 back flanks"),
+        output_integer("stage1.impacts", Output::Impacts(0),
+            "Tooth impacts of stage 1 since the start (drive-flank contact made again after a separation, and back-flank hits)"),
+        output("stage1.separationFraction", Output::SeparationFraction(0), "1",
+            "Fraction of the last communication step that stage 1 spent without drive-flank contact"),
+        output_integer("stage2.contactState", Output::ContactState(1),
+            "Contact state of stage 2 at the end of the last step: 1 drive flanks, 0 free flight inside the backlash, -1 back flanks"),
+        output_integer("stage2.impacts", Output::Impacts(1),
+            "Tooth impacts of stage 2 since the start (drive-flank contact made again after a separation, and back-flank hits)"),
+        output("stage2.separationFraction", Output::SeparationFraction(1), "1",
+            "Fraction of the last communication step that stage 2 spent without drive-flank contact"),
         Var {
             spec: VariableSpec::boolean(0, "energy.accounting",
                 "Energy accounting of the torque drive (outputs energy.* and power.*; they stay 0 when false): about +34 % time per step")
@@ -760,7 +825,7 @@ const ALL: [Var; N] = numbered(cat![
 ]);
 
 /// Number of variables.
-pub const N: usize = 153;
+pub const N: usize = 164;
 
 /// The table. Value reference of `VARS[i]` = `i`.
 pub static VARS: [Var; N] = ALL;
@@ -808,6 +873,6 @@ mod tests {
                 v.spec.name
             );
         }
-        assert_eq!(counts(), (100, 3, 50));
+        assert_eq!(counts(), (105, 3, 56));
     }
 }

@@ -751,6 +751,33 @@ impl BandedStepper {
         Ok(())
     }
 
+    /// Sets the dashpot along spring `i` (N s/m) from the next step on: a contact that opens
+    /// or closes switches its mesh dashpot with its stiffness. No refactorisation (the
+    /// dashpots are part of the low-rank correction). Ignores an index out of range.
+    pub fn set_spring_damping(&mut self, i: usize, c: f64) {
+        if let Some(x) = self.spring_damping.get_mut(i) {
+            *x = c;
+            self.damped |= c != 0.0;
+        }
+    }
+
+    /// Dashpot along spring `i` (N s/m).
+    pub fn spring_damping(&self, i: usize) -> f64 {
+        self.spring_damping[i]
+    }
+
+    /// Undoes the step just taken (exactly: state, counter; the work vectors still hold the
+    /// previous state). Only valid right after a successful [`Self::step`]; the contact
+    /// state iteration retakes a step this way.
+    pub fn undo_step(&mut self) {
+        // after a step: y = old q (padding zero), v_new = old v, a_new = old a
+        std::mem::swap(&mut self.q, &mut self.y);
+        std::mem::swap(&mut self.v, &mut self.v_new);
+        std::mem::swap(&mut self.a, &mut self.a_new);
+        self.y.fill(0.0);
+        self.steps -= 1;
+    }
+
     /// Woodbury correction of y = A_c^{-1} R for the springs with e_i = d_i + a1 c_i, in the
     /// elimination order `perm` (S, Z and the work vectors are stored permuted).
     #[inline(always)]

@@ -204,6 +204,17 @@ impl ReducedStepper {
         Ok(())
     }
 
+    /// Sets the dashpot along spring `i` of the modal system (N s/m).
+    pub fn set_spring_damping(&mut self, i: usize, c: f64) {
+        self.inner.set_spring_damping(i, c);
+    }
+
+    /// Undoes the step just taken (see [`BandedStepper::undo_step`]).
+    pub fn undo_step(&mut self) {
+        self.inner.undo_step();
+        self.expand();
+    }
+
     /// Initial state in modal coordinates.
     pub fn set_state(
         &mut self,

@@ -62,6 +62,8 @@ pub struct NewmarkStepper {
     cv: Vec<f64>,
     d_buf: Vec<f64>,
     f_buf: Vec<f64>,
+    /// dashpot deviations along the springs (N s/m), added to C (see [`Self::set_spring_damping`])
+    g_dev: Vec<f64>,
     epoch_time: f64,
     epoch_step: u64,
     steps: u64,
@@ -112,6 +114,7 @@ impl NewmarkStepper {
             cv: vec![0.0; r],
             d_buf: vec![0.0; r],
             f_buf: vec![0.0; n],
+            g_dev: vec![0.0; r],
             epoch_time: 0.0,
             epoch_step: 0,
             steps: 0,
@@ -278,15 +281,22 @@ impl NewmarkStepper {
         if self.damped {
             gemv_add(y, self.c.as_ref(), &self.w_c, 1.0);
         }
+        for (u, &gi) in self.springs.iter().zip(&self.g_dev) {
+            if gi != 0.0 {
+                u.axpy(gi * u.dot(&self.w_c), y);
+            }
+        }
 
         // y = A^{-1} R.
         llt_solve_in_place(self.l_a.as_ref(), y);
 
         // Woodbury: (I + D S) c = D U^T y, dq = y - Z c.
-        if d.iter().any(|&di| di != 0.0) {
+        let a1 = k.a1;
+        let e_of = |i: usize| d[i] + a1 * self.g_dev[i];
+        if (0..r).any(|i| e_of(i) != 0.0) {
             let mut scale = 1.0_f64;
             for i in 0..r {
-                let di = d[i];
+                let di = e_of(i);
                 self.cv[i] = di * self.springs[i].dot(y);
                 for j in 0..r {
                     let x = di * self.s[i * r + j];
@@ -329,6 +339,23 @@ impl NewmarkStepper {
         std::mem::swap(&mut self.a, &mut self.a_new);
         self.steps = step;
         Ok(())
+    }
+
+    /// Adds a dashpot deviation along spring `i` (N s/m) to C from the next step on (a mesh
+    /// dashpot switched off while its contact is open). No refactorisation: it joins the
+    /// spring deviations in the Woodbury correction. Ignores an index out of range.
+    pub fn set_spring_damping(&mut self, i: usize, c: f64) {
+        if let Some(x) = self.g_dev.get_mut(i) {
+            *x = c;
+        }
+    }
+
+    /// Undoes the step just taken (exactly). Only valid right after a successful step.
+    pub fn undo_step(&mut self) {
+        std::mem::swap(&mut self.q, &mut self.y);
+        std::mem::swap(&mut self.v, &mut self.v_new);
+        std::mem::swap(&mut self.a, &mut self.a_new);
+        self.steps -= 1;
     }
 
     /// Convenience over [`Self::step`]: `load(t_{n+1}, d, f)` fills the deviations and the load

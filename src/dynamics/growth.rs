@@ -1,0 +1,184 @@
+//! Detection of a response that grows without bound: the one check that every run (CLI,
+//! sweeps, studies, FMU) goes through, step by step, inside the simulation.
+//!
+//! Criterion, per stage: the largest |mesh force| in consecutive windows of
+//! [`WINDOW_S`] seconds. The response is unbounded when the last [`GROWING_WINDOWS`]
+//! window maxima each exceed the one before by more than [`GROWTH_FACTOR`] and the latest
+//! exceeds [`ALARM_MULTIPLE`] times the stage's static mesh force (at least
+//! [`FORCE_FLOOR_N`]), or at once when one force exceeds [`ABSURD_MULTIPLE`] times that
+//! scale (no gear tooth carries that). The linear mesh model does this inside its zones of
+//! parametric instability; teeth that can separate stay bounded there.
+
+/// Length of one observation window (s).
+pub const WINDOW_S: f64 = 0.01;
+/// Consecutive growing windows that make an unbounded response.
+pub const GROWING_WINDOWS: usize = 4;
+/// Growth from one window maximum to the next that counts as growing (-).
+pub const GROWTH_FACTOR: f64 = 1.3;
+/// The latest window maximum must exceed this many static forces (-).
+pub const ALARM_MULTIPLE: f64 = 10.0;
+/// A single force beyond this many static forces stops the run at once (-).
+pub const ABSURD_MULTIPLE: f64 = 1000.0;
+/// Smallest force scale (N), for runs at no load.
+pub const FORCE_FLOOR_N: f64 = 100.0;
+
+/// What the monitor saw when it raised the alarm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GrowthAlarm {
+    /// Stage index (0 or 1).
+    pub stage: usize,
+    /// Time of the alarm (s).
+    pub time_s: f64,
+    /// The window maxima that grew, oldest first (N), or the single absurd force.
+    pub maxima_n: [f64; GROWING_WINDOWS + 1],
+    /// The force scale of the stage (N).
+    pub scale_n: f64,
+}
+
+/// Window maxima of |mesh force| per stage; no allocation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GrowthMonitor {
+    scale: [f64; 2],
+    window_start: f64,
+    current: [f64; 2],
+    /// last closed window maxima per stage, oldest first
+    history: [[f64; GROWING_WINDOWS + 1]; 2],
+    closed: usize,
+}
+
+impl GrowthMonitor {
+    /// With the static mesh force of each stage (N).
+    pub fn new(static_force_n: [f64; 2]) -> GrowthMonitor {
+        GrowthMonitor {
+            scale: static_force_n.map(|f| f.abs().max(FORCE_FLOOR_N)),
+            window_start: 0.0,
+            current: [0.0; 2],
+            history: [[0.0; GROWING_WINDOWS + 1]; 2],
+            closed: 0,
+        }
+    }
+
+    /// Starts afresh at time `t` (s) (after a restored state or a reset).
+    pub fn restart(&mut self, t: f64) {
+        *self = GrowthMonitor {
+            window_start: t,
+            ..GrowthMonitor::new(self.scale)
+        };
+    }
+
+    /// Length of [`Self::to_floats`].
+    pub const FLOATS: usize = 4 + 2 * (GROWING_WINDOWS + 1);
+
+    /// The monitor's state as floats (for saved simulation states).
+    pub fn to_floats(&self) -> [f64; Self::FLOATS] {
+        let mut x = [0.0; Self::FLOATS];
+        x[0] = self.window_start;
+        x[1] = self.current[0];
+        x[2] = self.current[1];
+        x[3] = self.closed as f64;
+        x[4..4 + GROWING_WINDOWS + 1].copy_from_slice(&self.history[0]);
+        x[4 + GROWING_WINDOWS + 1..].copy_from_slice(&self.history[1]);
+        x
+    }
+
+    /// Restores [`Self::to_floats`]; checks before it changes anything.
+    pub fn set_floats(&mut self, x: &[f64]) -> Result<(), String> {
+        if x.len() != Self::FLOATS {
+            return Err(format!(
+                "growth monitor: {} values, expected {}",
+                x.len(),
+                Self::FLOATS
+            ));
+        }
+        if !(x[3] >= 0.0 && x[3].fract() == 0.0) || x[1..].iter().any(|v| !(*v >= 0.0)) {
+            return Err("growth monitor: negative or fractional value".into());
+        }
+        self.window_start = x[0];
+        self.current = [x[1], x[2]];
+        self.closed = x[3] as usize;
+        self.history[0].copy_from_slice(&x[4..4 + GROWING_WINDOWS + 1]);
+        self.history[1].copy_from_slice(&x[4 + GROWING_WINDOWS + 1..]);
+        Ok(())
+    }
+
+    /// Adds the mesh forces (N) at time `t` (s).
+    #[inline]
+    pub fn observe(&mut self, t: f64, forces_n: [f64; 2]) -> Option<GrowthAlarm> {
+        for (i, f) in forces_n.iter().enumerate() {
+            let a = f.abs();
+            if a > self.current[i] || a.is_nan() {
+                self.current[i] = a;
+            }
+            if !(a <= ABSURD_MULTIPLE * self.scale[i]) {
+                let mut maxima = [0.0; GROWING_WINDOWS + 1];
+                maxima[GROWING_WINDOWS] = a;
+                return Some(GrowthAlarm {
+                    stage: i,
+                    time_s: t,
+                    maxima_n: maxima,
+                    scale_n: self.scale[i],
+                });
+            }
+        }
+        if t - self.window_start < WINDOW_S {
+            return None;
+        }
+        self.window_start = t;
+        self.closed += 1;
+        let mut alarm = None;
+        for i in 0..2 {
+            let h = &mut self.history[i];
+            h.copy_within(1.., 0);
+            h[GROWING_WINDOWS] = self.current[i];
+            self.current[i] = 0.0;
+            let growing = h.windows(2).all(|w| w[1] > GROWTH_FACTOR * w[0]);
+            if alarm.is_none()
+                && self.closed > GROWING_WINDOWS
+                && growing
+                && h[GROWING_WINDOWS] > ALARM_MULTIPLE * self.scale[i]
+            {
+                alarm = Some(GrowthAlarm {
+                    stage: i,
+                    time_s: t,
+                    maxima_n: *h,
+                    scale_n: self.scale[i],
+                });
+            }
+        }
+        alarm
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exponential_growth_alarms_and_a_bounded_response_does_not() {
+        // 500 N static, response 20 % above it, growing e^(60 t) from 1 N
+        let mut m = GrowthMonitor::new([500.0, 1500.0]);
+        let mut alarm = None;
+        for k in 0..100_000 {
+            let t = k as f64 * 1e-5;
+            let f = 500.0 + (60.0 * t).exp() * (6000.0 * t).sin();
+            if let Some(a) = m.observe(t, [f, 1500.0]) {
+                alarm = Some(a);
+                break;
+            }
+        }
+        let a = alarm.expect("unbounded growth detected");
+        assert_eq!(a.stage, 0);
+        // alarm once the window maximum passes 10 x 500 N: e^(60 t) ~ 4500 -> t ~ 0.14 s
+        assert!(a.time_s > 0.1 && a.time_s < 0.2, "{a:?}");
+        let mut m = GrowthMonitor::new([500.0, 1500.0]);
+        for k in 0..200_000 {
+            let t = k as f64 * 1e-5;
+            // a resonance at 4 x static that builds up and saturates
+            let f = 500.0 + 2000.0 * (1.0 - (-30.0 * t).exp()) * (6000.0 * t).sin();
+            assert!(m.observe(t, [f, 0.0]).is_none(), "false alarm at {t}");
+        }
+        // one absurd force stops at once
+        let mut m = GrowthMonitor::new([500.0, 1500.0]);
+        assert!(m.observe(0.0, [1e9, 0.0]).is_some());
+    }
+}

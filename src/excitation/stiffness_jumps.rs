@@ -1,0 +1,162 @@
+//! Where a mesh stiffness curve jumps, and its mean over a window of mesh positions.
+//!
+//! The rectangular, potential-energy and table models jump when a tooth pair enters or
+//! leaves contact, at mesh positions known in advance. A time step that samples k(s) only at
+//! its end points is first-order wrong at every jump (the jump is felt a fraction of a step
+//! early or late). The dynamics therefore use, at each step's end point, the mean of k over
+//! the step's dual cell (half a step on either side, [`MeshStiffness::cell_mean`]): with the
+//! trapezoidal force integral of the average-acceleration scheme, that places the jump's
+//! impulse where it belongs to second order. The extremes of the mesh force inside a step
+//! are evaluated at the jump itself ([`MeshStiffness::jump_in`]).
+
+use super::mesh_stiffness::{MeshStiffness, MeshStiffnessModel};
+
+/// Gauss-Legendre 2-point abscissae on [-1, 1] (exact for cubics on each smooth piece).
+const GAUSS: [f64; 2] = [-0.577_350_269_189_625_8, 0.577_350_269_189_625_8];
+
+impl MeshStiffness {
+    /// Positions in [0, 1) where k(s) jumps (pairs entering or leaving contact), sorted; at
+    /// most four. Empty for the constant model.
+    pub fn jumps(&self) -> ([f64; 4], usize) {
+        let mut out = [0.0; 4];
+        let mut n = 0;
+        let mut push = |x: f64| {
+            let x = x - x.floor();
+            if n < 4 && !out[..n].iter().any(|&y: &f64| (y - x).abs() < 1e-12) {
+                out[n] = x;
+                n += 1;
+            }
+        };
+        match self {
+            MeshStiffness::Constant(_) => {}
+            MeshStiffness::Rectangular(r) => {
+                let e = r.contact_ratio();
+                if e > 1.0 && e < 2.0 && r.k_double() != r.k_single() {
+                    push(0.0);
+                    push(e - 1.0);
+                }
+            }
+            MeshStiffness::PotentialEnergy(p) => {
+                let e = p.contact_ratio();
+                push(0.0);
+                if e.fract() != 0.0 {
+                    push(e.fract());
+                }
+            }
+            MeshStiffness::Table(t) => {
+                let (s, k) = (t.positions(), t.values());
+                for i in 1..s.len() {
+                    if s[i] == s[i - 1] && k[i] != k[i - 1] {
+                        push(s[i]);
+                    }
+                }
+                // across the period boundary: the last point is the left limit at s = 1
+                if let (Some(&sl), Some(&kl)) = (s.last(), k.last()) {
+                    if sl == 1.0 && s[0] == 0.0 && kl != k[0] {
+                        push(0.0);
+                    }
+                }
+            }
+        }
+        out[..n].sort_by(f64::total_cmp);
+        (out, n)
+    }
+
+    /// The first jump position in the half-open interval (a, b] of mesh positions (a <= b,
+    /// not reduced), or None.
+    pub fn jump_in(&self, a: f64, b: f64) -> Option<f64> {
+        let (j, n) = self.jumps();
+        let mut best: Option<f64> = None;
+        for &x in &j[..n] {
+            // smallest x + m > a
+            let m = (a - x).floor() + 1.0;
+            let mut p = x + m;
+            if p <= a {
+                // a - x rounded just below a whole number
+                p += 1.0;
+            }
+            if p <= b && best.is_none_or(|q| p < q) {
+                best = Some(p);
+            }
+        }
+        best
+    }
+
+    /// Mean of k (N/m) over the mesh positions [a, b] (any order; equal ends give k(a)),
+    /// split at the jumps and integrated by two-point Gauss on each smooth piece (exact for
+    /// piecewise-linear curves). Allocation-free.
+    pub fn window_mean(&self, a: f64, b: f64) -> f64 {
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        let w = b - a;
+        if !(w > 0.0) || matches!(self, MeshStiffness::Constant(_)) {
+            return self.stiffness_at(if w > 0.0 { a } else { b });
+        }
+        let mut sum = 0.0;
+        let mut lo = a;
+        loop {
+            let hi = match self.jump_in(lo, b) {
+                Some(x) if x < b && x > lo => x,
+                _ => b,
+            };
+            let (c, r) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+            if r > 0.0 {
+                sum += r * GAUSS.iter().map(|g| self.stiffness_at(c + g * r)).sum::<f64>();
+            }
+            if hi >= b {
+                break;
+            }
+            lo = hi;
+        }
+        sum / w
+    }
+
+    /// Mean of k over the dual cell of a step end point at mesh position `s`: half the mesh
+    /// advance `ds` of the step on either side (N/m).
+    pub fn cell_mean(&self, s: f64, ds: f64) -> f64 {
+        let h = 0.5 * ds.abs();
+        self.window_mean(s - h, s + h)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::excitation::{RectangularStiffness, TableStiffness};
+
+    #[test]
+    fn rectangular_jumps_and_window_means_are_exact() {
+        let r = RectangularStiffness::from_values(1.6, 1e8, 2e8).unwrap();
+        let k = MeshStiffness::Rectangular(r);
+        let (j, n) = k.jumps();
+        assert_eq!(n, 2);
+        assert!((j[0] - 0.0).abs() < 1e-15 && (j[1] - 0.6).abs() < 1e-12);
+        assert!((k.jump_in(0.5, 0.7).unwrap() - 0.6).abs() < 1e-12);
+        assert!((k.jump_in(0.7, 1.2).unwrap() - 1.0).abs() < 1e-15);
+        assert_eq!(k.jump_in(0.61, 0.99), None);
+        // window [0.55, 0.65]: half double (2e8), half single (1e8)
+        let m = k.window_mean(0.55, 0.65);
+        assert!((m - 1.5e8).abs() < 1e-4, "{m}");
+        // window over exactly one cycle = the mean
+        let m = k.window_mean(0.3, 1.3);
+        assert!((m - k.mean()).abs() < 1e-6 * k.mean(), "{m}");
+        // zero width = point value
+        assert_eq!(k.cell_mean(0.2, 0.0), 2e8);
+        assert_eq!(k.cell_mean(0.7, 1e-3), 1e8);
+    }
+
+    #[test]
+    fn table_window_mean_integrates_the_linear_pieces() {
+        let t = TableStiffness::from_points(&[(0.0, 1e8), (0.5, 3e8), (0.5, 1e8), (1.0, 1e8)])
+            .unwrap();
+        let k = MeshStiffness::Table(t);
+        let (j, n) = k.jumps();
+        assert_eq!(n, 1);
+        assert!((j[0] - 0.5).abs() < 1e-15);
+        // over [0.25, 0.5]: linear from 2e8 to 3e8: mean 2.5e8
+        let m = k.window_mean(0.25, 0.5);
+        assert!((m - 2.5e8).abs() < 1e-3, "{m}");
+        // over [0.4, 0.6]: half of the ramp 2.6e8..3e8 (mean 2.8e8), half 1e8
+        let m = k.window_mean(0.4, 0.6);
+        assert!((m - 1.9e8).abs() < 1e-3, "{m}");
+    }
+}
