@@ -92,6 +92,18 @@ struct SweepArgs {
     /// Peak prominence threshold: fraction above the higher bounding minimum.
     #[arg(long, default_value_t = 0.2)]
     prominence: f64,
+    /// Continuation: carry the dynamic state from one speed to the next, sweeping up, down
+    /// or both ways (both branches of a softening resonance); without it every speed starts
+    /// from the static solution (in parallel).
+    #[arg(long, value_enum)]
+    direction: Option<SweepDirection>,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, PartialEq, Eq)]
+enum SweepDirection {
+    Up,
+    Down,
+    Both,
 }
 
 impl SweepArgs {
@@ -102,6 +114,12 @@ impl SweepArgs {
             step_rpm: self.step,
             record_cycles: self.record_cycles,
             prominence: self.prominence,
+            direction: match self.direction {
+                None => gearbox::studies::sweep::Direction::Independent,
+                Some(SweepDirection::Up) => gearbox::studies::sweep::Direction::Up,
+                Some(SweepDirection::Down) => gearbox::studies::sweep::Direction::Down,
+                Some(SweepDirection::Both) => gearbox::studies::sweep::Direction::Both,
+            },
             ..Default::default()
         }
     }

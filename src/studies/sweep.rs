@@ -13,8 +13,8 @@
 //! configured step.
 
 use crate::config::Config;
-use crate::dynamics::{run, RunOptions};
-use crate::error::Result;
+use crate::dynamics::{run, RunOptions, Simulation};
+use crate::error::{Error, Result};
 use crate::gearbox::Gearbox;
 use crate::plot::{Chart, Marker};
 use crate::solve::modal::ModeKind;
@@ -53,6 +53,8 @@ pub struct SweepOptions {
     pub prominence: f64,
     /// Relative mismatch |k f_m - f_i| / f_i accepted in the attribution (-). Default 0.06.
     pub tolerance: f64,
+    /// Independent speeds, or a continuation up, down or both ways.
+    pub direction: Direction,
 }
 
 impl Default for SweepOptions {
@@ -68,6 +70,7 @@ impl Default for SweepOptions {
             f_cap_hz: 10_000.0,
             prominence: 0.2,
             tolerance: 0.06,
+            direction: Direction::Independent,
         }
     }
 }
@@ -127,8 +130,65 @@ pub struct SweepPoint {
     pub mesh_dynamic_rms_n: [f64; 2],
     /// RMS radial acceleration per bearing, sqrt(rms_v^2 + rms_w^2) (m/s^2).
     pub bearing_accel_rms_m_s2: Vec<f64>,
-    /// Contact loss (negative force of the linear model) in either stage.
+    /// Contact loss (separation, or negative force of the linear model) in either stage.
     pub contact_loss: bool,
+    /// How the teeth touched per stage.
+    pub contact: [PointContact; 2],
+    /// The linear model's response grew without bound here (parametric instability): the
+    /// force values are NaN (null in JSON), not a peak.
+    pub unstable: bool,
+}
+
+/// Contact at one speed of one stage.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Default)]
+pub struct PointContact {
+    /// Fraction of the recorded window without drive-flank contact (-).
+    pub separation_fraction: f64,
+    /// Separations (drive-flank contact lost) per second (1/s).
+    pub separations_per_s: f64,
+    /// Back-flank impacts per second (1/s).
+    pub back_impacts_per_s: f64,
+    /// "no impact", "single-sided impacts" (drive flank only) or "double-sided impacts"
+    /// (back flank too).
+    pub regime: &'static str,
+}
+
+impl PointContact {
+    /// From a stage's contact report over a window of `duration_s` s.
+    pub fn of(c: &crate::dynamics::run::ContactReport, duration_s: f64) -> PointContact {
+        let per_s = |n: u64| if duration_s > 0.0 { n as f64 / duration_s } else { 0.0 };
+        PointContact {
+            separation_fraction: c.separation_fraction,
+            separations_per_s: per_s(c.separations),
+            back_impacts_per_s: per_s(c.back_impacts),
+            regime: regime(c.separations, c.back_impacts),
+        }
+    }
+}
+
+/// The impact regime of Kahraman & Singh from the counts of a window.
+pub fn regime(separations: u64, back_impacts: u64) -> &'static str {
+    if back_impacts > 0 {
+        "double-sided impacts"
+    } else if separations > 0 {
+        "single-sided impacts"
+    } else {
+        "no impact"
+    }
+}
+
+/// Direction of a continuation sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Direction {
+    /// Every speed from the static solution, in parallel (no memory of the last speed).
+    Independent,
+    /// From the lowest speed up, the state carried from each speed to the next.
+    Up,
+    /// From the highest speed down, the state carried.
+    Down,
+    /// Up, then down: both branches of a softening resonance.
+    Both,
 }
 
 /// A coincidence of a mesh harmonic with a natural frequency at a given speed.
@@ -318,8 +378,15 @@ pub struct SweepResult {
     pub configuration: String,
     /// Input speeds (rpm).
     pub rpm: Vec<f64>,
-    /// Per-speed results.
+    /// How the speeds were visited.
+    pub direction: Direction,
+    /// Per-speed results (ascending speed): the independent runs, or the up (or down)
+    /// continuation.
     pub points: Vec<SweepPoint>,
+    /// The down branch of a `both` continuation (ascending speed), else empty.
+    pub down_points: Vec<SweepPoint>,
+    /// Jumps of the continuation branches (empty for independent speeds).
+    pub jumps: Vec<Jump>,
     /// Natural frequencies used in the attribution (<= f_cap).
     pub modes: Vec<ModeLine>,
     /// Mesh cycles per input revolution, both stages.
@@ -403,52 +470,53 @@ pub fn sweep(
     let (modes, first) = mode_lines(&gb0, opt.f_cap_hz)?;
     let speeds = opt.speeds();
     let done = AtomicUsize::new(0);
-    let results: Vec<Result<(SweepPoint, u64)>> = speeds
-        .par_iter()
-        .map(|&rpm| {
-            let w = window(&gb0, first, rpm, opt);
-            let mut c = base.clone();
-            c.load.input_speed_rpm = rpm;
-            c.simulation.time_step_s = w.dt_s;
-            let gb = Gearbox::new(&c)?;
-            let r = run(
-                &gb,
-                &RunOptions {
-                    duration_s: w.transient_s + w.record_s,
-                    discard_s: w.transient_s,
-                    record_every: 1,
-                },
-                None,
-            )?;
-            let st = |i: usize| &r.stages[i].mesh_force_n;
-            let dyn_rms = |i: usize| (st(i).rms.powi(2) - st(i).mean.powi(2)).max(0.0).sqrt();
-            let p = SweepPoint {
-                rpm,
-                window: w,
-                mesh_max_n: [st(0).max, st(1).max],
-                mesh_mean_n: [st(0).mean, st(1).mean],
-                mesh_dynamic_rms_n: [dyn_rms(0), dyn_rms(1)],
-                bearing_accel_rms_m_s2: r
-                    .bearings
-                    .iter()
-                    .map(|b| b.acceleration_m_s2[0].rms.hypot(b.acceleration_m_s2[1].rms))
-                    .collect(),
-                contact_loss: r.stages.iter().any(|s| s.contact_loss.occurred),
-            };
-            let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-            if let Some(f) = progress {
-                f(n, speeds.len());
-            }
-            Ok((p, r.steps))
-        })
-        .collect();
-    let mut points = Vec::with_capacity(speeds.len());
+    let total = match opt.direction {
+        Direction::Both => 2 * speeds.len(),
+        _ => speeds.len(),
+    };
+    let tick = || {
+        let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+        if let Some(f) = progress {
+            f(n, total);
+        }
+    };
     let mut steps = 0;
-    for r in results {
-        let (p, s) = r?;
-        steps += s;
-        points.push(p);
-    }
+    let (points, down_points) = match opt.direction {
+        Direction::Independent => {
+            let results: Vec<Result<(SweepPoint, u64)>> = speeds
+                .par_iter()
+                .map(|&rpm| {
+                    let r = independent_point(base, &gb0, first, rpm, opt);
+                    tick();
+                    r
+                })
+                .collect();
+            let mut points = Vec::with_capacity(speeds.len());
+            for r in results {
+                let (p, s) = r?;
+                steps += s;
+                points.push(p);
+            }
+            (points, Vec::new())
+        }
+        Direction::Up | Direction::Down | Direction::Both => {
+            let up: Vec<f64> = speeds.clone();
+            let down: Vec<f64> = speeds.iter().rev().copied().collect();
+            let first_run = if opt.direction == Direction::Down { &down } else { &up };
+            let (mut a, sa) = continuation(base, &gb0, first, first_run, opt, &tick)?;
+            steps += sa;
+            a.sort_by(|x, y| x.rpm.total_cmp(&y.rpm));
+            let b = if opt.direction == Direction::Both {
+                let (mut b, sb) = continuation(base, &gb0, first, &down, opt, &tick)?;
+                steps += sb;
+                b.sort_by(|x, y| x.rpm.total_cmp(&y.rpm));
+                b
+            } else {
+                Vec::new()
+            };
+            (a, b)
+        }
+    };
     let cycles = gb0.mesh_cycles_per_input_rev();
     let mk = |name: &str, unit: &str, values: Vec<f64>| {
         let peaks = find_peaks(&speeds, &values, opt.prominence)
@@ -470,7 +538,7 @@ pub fn sweep(
         .map(|p| p.bearing_accel_rms_m_s2.len())
         .unwrap_or(0)
         .max(1);
-    let curves = vec![
+    let mut curves = vec![
         mk(
             "stage 1 max",
             "N",
@@ -502,15 +570,278 @@ pub fn sweep(
                 .collect(),
         ),
     ];
+    if !down_points.is_empty() {
+        for i in 0..2 {
+            curves.push(mk(
+                &format!("stage {} max (down)", i + 1),
+                "N",
+                down_points.iter().map(|p| p.mesh_max_n[i]).collect(),
+            ));
+        }
+    }
+    let jumps = jumps(&speeds, &points, &down_points, opt.direction);
     Ok(SweepResult {
         configuration: super::config_summary(base),
+        direction: opt.direction,
         rpm: speeds,
         points,
+        down_points,
+        jumps,
         modes,
         cycles_per_rev: cycles,
         curves,
         steps,
     })
+}
+
+/// A jump of a continuation branch: the largest relative change of a stage's maximum mesh
+/// force between two neighbouring speeds.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Jump {
+    /// Stage 1 or 2.
+    pub stage: usize,
+    /// "up" or "down": the branch (sweep direction).
+    pub branch: &'static str,
+    /// The two speeds between which the jump happens (rpm), in sweep order.
+    pub from_rpm: f64,
+    /// See `from_rpm`.
+    pub to_rpm: f64,
+    /// Maximum mesh force before and after the jump (N).
+    pub from_n: f64,
+    /// See `from_n`.
+    pub to_n: f64,
+}
+
+/// Jumps larger than 25 % per branch and stage (the largest one of each).
+fn jumps(speeds: &[f64], a: &[SweepPoint], b: &[SweepPoint], dir: Direction) -> Vec<Jump> {
+    let mut out = Vec::new();
+    let branches: Vec<(&'static str, &[SweepPoint])> = match dir {
+        Direction::Independent => vec![],
+        Direction::Up => vec![("up", a)],
+        Direction::Down => vec![("down", a)],
+        Direction::Both => vec![("up", a), ("down", b)],
+    };
+    let _ = speeds;
+    for (name, pts) in branches {
+        for stage in 0..2 {
+            let mut best: Option<(f64, Jump)> = None;
+            for w in pts.windows(2) {
+                let (p, q) = if name == "up" { (&w[0], &w[1]) } else { (&w[1], &w[0]) };
+                let (x, y) = (p.mesh_max_n[stage], q.mesh_max_n[stage]);
+                if !(x.is_finite() && y.is_finite()) || x.min(y) <= 0.0 {
+                    continue;
+                }
+                let r = (y / x).ln().abs();
+                if r > 0.25_f64.ln_1p() && best.is_none_or(|(b, _)| r > b) {
+                    best = Some((
+                        r,
+                        Jump {
+                            stage: stage + 1,
+                            branch: name,
+                            from_rpm: p.rpm,
+                            to_rpm: q.rpm,
+                            from_n: x,
+                            to_n: y,
+                        },
+                    ));
+                }
+            }
+            out.extend(best.map(|(_, j)| j));
+        }
+    }
+    out
+}
+
+/// One speed from the static solution (the independent sweep).
+fn independent_point(
+    base: &Config,
+    gb0: &Gearbox,
+    first: (f64, f64),
+    rpm: f64,
+    opt: &SweepOptions,
+) -> Result<(SweepPoint, u64)> {
+    let w = window(gb0, first, rpm, opt);
+    let mut c = base.clone();
+    c.load.input_speed_rpm = rpm;
+    c.simulation.time_step_s = w.dt_s;
+    let gb = Gearbox::new(&c)?;
+    let r = run(
+        &gb,
+        &RunOptions {
+            duration_s: w.transient_s + w.record_s,
+            discard_s: w.transient_s,
+            record_every: 1,
+        },
+        None,
+    );
+    let r = match r {
+        Err(Error::Unbounded(_)) => return Ok((unstable_point(rpm, w, gb.assembly.bearings.len()), 0)),
+        r => r?,
+    };
+    let st = |i: usize| &r.stages[i].mesh_force_n;
+    let dyn_rms = |i: usize| (st(i).rms.powi(2) - st(i).mean.powi(2)).max(0.0).sqrt();
+    let p = SweepPoint {
+        rpm,
+        window: w,
+        mesh_max_n: [st(0).max, st(1).max],
+        mesh_mean_n: [st(0).mean, st(1).mean],
+        mesh_dynamic_rms_n: [dyn_rms(0), dyn_rms(1)],
+        bearing_accel_rms_m_s2: r
+            .bearings
+            .iter()
+            .map(|b| b.acceleration_m_s2[0].rms.hypot(b.acceleration_m_s2[1].rms))
+            .collect(),
+        contact_loss: r.stages.iter().any(|s| s.contact_loss.occurred),
+        contact: [
+            PointContact::of(&r.stages[0].contact, w.record_s),
+            PointContact::of(&r.stages[1].contact, w.record_s),
+        ],
+        unstable: false,
+    };
+    Ok((p, r.steps))
+}
+
+/// A speed where the linear model's response grew without bound.
+fn unstable_point(rpm: f64, w: Window, bearings: usize) -> SweepPoint {
+    SweepPoint {
+        rpm,
+        window: w,
+        mesh_max_n: [f64::NAN; 2],
+        mesh_mean_n: [f64::NAN; 2],
+        mesh_dynamic_rms_n: [f64::NAN; 2],
+        bearing_accel_rms_m_s2: vec![f64::NAN; bearings],
+        contact_loss: true,
+        contact: [PointContact {
+            separation_fraction: f64::NAN,
+            separations_per_s: f64::NAN,
+            back_impacts_per_s: f64::NAN,
+            regime: "unstable",
+        }; 2],
+        unstable: true,
+    }
+}
+
+/// A continuation over `speeds` in the given order: one simulation, the input speed set to
+/// each speed in turn, its transient, then its record window. The time step is the window
+/// rule's at the fastest speed, for the whole branch. After an unbounded response (linear
+/// model) the branch restarts from the static solution at the next speed.
+fn continuation(
+    base: &Config,
+    gb0: &Gearbox,
+    first: (f64, f64),
+    speeds: &[f64],
+    opt: &SweepOptions,
+    tick: &dyn Fn(),
+) -> Result<(Vec<SweepPoint>, u64)> {
+    let top = speeds.iter().copied().fold(0.0, f64::max);
+    let dt = window(gb0, first, top, opt).dt_s;
+    let build = |rpm: f64| -> Result<(Gearbox, Simulation)> {
+        let mut c = base.clone();
+        c.load.input_speed_rpm = rpm;
+        c.simulation.time_step_s = dt;
+        let gb = Gearbox::new(&c)?;
+        let mut sim = Simulation::new(&gb)?;
+        sim.disable_energy_accounting();
+        Ok((gb, sim))
+    };
+    let mut out = Vec::with_capacity(speeds.len());
+    let mut steps = 0;
+    let mut current: Option<Simulation> = None;
+    for &rpm in speeds {
+        let mut w = window(gb0, first, rpm, opt);
+        w.dt_s = dt;
+        let mut sim = match current.take() {
+            Some(s) => s,
+            None => build(rpm)?.1,
+        };
+        sim.set_input_speed(rpm * std::f64::consts::PI / 30.0);
+        let n_tr = (w.transient_s / dt).round() as u64;
+        let n_rec = ((w.record_s / dt).round() as u64).max(1);
+        let nb = gb0.assembly.bearings.len();
+        let mut acc = Accumulator::new(nb);
+        let mut result = Ok(());
+        for k in 0..n_tr + n_rec {
+            steps += 1;
+            if let Err(e) = sim.step() {
+                result = Err(e);
+                break;
+            }
+            if k + 1 == n_tr {
+                sim.reset_contact_statistics();
+            }
+            if k >= n_tr {
+                acc.add(sim.outputs());
+            }
+        }
+        match result {
+            Err(Error::Unbounded(_)) => {
+                out.push(unstable_point(rpm, w, nb));
+                tick();
+                continue;
+            }
+            Err(e) => return Err(e),
+            Ok(()) => {}
+        }
+        let range = *sim.force_range();
+        let report = |i| crate::dynamics::run::ContactReport::of(&sim, i);
+        out.push(SweepPoint {
+            rpm,
+            window: w,
+            mesh_max_n: [range[0][1], range[1][1]],
+            mesh_mean_n: acc.mean(),
+            mesh_dynamic_rms_n: acc.dynamic_rms(),
+            bearing_accel_rms_m_s2: acc.bearing_rms(),
+            contact_loss: (0..2).any(|i| report(i).separation_fraction > 0.0),
+            contact: [
+                PointContact::of(&report(0), w.record_s),
+                PointContact::of(&report(1), w.record_s),
+            ],
+            unstable: false,
+        });
+        current = Some(sim);
+        tick();
+    }
+    Ok((out, steps))
+}
+
+/// Running sums of one record window: mesh forces (N), bearing accelerations (m/s^2).
+struct Accumulator {
+    n: f64,
+    sum: [f64; 2],
+    sum_sq: [f64; 2],
+    acc_sq: Vec<f64>,
+}
+
+impl Accumulator {
+    fn new(bearings: usize) -> Self {
+        Accumulator {
+            n: 0.0,
+            sum: [0.0; 2],
+            sum_sq: [0.0; 2],
+            acc_sq: vec![0.0; bearings],
+        }
+    }
+    fn add(&mut self, o: &crate::dynamics::Outputs) {
+        self.n += 1.0;
+        for i in 0..2 {
+            self.sum[i] += o.mesh_force_n[i];
+            self.sum_sq[i] += o.mesh_force_n[i] * o.mesh_force_n[i];
+        }
+        for (b, a) in self.acc_sq.iter_mut().enumerate() {
+            let [x, y] = o.bearing_acceleration_m_s2[b];
+            *a += x * x + y * y;
+        }
+    }
+    fn mean(&self) -> [f64; 2] {
+        self.sum.map(|s| s / self.n)
+    }
+    fn dynamic_rms(&self) -> [f64; 2] {
+        let m = self.mean();
+        [0, 1].map(|i| (self.sum_sq[i] / self.n - m[i] * m[i]).max(0.0).sqrt())
+    }
+    fn bearing_rms(&self) -> Vec<f64> {
+        self.acc_sq.iter().map(|a| (a / self.n).sqrt()).collect()
+    }
 }
 
 /// The peaks of every curve as a table.
@@ -564,29 +895,96 @@ pub fn table(r: &SweepResult) -> String {
             );
         }
     }
-    let _ = writeln!(
-        s,
-        "\n{:>8} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10}",
-        "rpm", "F1 max (N)", "F2 max (N)", "F1 rms' (N)", "F2 rms' (N)", "acc (m/s2)", "dt (us)"
-    );
-    let acc = r
-        .curves
-        .last()
-        .map(|c| c.values.clone())
-        .unwrap_or_default();
-    for (i, p) in r.points.iter().enumerate() {
+    // where contact is lost and the impact regime, per stage and branch
+    let branches: Vec<(&str, &Vec<SweepPoint>)> = match r.direction {
+        Direction::Independent => vec![("independent speeds", &r.points)],
+        Direction::Up => vec![("up", &r.points)],
+        Direction::Down => vec![("down", &r.points)],
+        Direction::Both => vec![("up", &r.points), ("down", &r.down_points)],
+    };
+    let _ = writeln!(s, "\ncontact (fraction of time without drive-flank contact):");
+    for (name, pts) in &branches {
+        for stage in 0..2 {
+            let lost: Vec<&SweepPoint> = pts
+                .iter()
+                .filter(|p| p.contact[stage].separation_fraction > 0.0)
+                .collect();
+            let unstable: Vec<String> = pts
+                .iter()
+                .filter(|p| p.unstable)
+                .map(|p| format!("{:.0}", p.rpm))
+                .collect();
+            let back: Vec<&SweepPoint> = pts
+                .iter()
+                .filter(|p| p.contact[stage].back_impacts_per_s > 0.0)
+                .collect();
+            let span = |v: &[&SweepPoint]| match (v.first(), v.last()) {
+                (Some(a), Some(b)) => format!("{} speed(s) in {:.0}..{:.0} rpm", v.len(), a.rpm, b.rpm),
+                _ => "none".into(),
+            };
+            let _ = writeln!(
+                s,
+                "  {name}, stage {}: contact lost at {}; back-flank impacts at {}{}",
+                stage + 1,
+                span(&lost),
+                span(&back),
+                if unstable.is_empty() {
+                    String::new()
+                } else {
+                    format!("; unstable (linear model, parametric instability) at {} rpm", unstable.join(", "))
+                }
+            );
+        }
+    }
+    for j in &r.jumps {
         let _ = writeln!(
             s,
-            "{:>8.0} {:>12.2} {:>12.2} {:>12.2} {:>12.2} {:>12.4} {:>10.2}{}",
-            p.rpm,
-            p.mesh_max_n[0],
-            p.mesh_max_n[1],
-            p.mesh_dynamic_rms_n[0],
-            p.mesh_dynamic_rms_n[1],
-            acc.get(i).copied().unwrap_or(0.0),
-            p.window.dt_s * 1e6,
-            if p.contact_loss { "  contact loss" } else { "" }
+            "  jump in the {} sweep, stage {}: {:.0} -> {:.0} rpm, max mesh force {:.1} -> {:.1} N",
+            j.branch, j.stage, j.from_rpm, j.to_rpm, j.from_n, j.to_n
         );
+    }
+    let acc = r
+        .curve("bearing acceleration RMS")
+        .map(|c| c.values.clone())
+        .unwrap_or_default();
+    for (name, pts) in &branches {
+        let _ = writeln!(
+            s,
+            "\n{name}:\n{:>8} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10} {:>9} {:>9}  {}",
+            "rpm", "F1 max (N)", "F2 max (N)", "F1 rms' (N)", "F2 rms' (N)", "acc (m/s2)", "dt (us)", "sep1 (%)", "sep2 (%)", "regime (stage 1 / stage 2)"
+        );
+        for (i, p) in pts.iter().enumerate() {
+            if p.unstable {
+                let _ = writeln!(
+                    s,
+                    "{:>8.0}  unstable: the linear mesh's response grows without bound (parametric instability)",
+                    p.rpm
+                );
+                continue;
+            }
+            let a = if *name == "down" {
+                (p.bearing_accel_rms_m_s2.iter().map(|a| a * a).sum::<f64>()
+                    / p.bearing_accel_rms_m_s2.len().max(1) as f64)
+                    .sqrt()
+            } else {
+                acc.get(i).copied().unwrap_or(0.0)
+            };
+            let _ = writeln!(
+                s,
+                "{:>8.0} {:>12.2} {:>12.2} {:>12.2} {:>12.2} {:>12.4} {:>10.2} {:>9.2} {:>9.2}  {} / {}",
+                p.rpm,
+                p.mesh_max_n[0],
+                p.mesh_max_n[1],
+                p.mesh_dynamic_rms_n[0],
+                p.mesh_dynamic_rms_n[1],
+                a,
+                p.window.dt_s * 1e6,
+                100.0 * p.contact[0].separation_fraction,
+                100.0 * p.contact[1].separation_fraction,
+                p.contact[0].regime,
+                p.contact[1].regime,
+            );
+        }
     }
     s
 }
@@ -599,6 +997,7 @@ pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
             .iter()
             .copied()
             .zip(c.values.iter().copied())
+            .filter(|(_, y)| y.is_finite())
             .collect::<Vec<_>>()
     };
     let res = r.resonance_speeds();
@@ -614,14 +1013,17 @@ pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
         "input speed (rpm)",
         "mesh force (N)",
     );
-    for name in [
-        "stage 1 max",
-        "stage 2 max",
-        "stage 1 dynamic RMS",
-        "stage 2 dynamic RMS",
+    let both = r.direction == Direction::Both;
+    for (name, label) in [
+        ("stage 1 max", if both { "stage 1 max (up)" } else { "stage 1 max" }),
+        ("stage 2 max", if both { "stage 2 max (up)" } else { "stage 2 max" }),
+        ("stage 1 max (down)", "stage 1 max (down)"),
+        ("stage 2 max (down)", "stage 2 max (down)"),
+        ("stage 1 dynamic RMS", "stage 1 dynamic RMS"),
+        ("stage 2 dynamic RMS", "stage 2 dynamic RMS"),
     ] {
         if let Some(cv) = r.curve(name) {
-            c = c.with(name, pts(cv));
+            c = c.with(label, pts(cv));
         }
     }
     c.markers = speed_markers;
