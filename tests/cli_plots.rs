@@ -130,7 +130,7 @@ fn runup_writes_waterfalls_and_order_tracks_and_prints_a_table_with_units() {
 
 #[test]
 fn runup_bad_input_names_the_option() {
-    let (code, _, err) = gearbox(&["runup", "--from", "-100"]);
+    let (code, _, err) = gearbox(&["runup", "--from=-100"]);
     assert_eq!(code, 2);
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(err.contains("--from") && err.contains("-100") && err.contains("> 0"), "{err}");

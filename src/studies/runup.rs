@@ -7,7 +7,7 @@
 //! follows the harmonic however fast the speed changes inside the frame.
 
 use crate::config::{Config, Drive};
-use crate::dynamics::Simulation;
+use crate::dynamics::{ContactState, Simulation};
 use crate::error::{Error, Result};
 use crate::gearbox::Gearbox;
 use crate::plot::{Chart, ColourMap, Legend, Marker, Series, Style};
@@ -105,6 +105,11 @@ pub struct RunupResult {
     pub max_mesh_force_n: [f64; 2],
     /// Smallest mesh force of each stage during the ramp (N); negative = contact lost.
     pub min_mesh_force_n: [f64; 2],
+    /// Share of the ramp's steps each stage spent without drive-flank contact (teeth apart,
+    /// back flanks, or a negative force of the linear contact model) (-).
+    pub contact_loss_fraction: [f64; 2],
+    /// Input speed at the first such step of each stage (rpm), if any.
+    pub first_contact_loss_rpm: [Option<f64>; 2],
     /// Order tracks: for each analysed stage, k f_m1 then k f_m2.
     pub tracks: Vec<OrderTrack>,
     /// Upper frequency of the waterfall (Hz).
@@ -185,6 +190,8 @@ pub fn runup(base: &Config, o: &RunupOptions, progress: Option<&dyn Fn(f64)>) ->
     let mut angle = Vec::with_capacity(n);
     let mut rpm = Vec::with_capacity(n);
     let a0 = sim.outputs().shaft_angle_rad[0];
+    let mut lost = [0usize; 2];
+    let mut first_lost: [Option<f64>; 2] = [None, None];
     for k in 0..n {
         // speed at the middle of the step, so the angle follows the ramp exactly
         let s = o.from_rpm + (o.to_rpm - o.from_rpm) * (k as f64 + 0.5) / n as f64;
@@ -194,6 +201,12 @@ pub fn runup(base: &Config, o: &RunupOptions, progress: Option<&dyn Fn(f64)>) ->
         force[0].push(out.mesh_force_n[0]);
         force[1].push(out.mesh_force_n[1]);
         angle.push(out.shaft_angle_rad[0] - a0);
+        for i in 0..2 {
+            if out.contact_state[i] != ContactState::Drive || out.mesh_force_n[i] < 0.0 {
+                lost[i] += 1;
+                first_lost[i].get_or_insert(s);
+            }
+        }
         rpm.push(o.from_rpm + (o.to_rpm - o.from_rpm) * (k + 1) as f64 / n as f64);
         if let Some(p) = progress {
             if k % 1000 == 0 {
@@ -304,6 +317,8 @@ pub fn runup(base: &Config, o: &RunupOptions, progress: Option<&dyn Fn(f64)>) ->
         natural_frequencies_hz: nat,
         max_mesh_force_n: [stat(0, f64::max, f64::MIN), stat(1, f64::max, f64::MIN)],
         min_mesh_force_n: [stat(0, f64::min, f64::MAX), stat(1, f64::min, f64::MAX)],
+        contact_loss_fraction: [lost[0] as f64 / n as f64, lost[1] as f64 / n as f64],
+        first_contact_loss_rpm: first_lost,
         tracks,
         f_max_hz: f_max,
         waterfall_hz: rows,
@@ -327,18 +342,22 @@ pub fn table(r: &RunupResult) -> String {
         r.f_max_hz,
         r.resolution_hz
     );
+    let loss = |i: usize| match r.first_contact_loss_rpm[i] {
+        Some(n) => format!(
+            "{:.2}% of the ramp, first at {n:.0} rpm",
+            100.0 * r.contact_loss_fraction[i]
+        ),
+        None => "never".into(),
+    };
     let _ = writeln!(
         s,
-        "# mesh force during the ramp: stage 1 {:.1} .. {:.1} N, stage 2 {:.1} .. {:.1} N{}\n",
+        "# mesh force during the ramp: stage 1 {:.1} .. {:.1} N, stage 2 {:.1} .. {:.1} N; drive-flank contact lost: stage 1 {}, stage 2 {}\n",
         r.min_mesh_force_n[0],
         r.max_mesh_force_n[0],
         r.min_mesh_force_n[1],
         r.max_mesh_force_n[1],
-        if r.min_mesh_force_n.iter().any(|f| *f < 0.0) {
-            " (negative: contact lost)"
-        } else {
-            ""
-        }
+        loss(0),
+        loss(1)
     );
     let _ = writeln!(
         s,

@@ -25,8 +25,8 @@ os.makedirs("out", exist_ok=True)
 write_csv("out/fmu_operating_point.csv", r)
 keep = r["time"] >= 0.2
 print(f"{md.modelName} {md.guid}: {len(r)} samples, 0 .. {ex.stopTime} s, communication step {step} s")
-for name in ["stage1.meshForce", "stage2.meshForce", "drive.inputTorque"]:
+for name, unit in [("stage1.meshForce", "N"), ("stage2.meshForce", "N"), ("drive.inputTorque", "N m")]:
     x = r[name][keep]
-    print(f"{name:20s} mean {x.mean():10.3f}  min {x.min():10.3f}  max {x.max():10.3f}  (after 0.2 s)")
+    print(f"{name:20s} mean {x.mean():10.3f}  min {x.min():10.3f}  max {x.max():10.3f}  {unit} (after 0.2 s)")
 print(f"contact loss samples: {int(np.sum(r['mesh.contactLoss']))}")
 print("written: out/fmu_operating_point.csv")
