@@ -303,8 +303,15 @@ pub fn simulation_table(g: &Gearbox, r: &crate::dynamics::RunResult) -> String {
     );
     let _ = writeln!(
         s,
-        "# mesh frequencies {:.2} / {:.2} Hz; mesh models {:?} / {:?}\n",
-        fm[0], fm[1], c.mesh.stage1.model, c.mesh.stage2.model
+        "# mesh frequencies {:.2} / {:.2} Hz; mesh models {:?} / {:?}; tooth contact {} / {} (normal backlash {:.1} / {:.1} um)\n",
+        fm[0],
+        fm[1],
+        c.mesh.stage1.model,
+        c.mesh.stage2.model,
+        c.mesh.stage1.contact.name(),
+        c.mesh.stage2.contact.name(),
+        c.mesh.stage1.backlash_m * 1e6,
+        c.mesh.stage2.backlash_m * 1e6
     );
     let _ = writeln!(
         s,
@@ -341,6 +348,41 @@ pub fn simulation_table(g: &Gearbox, r: &crate::dynamics::RunResult) -> String {
             } else {
                 "none".into()
             }
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\n{:<8} {:<13} {:>10} {:>10} {:>10} {:>12} {:>13} {:>13} {:>18} {:>20}",
+        "contact",
+        "model",
+        "drive (%)",
+        "free (%)",
+        "back (%)",
+        "separations",
+        "drive impacts",
+        "back impacts",
+        "max impact (m/s)",
+        "first separation (s)"
+    );
+    for st in &r.stages {
+        let c = &st.contact;
+        let total = (c.drive_flank_s + c.free_s + c.back_flank_s).max(f64::MIN_POSITIVE);
+        let pct = |x: f64| 100.0 * x / total;
+        let _ = writeln!(
+            s,
+            "{:<8} {:<13} {:>10.2} {:>10.2} {:>10.2} {:>12} {:>13} {:>13} {:>18.4} {:>20}",
+            st.name,
+            c.model,
+            pct(c.drive_flank_s),
+            pct(c.free_s),
+            pct(c.back_flank_s),
+            c.separations,
+            c.drive_impacts,
+            c.back_impacts,
+            c.max_impact_speed_m_s,
+            c.first_separation_s
+                .map(|t| format!("{t:.5}"))
+                .unwrap_or_else(|| "none".into())
         );
     }
     let _ = writeln!(

@@ -357,6 +357,28 @@ fn zero_load_torque_runs_with_a_zero_static_solution() {
         forces.iter().all(|f| f.as_f64().unwrap() == 0.0),
         "{forces:?}"
     );
+    // the linear mesh (pulls and pushes): a small TE-excited force around zero
+    let (code, out, err) = gearbox(&[
+        "simulate",
+        "--set",
+        "load.output_torque_n_m=0",
+        "--set",
+        "mesh.stage1.contact=linear",
+        "--set",
+        "mesh.stage2.contact=linear",
+        "--duration",
+        "0.05",
+        "--discard",
+        "0.01",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let s1 = &v["stages"][0];
+    assert!(s1["dynamic_load_factor"].is_null(), "{s1}");
+    let max = s1["mesh_force_n"]["max"].as_f64().unwrap();
+    assert!(max > 0.0 && max < 100.0, "TE-excited no-load force {max} N");
+    // with backlash (the default) unloaded teeth float inside the backlash: no force
     let (code, out, err) = gearbox(&[
         "simulate",
         "--set",
@@ -370,9 +392,12 @@ fn zero_load_torque_runs_with_a_zero_static_solution() {
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let s1 = &v["stages"][0];
-    assert!(s1["dynamic_load_factor"].is_null(), "{s1}");
-    let max = s1["mesh_force_n"]["max"].as_f64().unwrap();
-    assert!(max > 0.0 && max < 100.0, "TE-excited no-load force {max} N");
+    let (max, min) = (
+        s1["mesh_force_n"]["max"].as_f64().unwrap(),
+        s1["mesh_force_n"]["min"].as_f64().unwrap(),
+    );
+    assert!(max.abs() < 100.0 && min.abs() < 100.0, "{s1}");
+    assert!(s1["contact"]["separation_fraction"].as_f64().unwrap() > 0.0, "{s1}");
     // both ends held: no torque can act at all, still refused with the reason
     let (code, _, err) = gearbox(&["static", "--set", "boundary.torsion=both_held"]);
     assert_eq!(code, 2, "{err}");

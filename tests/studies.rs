@@ -2,7 +2,7 @@
 //! ball-pass lines only with bearing fluctuation, mesh-force spectra at mesh harmonics, the
 //! phase-angle and mounting-position studies, and the table-driven peak attribution.
 
-use gearbox::config::{Config, MeshModel};
+use gearbox::config::{Config, MeshModel, ContactModel};
 use gearbox::dynamics::{run, RunOptions};
 use gearbox::gearbox::Gearbox;
 use gearbox::studies::sweep::{attribute, find_peaks, ModeLine, SweepOptions};
@@ -71,6 +71,10 @@ fn sweep_finds_peak_where_harmonic_meets_mode() {
     c.mesh.stage1.te_amplitudes_m = vec![0.0];
     c.mesh.stage2.te_amplitudes_m = vec![2e-6];
     c.bearing.fluctuation_n_per_m = 0.0;
+    // a linear resonance: the linear mesh (with backlash the teeth separate near the peak
+    // and the softening moves it to lower speeds)
+    c.mesh.stage1.contact = ContactModel::Linear;
+    c.mesh.stage2.contact = ContactModel::Linear;
     let gb = Gearbox::new(&c).unwrap();
     let m = gb.modes().unwrap();
     let f2 = m.modes[1].frequency_hz;

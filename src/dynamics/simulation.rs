@@ -1250,9 +1250,9 @@ impl Simulation {
             a.scale_n,
             model.name(),
             if model == ContactModel::Linear {
-                ": the linear mesh is parametrically unstable here; with contact = \"backlash\" the teeth separate and the response stays bounded"
+                ": the linear mesh is parametrically unstable here (with contact = \"backlash\" the teeth separate and the response stays bounded), or the integration diverged (simulation.time_step_s, simulation.newmark_beta)"
             } else {
-                ""
+                ": the integration diverged (check simulation.time_step_s and simulation.newmark_beta: beta < 1/4 is only conditionally stable) or the model is unstable"
             }
         ))
     }

@@ -296,6 +296,49 @@ pub fn report(
     let _ = writeln!(md, "Reason for differences: resonance speeds follow from the natural frequencies, which differ from Table 4 above 128 Hz (see 6.1); the paper's own attribution is not given.\n");
     let _ = writeln!(md, "![](sweep_mesh_force.svg)\n\n![](campbell.svg)\n");
 
+    // the same sweep with the paper's linear mesh: how contact changes the resonances
+    say("speed sweep with the linear mesh (comparison)");
+    let mut lin = base.clone();
+    lin.mesh.stage1.contact = crate::config::ContactModel::Linear;
+    lin.mesh.stage2.contact = crate::config::ContactModel::Linear;
+    let swl = sweep::sweep(&lin, &o.sweep, Some(&prog))?;
+    let _ = writeln!(md, "### Tooth contact against the paper's linear mesh
+");
+    let _ = writeln!(md, "The sweep above uses each stage's contact model ({} / {}); the paper's mesh is a linear spring that also pulls. Same sweep, linear mesh: resonance peaks and the largest maximum mesh force near each (within 3 steps).\n",
+        base.mesh.stage1.contact.name(), base.mesh.stage2.contact.name());
+    md += &head(&["model peak (rpm)", "linear peak (rpm)", "F1 max contact / linear (N)", "F2 max contact / linear (N)", "contact (sep. stage 1 / 2 %)"]);
+    let resl = swl.resonance_speeds();
+    let near_max = |r: &SweepResult, rpm: f64, i: usize| {
+        let step = o.sweep.step_rpm * 3.0;
+        r.points
+            .iter()
+            .filter(|q| (q.rpm - rpm).abs() <= step + 1e-9)
+            .map(|q| q.mesh_max_n[i])
+            .fold(f64::NAN, f64::max)
+    };
+    for q in sw.resonance_speeds() {
+        let rpm = q.peak.rpm;
+        let l = resl
+            .iter()
+            .min_by(|a, b| (a.peak.rpm - rpm).abs().total_cmp(&(b.peak.rpm - rpm).abs()))
+            .filter(|a| (a.peak.rpm - rpm).abs() <= 3.0 * o.sweep.step_rpm);
+        let pt = sw.points.iter().min_by(|a, b| (a.rpm - rpm).abs().total_cmp(&(b.rpm - rpm).abs()));
+        let fmt = |x: f64| if x.is_finite() { format!("{x:.1}") } else { "unstable".into() };
+        md += &row(&[
+            format!("{rpm:.0}"),
+            l.map(|a| format!("{:.0}", a.peak.rpm)).unwrap_or("-".into()),
+            format!("{} / {}", fmt(near_max(&sw, rpm, 0)), fmt(near_max(&swl, rpm, 0))),
+            format!("{} / {}", fmt(near_max(&sw, rpm, 1)), fmt(near_max(&swl, rpm, 1))),
+            pt.map(|p| format!("{:.1} / {:.1}", 100.0 * p.contact[0].separation_fraction, 100.0 * p.contact[1].separation_fraction)).unwrap_or_default(),
+        ]);
+    }
+    let unstable: Vec<String> = swl.points.iter().filter(|p| p.unstable).map(|p| format!("{:.0}", p.rpm)).collect();
+    let lost: Vec<String> = sw.points.iter().filter(|p| p.contact_loss).map(|p| format!("{:.0}", p.rpm)).collect();
+    let _ = writeln!(md, "\nLinear mesh unstable (response grows without bound, parametric instability) at: {} rpm. With contact, the teeth separate at {} of {} speeds ({} rpm) and every speed stays bounded.\n",
+        if unstable.is_empty() { "no speed".to_string() } else { unstable.join(", ") },
+        lost.len(), sw.points.len(), if lost.len() > 12 { format!("{} ... {}", lost[..6].join(", "), lost[lost.len()-6..].join(", ")) } else { lost.join(", ") });
+    sweep_steps += swl.steps;
+
     // accuracy check of the sweep window
     say("window / time-step check");
     let _ = writeln!(

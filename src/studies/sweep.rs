@@ -594,8 +594,8 @@ pub fn sweep(
     })
 }
 
-/// A jump of a continuation branch: the largest relative change of a stage's maximum mesh
-/// force between two neighbouring speeds.
+/// A jump of a continuation branch: the largest relative change of a stage's dynamic RMS
+/// mesh force between two neighbouring speeds.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Jump {
     /// Stage 1 or 2.
@@ -606,13 +606,13 @@ pub struct Jump {
     pub from_rpm: f64,
     /// See `from_rpm`.
     pub to_rpm: f64,
-    /// Maximum mesh force before and after the jump (N).
+    /// Dynamic RMS mesh force before and after the jump (N).
     pub from_n: f64,
     /// See `from_n`.
     pub to_n: f64,
 }
 
-/// Jumps larger than 25 % per branch and stage (the largest one of each).
+/// Jumps larger than 25 % of the dynamic RMS per branch and stage (the largest one of each).
 fn jumps(speeds: &[f64], a: &[SweepPoint], b: &[SweepPoint], dir: Direction) -> Vec<Jump> {
     let mut out = Vec::new();
     let branches: Vec<(&'static str, &[SweepPoint])> = match dir {
@@ -627,7 +627,7 @@ fn jumps(speeds: &[f64], a: &[SweepPoint], b: &[SweepPoint], dir: Direction) -> 
             let mut best: Option<(f64, Jump)> = None;
             for w in pts.windows(2) {
                 let (p, q) = if name == "up" { (&w[0], &w[1]) } else { (&w[1], &w[0]) };
-                let (x, y) = (p.mesh_max_n[stage], q.mesh_max_n[stage]);
+                let (x, y) = (p.mesh_dynamic_rms_n[stage], q.mesh_dynamic_rms_n[stage]);
                 if !(x.is_finite() && y.is_finite()) || x.min(y) <= 0.0 {
                     continue;
                 }
@@ -939,7 +939,7 @@ pub fn table(r: &SweepResult) -> String {
     for j in &r.jumps {
         let _ = writeln!(
             s,
-            "  jump in the {} sweep, stage {}: {:.0} -> {:.0} rpm, max mesh force {:.1} -> {:.1} N",
+            "  jump in the {} sweep, stage {}: {:.0} -> {:.0} rpm, dynamic RMS mesh force {:.1} -> {:.1} N",
             j.branch, j.stage, j.from_rpm, j.to_rpm, j.from_n, j.to_n
         );
     }

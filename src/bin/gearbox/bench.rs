@@ -2,7 +2,7 @@
 //! `repeats` runs (wall clock, one core unless stated); the machine is shared and noisy, so
 //! medians only, and timings never enter tests.
 
-use gearbox::config::{Config, TorsionBoundary};
+use gearbox::config::{Config, ContactModel, TorsionBoundary};
 use gearbox::dynamics::{Integrator, Simulation};
 use gearbox::error::Result;
 use gearbox::gearbox::Gearbox;
@@ -79,6 +79,10 @@ pub struct Report {
     pub command: String,
     pub repeats: usize,
     pub step_rates: Vec<StepRate>,
+    /// Steps per second of the tooth contact models: linear and backlash at the paper's
+    /// 500 rpm (no separation), backlash at 5090 rpm (separating every mesh cycle), each
+    /// after 0.05 s of warm-up.
+    pub contact_rates: Vec<StepRate>,
     /// Real-time factor of 1 ms communication steps at dt = 1e-5 s, `Simulation::advance`
     /// (what `fmi2DoStep` runs), paper configuration (output end held in torsion). The
     /// FMU's own figure through the C API: `cargo bench --bench fmu_rtf`.
@@ -116,7 +120,21 @@ fn cpu_model() -> String {
 
 /// Seconds per step of `steps` Newmark steps, `repeats` times.
 fn step_runs(g: &Gearbox, integ: Integrator, steps: usize, repeats: usize) -> Result<Vec<f64>> {
-    let base = Simulation::with_integrator(g, integ)?;
+    step_runs_after(g, integ, steps, repeats, 0)
+}
+
+/// As [`step_runs`], each repeat from the state after `warm` steps.
+fn step_runs_after(
+    g: &Gearbox,
+    integ: Integrator,
+    steps: usize,
+    repeats: usize,
+    warm: usize,
+) -> Result<Vec<f64>> {
+    let mut base = Simulation::with_integrator(g, integ)?;
+    for _ in 0..warm {
+        base.step()?;
+    }
     let mut out = Vec::new();
     for _ in 0..repeats {
         let mut s = base.clone();
@@ -269,6 +287,28 @@ pub fn run(opts: BenchOptions, command: String) -> Result<Report> {
         rate(&paper, "paper", Integrator::Dense, steps / 10, repeats)?,
         rate(&timo, "timoshenko", Integrator::Dense, steps / 10, repeats)?,
     ];
+    let contact = |model: ContactModel, rpm: f64| -> Result<StepRate> {
+        let mut c = Config::default();
+        c.mesh.stage1.contact = model;
+        c.mesh.stage2.contact = model;
+        c.load.input_speed_rpm = rpm;
+        let g = Gearbox::new(&c)?;
+        let runs = step_runs_after(&g, Integrator::Banded, steps, repeats, 5000)?;
+        let m = median(runs.clone());
+        Ok(StepRate {
+            model: format!("paper, {} contact, {rpm} rpm", model.name()),
+            dof: g.assembly.n(),
+            integrator: "Banded".into(),
+            steps_per_s_median: 1.0 / m,
+            us_per_step_median: m * 1e6,
+            runs: runs.iter().map(|s| 1.0 / s).collect(),
+        })
+    };
+    let contact_rates = vec![
+        contact(ContactModel::Linear, 500.0)?,
+        contact(ContactModel::Backlash, 500.0)?,
+        contact(ContactModel::Backlash, 5090.0)?,
+    ];
     // real-time factor: 1 s of 1 ms communication steps
     let rtf_runs = |g: &Gearbox| -> Result<Vec<f64>> {
         let base = Simulation::new(g)?;
@@ -327,6 +367,7 @@ pub fn run(opts: BenchOptions, command: String) -> Result<Report> {
         command,
         repeats,
         step_rates,
+        contact_rates,
         fmu_real_time_factor_median: median(rtf),
         fmu_real_time_factor_input_held_median: median(rtf_input_held),
         modal_analysis_ms_median: median(modal),
@@ -348,6 +389,17 @@ pub fn table(r: &Report) -> String {
         s += &format!(
             "{:<11} {:>4}  {:<10} {:>11.0} {:>9.3}\n",
             x.model, x.dof, x.integrator, x.steps_per_s_median, x.us_per_step_median
+        );
+    }
+    s += "tooth contact (after 0.05 s)            steps/s   us/step  ratio to linear 500 rpm\n";
+    let lin = r.contact_rates.first().map_or(f64::NAN, |x| x.steps_per_s_median);
+    for x in &r.contact_rates {
+        s += &format!(
+            "{:<38} {:>9.0} {:>9.3} {:>8.3}\n",
+            x.model,
+            x.steps_per_s_median,
+            x.us_per_step_median,
+            x.steps_per_s_median / lin
         );
     }
     s += &format!(
