@@ -7,12 +7,15 @@
 //!   k f_m +- f_b;
 //! - [`sweep`]: runs over input speed (rayon), settled windows, peaks and their attribution;
 //! - [`stiffness`], [`rigid`], [`bearing`], [`phase`], [`mounting`]: the parameter studies;
-//! - [`paper`]: `gearbox paper`, all of it in one Markdown report.
+//! - [`paper`]: `gearbox paper`, all of it in one Markdown report;
+//! - [`gear_pair`]: the exact piecewise-analytic response of a single-DOF gear pair with
+//!   backlash, the reference of the contact model.
 //!
 //! Every study returns a serialisable result, renders a text table (`table()`), and writes
 //! its SVG plots (`plots(dir)`).
 
 pub mod bearing;
+pub mod gear_pair;
 pub mod mounting;
 pub mod paper;
 pub mod phase;
