@@ -319,7 +319,14 @@ fn orders(case: Case) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
     let dt_sample = t_end() / n_samples as f64;
     let (mut eh, mut es) = (Vec::new(), Vec::new());
     for level in 0..4 {
-        let (h, s, _) = errors(case, dt_sample, n_samples, 8 << level);
+        let (h, s, run) = errors(case, dt_sample, n_samples, 8 << level);
+        println!(
+            "{case:?} dt = T_n/{}: {:.4} solves per step, {} of {} steps closed with a cycle of states",
+            200 << level,
+            run.solves as f64 / run.steps as f64,
+            run.unresolved,
+            run.steps
+        );
         eh.push(h);
         es.push(s);
     }
