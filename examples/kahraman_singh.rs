@@ -46,12 +46,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             s.windows(2)
                 .find(|w| {
                     let r = w[1].peak_to_peak_m / w[0].peak_to_peak_m;
-                    if up { r > 1.5 } else { r < 1.0 / 1.5 }
+                    if up {
+                        r > 1.5
+                    } else {
+                        r < 1.0 / 1.5
+                    }
                 })
                 .map(|w| (w[0].omega_rad_s, w[1].omega_rad_s))
         };
         println!("  exact sweep up: jump up between {:?}", jump(&su, true));
-        println!("  exact sweep down: jump down between {:?}", jump(&sd, false));
+        println!(
+            "  exact sweep down: jump down between {:?}",
+            jump(&sd, false)
+        );
         println!("  Omega   p-p up   regime up      p-p down  regime down");
         for (a, b) in su.iter().zip(sd.iter().rev()).step_by(10) {
             println!(
@@ -69,8 +76,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "Omega (per unit natural frequency)",
             "peak-to-peak of x (per unit half backlash)",
         )
-        .with("sweep up (exact)", su.iter().map(|s| (s.omega_rad_s, s.peak_to_peak_m)).collect())
-        .with("sweep down (exact)", sd.iter().map(|s| (s.omega_rad_s, s.peak_to_peak_m)).collect())
+        .with(
+            "sweep up (exact)",
+            su.iter()
+                .map(|s| (s.omega_rad_s, s.peak_to_peak_m))
+                .collect(),
+        )
+        .with(
+            "sweep down (exact)",
+            sd.iter()
+                .map(|s| (s.omega_rad_s, s.peak_to_peak_m))
+                .collect(),
+        )
         .with(
             "harmonic balance, 2 A",
             hb.iter()

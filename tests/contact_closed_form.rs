@@ -173,12 +173,10 @@ fn integrate(case: Case, dt: f64, t_end: f64, every: usize) -> Run {
             let t = |th: f64| t0 + th * dt;
             // the function whose zero is the switch: gap on entry, flank force on release
             let th = match (from, to) {
-                (ContactState::Drive, _) => {
-                    bisect(|th| {
-                        let (x, v) = at(th);
-                        K * (x - e.value(t(th))) + cm * v
-                    })
-                }
+                (ContactState::Drive, _) => bisect(|th| {
+                    let (x, v) = at(th);
+                    K * (x - e.value(t(th))) + cm * v
+                }),
                 (ContactState::Back, _) => bisect(|th| {
                     let (x, v) = at(th);
                     KB * (x - e.value(t(th)) + B) + cm * v
@@ -223,7 +221,9 @@ fn sci(x: &[f64]) -> String {
 fn peak_to_peak(x: &[f64]) -> f64 {
     let (lo, hi) = x
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
     hi - lo
 }
 
@@ -285,7 +285,11 @@ fn both_cases_visit_all_three_contact_regions() {
 fn errors(case: Case, dt_sample: f64, n_samples: usize, every: usize) -> (f64, f64, Run) {
     let (x, sw) = exact_history(case, dt_sample, n_samples);
     let run = integrate(case, dt_sample / every as f64, t_end(), every);
-    (history_error(&run.x, &x), switch_error(&run.switches, &sw), run)
+    (
+        history_error(&run.x, &x),
+        switch_error(&run.switches, &sw),
+        run,
+    )
 }
 
 /// At dt = T_n / 10000 the integrated history and its switching instants agree with the
@@ -357,8 +361,14 @@ fn continuous_contact_force_converges_at_second_order() {
 #[test]
 fn mesh_dashpot_in_contact_converges_at_first_order_or_better() {
     let (eh, oh, es, os) = orders(DASHPOT);
-    assert!(eh.windows(2).all(|w| w[1] < w[0]), "history errors fall: {eh:?}");
-    assert!(es.windows(2).all(|w| w[1] < w[0]), "switch errors fall: {es:?}");
+    assert!(
+        eh.windows(2).all(|w| w[1] < w[0]),
+        "history errors fall: {eh:?}"
+    );
+    assert!(
+        es.windows(2).all(|w| w[1] < w[0]),
+        "switch errors fall: {es:?}"
+    );
     assert!(oh[2] > 0.8, "history order on the finest pair {oh:?}");
     assert!(os[2] > 0.8, "switch-time order on the finest pair {os:?}");
 }
@@ -409,7 +419,12 @@ fn balance(case: Case, dt: f64, t_end: f64) -> Balance {
         let g = x - p.transmission_error.value(t);
         match ex.region(t, x, v) {
             Region::Drive => (K * g + cm * v, 0.5 * K * g * g, cm, Region::Drive),
-            Region::Back => (KB * (g + B) + cm * v, 0.5 * KB * (g + B).powi(2), cm, Region::Back),
+            Region::Back => (
+                KB * (g + B) + cm * v,
+                0.5 * KB * (g + B).powi(2),
+                cm,
+                Region::Back,
+            ),
             Region::Free => (0.0, 0.0, 0.0, Region::Free),
         }
     };
@@ -435,7 +450,11 @@ fn balance(case: Case, dt: f64, t_end: f64) -> Balance {
         let (na, pa, ca, ra) = mesh(t, xa, va);
         let (nb, pb, cb, rb) = mesh(t1, xb, vb);
         let mesh_work = 0.5 * (xb - xa) * (na + nb);
-        let dash = if ca == cb { dt / 4.0 * ca * (va + vb).powi(2) } else { 0.0 };
+        let dash = if ca == cb {
+            dt / 4.0 * ca * (va + vb).powi(2)
+        } else {
+            0.0
+        };
         damp += dash;
         let r = mesh_work - (pb - pa) - dash;
         rem += r;
@@ -468,8 +487,14 @@ fn discrete_energy_balance_closes_through_impacts() {
     let tn = 2.0 * PI / omega_n();
     // constant transmission error: its work would be one more term
     let cases = [
-        Case { te_m: 0.0, ..SMOOTH },
-        Case { te_m: 0.0, ..DASHPOT },
+        Case {
+            te_m: 0.0,
+            ..SMOOTH
+        },
+        Case {
+            te_m: 0.0,
+            ..DASHPOT
+        },
     ];
     for case in cases {
         let mut rem = Vec::new();
@@ -508,7 +533,10 @@ fn discrete_energy_balance_closes_through_impacts() {
         println!("switching remainder magnitude orders {o:.3?}");
         if case.mesh_damping_ratio == 0.0 {
             // the coarsest pair is still pre-asymptotic (1.79 measured)
-            assert!(o.iter().all(|&o| o > 1.7) && o[2] > 1.9, "orders {o:?} of {rem:?}");
+            assert!(
+                o.iter().all(|&o| o > 1.7) && o[2] > 1.9,
+                "orders {o:?} of {rem:?}"
+            );
         } else {
             assert!(o.iter().all(|&o| o > 0.8), "orders {o:?} of {rem:?}");
         }

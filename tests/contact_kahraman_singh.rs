@@ -181,7 +181,10 @@ fn balance_jumps(f_alt: f64) -> (f64, f64) {
     let path = harmonic_balance(ZETA, 1.0, F_MEAN, f_alt, &amps);
     let tp = turning_points(&path);
     assert_eq!(tp.len(), 2, "one softening overhang: {tp:?}");
-    assert!(tp[0].1 && !tp[1].1, "a maximum then a minimum of Omega: {tp:?}");
+    assert!(
+        tp[0].1 && !tp[1].1,
+        "a maximum then a minimum of Omega: {tp:?}"
+    );
     (tp[0].0.omega, tp[1].0.omega)
 }
 
@@ -203,20 +206,38 @@ fn frequency_response(step: f64, o: SweepOptions) {
     let (jeu, jed) = (jump(&eu, true), jump(&ed, false));
     let (jlu, jld) = (jump(&lu, true), jump(&ld, false));
     println!("harmonic balance turning points: jump up {hb_up:.4}, jump down {hb_down:.4}");
-    println!("exact:   jump up between {:.4} and {:.4}, jump down between {:.4} and {:.4}", jeu.0, jeu.1, jed.0, jed.1);
-    println!("library: jump up between {:.4} and {:.4}, jump down between {:.4} and {:.4}", jlu.0, jlu.1, jld.0, jld.1);
+    println!(
+        "exact:   jump up between {:.4} and {:.4}, jump down between {:.4} and {:.4}",
+        jeu.0, jeu.1, jed.0, jed.1
+    );
+    println!(
+        "library: jump up between {:.4} and {:.4}, jump down between {:.4} and {:.4}",
+        jlu.0, jlu.1, jld.0, jld.1
+    );
     // the two solvers: the same jumps within one grid step
-    assert!((jlu.1 - jeu.1).abs() <= step * 1.01, "jump up {jlu:?} vs {jeu:?}");
-    assert!((jld.1 - jed.1).abs() <= step * 1.01, "jump down {jld:?} vs {jed:?}");
+    assert!(
+        (jlu.1 - jeu.1).abs() <= step * 1.01,
+        "jump up {jlu:?} vs {jeu:?}"
+    );
+    assert!(
+        (jld.1 - jed.1).abs() <= step * 1.01,
+        "jump down {jld:?} vs {jed:?}"
+    );
     // hysteresis of a softening resonance: the jump down lies below the jump up
     assert!(jed.1 < jeu.0 - 0.05, "hysteresis: up {jeu:?}, down {jed:?}");
     // the balance's jump up (the end of the no-impact branch) within 1 % plus a grid step
     let mid = 0.5 * (jeu.0 + jeu.1);
-    assert!(rel(mid, hb_up) < 0.01 + step, "jump up {mid} vs harmonic balance {hb_up}");
+    assert!(
+        rel(mid, hb_up) < 0.01 + step,
+        "jump up {mid} vs harmonic balance {hb_up}"
+    );
     // the impacting branch is not harmonic: its end lies above the balance's turning
     // point, within 8 %
     let mid = 0.5 * (jed.0 + jed.1);
-    assert!(mid > hb_down && rel(mid, hb_down) < 0.08, "jump down {mid} vs {hb_down}");
+    assert!(
+        mid > hb_down && rel(mid, hb_down) < 0.08,
+        "jump down {mid} vs {hb_down}"
+    );
     // both solvers on the same branch away from the jumps: peak-to-peak within 1 %
     for (e, l) in eu.iter().chain(&ed).zip(lu.iter().chain(&ld)) {
         let near = [jeu.0, jeu.1, jed.0, jed.1, jlu.1, jld.1]
@@ -236,7 +257,11 @@ fn frequency_response(step: f64, o: SweepOptions) {
     // the response at the resonance side of the jumps impacts, the far ends do not
     let at = |s: &[ResponseStats], w: f64| {
         *s.iter()
-            .min_by(|a, b| (a.omega_rad_s - w).abs().total_cmp(&(b.omega_rad_s - w).abs()))
+            .min_by(|a, b| {
+                (a.omega_rad_s - w)
+                    .abs()
+                    .total_cmp(&(b.omega_rad_s - w).abs())
+            })
             .unwrap()
     };
     assert_eq!(at(&eu, 0.6).regime, ImpactRegime::NoImpact);

@@ -129,7 +129,11 @@ impl Signal {
 
     fn validate(&self, key: &str) -> Result<()> {
         if !self.mean.is_finite() {
-            return Err(Error::invalid(format!("{key}.mean"), self.mean, "must be finite"));
+            return Err(Error::invalid(
+                format!("{key}.mean"),
+                self.mean,
+                "must be finite",
+            ));
         }
         for (i, h) in self.harmonics.iter().enumerate() {
             if !h.amplitude.is_finite() || !h.phase_rad.is_finite() {
@@ -333,7 +337,12 @@ impl RegionLaw {
             Homogeneous::Critical { sigma } => {
                 let e = (-sigma * tau).exp();
                 let p2 = e * tau;
-                (e * (1.0 + sigma * tau), -w0sq * p2, p2, e * (1.0 - sigma * tau))
+                (
+                    e * (1.0 + sigma * tau),
+                    -w0sq * p2,
+                    p2,
+                    e * (1.0 - sigma * tau),
+                )
             }
             Homogeneous::Over { r1, w } => {
                 // e^{-sigma tau} cosh(w tau) = (e^{r1 tau} + e^{r2 tau}) / 2,
@@ -430,7 +439,13 @@ impl GearPair {
     /// backlash b (f = x - b for x > b, 0 for |x| <= b, x + b for x < -b), unit mass and
     /// stiffness, damping at all times. In this module's coordinates the transmission error
     /// is the constant b and the backlash is 2 b, so `x` here is their x.
-    pub fn kahraman_singh(zeta: f64, half_backlash: f64, f_mean: f64, f_alt: f64, omega: f64) -> Self {
+    pub fn kahraman_singh(
+        zeta: f64,
+        half_backlash: f64,
+        f_mean: f64,
+        f_alt: f64,
+        omega: f64,
+    ) -> Self {
         GearPair {
             mass_kg: 1.0,
             stiffness_n_per_m: 1.0,
@@ -450,7 +465,10 @@ impl GearPair {
         let pos = [
             ("gear_pair.mass_kg", self.mass_kg),
             ("gear_pair.stiffness_n_per_m", self.stiffness_n_per_m),
-            ("gear_pair.back_stiffness_n_per_m", self.back_stiffness_n_per_m),
+            (
+                "gear_pair.back_stiffness_n_per_m",
+                self.back_stiffness_n_per_m,
+            ),
         ];
         for (key, v) in pos {
             if !(v.is_finite() && v > 0.0) {
@@ -465,7 +483,10 @@ impl GearPair {
             ));
         }
         for (key, v) in [
-            ("gear_pair.mesh_damping_n_s_per_m", self.mesh_damping_n_s_per_m),
+            (
+                "gear_pair.mesh_damping_n_s_per_m",
+                self.mesh_damping_n_s_per_m,
+            ),
             ("gear_pair.damping_n_s_per_m", self.damping_n_s_per_m),
         ] {
             if !(v.is_finite() && v >= 0.0) {
@@ -487,7 +508,7 @@ impl GearPair {
                 "must be >= 4",
             ));
         }
-        if !(opts.max_sample_s > 0.0) {
+        if opts.max_sample_s.is_nan() || opts.max_sample_s <= 0.0 {
             return Err(Error::invalid(
                 "gear_pair.search.max_sample_s",
                 opts.max_sample_s,
@@ -501,11 +522,20 @@ impl GearPair {
                 "must be finite and > 0",
             ));
         }
-        let (m, cs, cm) = (self.mass_kg, self.damping_n_s_per_m, self.mesh_damping_n_s_per_m);
+        let (m, cs, cm) = (
+            self.mass_kg,
+            self.damping_n_s_per_m,
+            self.mesh_damping_n_s_per_m,
+        );
         let th = if self.damping_on_approach { 1.0 } else { 0.0 };
         // load harmonics: F's own, then k e_j + i w th c_m e_j per TE harmonic
-        let as_complex =
-            |h: &Harmonic| (h.amplitude * h.phase_rad.cos(), h.amplitude * h.phase_rad.sin(), h.omega_rad_s);
+        let as_complex = |h: &Harmonic| {
+            (
+                h.amplitude * h.phase_rad.cos(),
+                h.amplitude * h.phase_rad.sin(),
+                h.omega_rad_s,
+            )
+        };
         let contact = |k: f64, offset: f64| -> Result<RegionLaw> {
             let mut load: Vec<_> = self.force.harmonics.iter().map(as_complex).collect();
             for h in &self.transmission_error.harmonics {
@@ -533,8 +563,16 @@ impl GearPair {
             )?,
             contact(self.stiffness_n_per_m, 0.0)?,
         ];
-        let mut shortest = laws.iter().map(RegionLaw::period).fold(f64::INFINITY, f64::min);
-        for h in self.force.harmonics.iter().chain(&self.transmission_error.harmonics) {
+        let mut shortest = laws
+            .iter()
+            .map(RegionLaw::period)
+            .fold(f64::INFINITY, f64::min);
+        for h in self
+            .force
+            .harmonics
+            .iter()
+            .chain(&self.transmission_error.harmonics)
+        {
             shortest = shortest.min(2.0 * PI / h.omega_rad_s);
         }
         let scan_s = (shortest / opts.samples_per_period as f64).min(opts.max_sample_s);
@@ -642,7 +680,7 @@ impl ExactSolver {
     /// F_m / k, at rest), at t0 (s). Errors if the mean load does not press the drive flank.
     pub fn static_state(&self, t0: f64) -> Result<PairState> {
         let p = &self.pair;
-        if !(p.force.mean > 0.0) {
+        if p.force.mean.is_nan() || p.force.mean <= 0.0 {
             return Err(Error::invalid(
                 "gear_pair.force.mean",
                 p.force.mean,
@@ -831,7 +869,11 @@ impl ExactSolver {
 
     /// Samples the exact solution at the given increasing times (s, all >= the state's
     /// time): (t, x, v, region) at each, and the switching instants passed.
-    pub fn history(&self, start: PairState, times: &[f64]) -> Result<(Vec<PairState>, Vec<Switch>)> {
+    pub fn history(
+        &self,
+        start: PairState,
+        times: &[f64],
+    ) -> Result<(Vec<PairState>, Vec<Switch>)> {
         let mut s = start;
         let mut out = Vec::with_capacity(times.len());
         let mut switches = Vec::new();
@@ -878,13 +920,21 @@ pub struct ResponseStats {
 impl ResponseStats {
     /// Statistics of samples `x` (m, equally spaced over whole periods), with the
     /// separation and back-impact counts over `periods` excitation periods.
-    pub fn from_samples(omega: f64, x: &[f64], periods: f64, separations: usize, back: usize) -> Self {
+    pub fn from_samples(
+        omega: f64,
+        x: &[f64],
+        periods: f64,
+        separations: usize,
+        back: usize,
+    ) -> Self {
         let n = x.len().max(1) as f64;
         let mean = x.iter().sum::<f64>() / n;
         let rms = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
         let (lo, hi) = x
             .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
         let regime = if back > 0 {
             ImpactRegime::DoubleSided
         } else if separations > 0 {
@@ -978,7 +1028,13 @@ pub fn sweep(pair: &GearPair, omegas: &[f64], opts: SweepOptions) -> Result<Vec<
             })?;
             x.push(st.x_m);
         }
-        out.push(ResponseStats::from_samples(w, &x, opts.measure_periods as f64, sep, back));
+        out.push(ResponseStats::from_samples(
+            w,
+            &x,
+            opts.measure_periods as f64,
+            sep,
+            back,
+        ));
         state = Some(st);
     }
     Ok(out)
@@ -1007,7 +1063,10 @@ fn one_flank(y: f64, a: f64, b: f64) -> (f64, f64) {
     }
     let th = c.acos();
     let s = th.sin();
-    (((y - b) * th + a * s) / PI, (2.0 * (y - b) * s + a * (th + s * c)) / PI)
+    (
+        ((y - b) * th + a * s) / PI,
+        (2.0 * (y - b) * s + a * (th + s * c)) / PI,
+    )
 }
 
 /// Mean and first cosine coefficient of the backlash law f (half backlash b) at
@@ -1096,7 +1155,7 @@ fn brent(f: impl Fn(f64) -> f64, a0: f64, b0: f64, tol: f64) -> f64 {
     // bisection; [b, c] always brackets the root.
     let (mut a, mut b) = (a0, b0);
     let (mut fa, mut fb) = (f(a), f(b));
-    if !(fb > 0.0) {
+    if fb.is_nan() || fb <= 0.0 {
         return b0;
     }
     let (mut c, mut fc) = (a, fa);
@@ -1156,7 +1215,7 @@ fn brent(f: impl Fn(f64) -> f64, a0: f64, b0: f64, tol: f64) -> f64 {
         fb = f(b);
     }
     // [b, c] brackets the root within the tolerance, unless f(b) = 0 exactly (b is the root)
-    if fb > 0.0 || fb == 0.0 || !(fc > 0.0) {
+    if fb >= 0.0 || fc.is_nan() || fc <= 0.0 {
         b
     } else {
         c
@@ -1186,7 +1245,13 @@ mod tests {
     /// the closed form must satisfy its region's ODE.
     #[test]
     fn segments_satisfy_their_equation() {
-        for (c, k) in [(400.0, 2e8), (1e6, 2e8), (2.0 * (2e8f64 * 2.0).sqrt(), 2e8), (30.0, 0.0), (0.0, 0.0)] {
+        for (c, k) in [
+            (400.0, 2e8),
+            (1e6, 2e8),
+            (2.0 * (2e8f64 * 2.0).sqrt(), 2e8),
+            (30.0, 0.0),
+            (0.0, 0.0),
+        ] {
             let law = RegionLaw::new(2.0, c, k, 700.0, vec![(300.0, -50.0, 6000.0)]).unwrap();
             let s = Segment {
                 region: Region::Drive,
@@ -1266,12 +1331,24 @@ mod tests {
         s.advance(&mut st, 1e-3, |x| sw.push(*x)).unwrap();
         let t_hit = 5e-5 / 0.2;
         assert_eq!(sw[0].to, Region::Back);
-        assert!((sw[0].time_s - t_hit).abs() < 1e-14 * t_hit + 1e-18, "{:?}", sw[0]);
+        assert!(
+            (sw[0].time_s - t_hit).abs() < 1e-14 * t_hit + 1e-18,
+            "{:?}",
+            sw[0]
+        );
         // undamped back flank: half a period of sqrt(k_b / m) in contact, leaves at -0.2
         let tc = PI / (1.5e8f64 / 2.0).sqrt();
         assert_eq!(sw[1].to, Region::Free);
-        assert!(((sw[1].time_s - sw[0].time_s) - tc).abs() < 1e-12 * tc, "{:?}", sw[1]);
-        assert!((sw[1].approach_rate_m_per_s - 0.2).abs() < 1e-12, "{:?}", sw[1]);
+        assert!(
+            ((sw[1].time_s - sw[0].time_s) - tc).abs() < 1e-12 * tc,
+            "{:?}",
+            sw[1]
+        );
+        assert!(
+            (sw[1].approach_rate_m_per_s - 0.2).abs() < 1e-12,
+            "{:?}",
+            sw[1]
+        );
         // then to the drive flank: B / 0.2 later
         assert_eq!(sw[2].to, Region::Drive);
         assert!(((sw[2].time_s - sw[1].time_s) - t_hit).abs() < 1e-12 * t_hit);
@@ -1335,7 +1412,10 @@ mod tests {
         let mut p = pair(1e-5);
         p.backlash_m = -1.0;
         let e = p.solver(SearchOptions::default()).unwrap_err().to_string();
-        assert!(e.contains("gear_pair.backlash_m") && e.contains("-1"), "{e}");
+        assert!(
+            e.contains("gear_pair.backlash_m") && e.contains("-1"),
+            "{e}"
+        );
         let mut p = pair(1e-5);
         p.mass_kg = f64::NAN;
         let e = p.validate().unwrap_err().to_string();
@@ -1357,7 +1437,10 @@ mod tests {
             assert!((p.amplitude - lin).abs() < 1e-9 * lin, "{p:?} vs {lin}");
             assert!((p.mean - 1.1).abs() < 1e-12, "{p:?}");
         }
-        assert!(turning_points(&path).iter().all(|(_, max)| *max), "only the peak");
+        assert!(
+            turning_points(&path).iter().all(|(_, max)| *max),
+            "only the peak"
+        );
     }
 
     #[test]

@@ -6,8 +6,7 @@
 
 use faer::Mat;
 use gearbox::dynamics::contact::{
-    consistent_step, ContactLaw, ContactModel, ContactState, ContactStepper, MeshEnd,
-    StepReport,
+    consistent_step, ContactLaw, ContactModel, ContactState, ContactStepper, MeshEnd, StepReport,
 };
 use gearbox::solve::newmark::{BandedStepper, NewmarkParams};
 use gearbox::studies::gear_pair::{GearPair, Signal};
@@ -69,7 +68,11 @@ impl PairStepper {
         } else {
             ContactModel::SingleFlank
         };
-        let b = if pair.backlash_m.is_finite() { pair.backlash_m } else { 0.0 };
+        let b = if pair.backlash_m.is_finite() {
+            pair.backlash_m
+        } else {
+            0.0
+        };
         let mut this = PairStepper {
             s,
             u,
