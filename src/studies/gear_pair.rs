@@ -1451,6 +1451,34 @@ mod tests {
         assert!((r - PI / 2.0).abs() < 1e-14 && -r.cos() >= 0.0, "{r}");
     }
 
+    /// With the clipped law a damped flank is released where its force (spring + dashpot)
+    /// reaches zero, while the gap is still closed; without clipping, where the gap opens.
+    #[test]
+    fn clipped_release_is_at_zero_force() {
+        let mut p = pair(5e-5);
+        p.mesh_damping_n_s_per_m = 4000.0;
+        for clip in [true, false] {
+            p.clip_force = clip;
+            let s = p.solver(SearchOptions::default()).unwrap();
+            let mut st = s.static_state(0.0).unwrap();
+            let mut first = None;
+            s.advance(&mut st, 0.01, |x| {
+                if first.is_none() && x.from == Region::Drive {
+                    first = Some(*x);
+                }
+            })
+            .unwrap();
+            let x = first.expect("a release");
+            let n = 2e8 * x.x_m + 4000.0 * x.approach_rate_m_per_s;
+            if clip {
+                assert!(x.x_m > 1e-9, "gap still closed: {x:?}");
+                assert!(n.abs() < 1e-9 * 2e8 * 1e-6, "force {n} at {x:?}");
+            } else {
+                assert!(x.x_m.abs() < 1e-18, "gap open: {x:?}");
+            }
+        }
+    }
+
     #[test]
     fn equivalent_mass_of_two_gears() {
         let m = GearPair::equivalent_mass(0.01, 0.05, 0.04, 0.1).unwrap();
