@@ -51,17 +51,21 @@ fn omega() -> f64 {
 struct Case {
     mesh_damping_ratio: f64,
     te_m: f64,
+    /// normal backlash (m); infinite: single flank
+    backlash_m: f64,
 }
 
 /// Contact force continuous at impacts (no mesh dashpot), harmonic TE.
 const SMOOTH: Case = Case {
     mesh_damping_ratio: 0.0,
     te_m: 2e-6,
+    backlash_m: B,
 };
 /// The gearbox's mesh: a dashpot that acts while a flank is in contact.
 const DASHPOT: Case = Case {
     mesh_damping_ratio: 0.05,
     te_m: 2e-6,
+    backlash_m: B,
 };
 
 /// The pair on the line of action.
@@ -72,7 +76,7 @@ fn pair(case: Case) -> GearPair {
         mass_kg: m,
         stiffness_n_per_m: K,
         back_stiffness_n_per_m: KB,
-        backlash_m: B,
+        backlash_m: case.backlash_m,
         mesh_damping_n_s_per_m: case.mesh_damping_ratio * 2.0 * (K * m).sqrt(),
         damping_n_s_per_m: C_ALWAYS,
         damping_on_approach: false,
@@ -541,4 +545,29 @@ fn discrete_energy_balance_closes_through_impacts() {
             assert!(o.iter().all(|&o| o > 0.8), "orders {o:?} of {rem:?}");
         }
     }
+}
+
+/// Single flank (no back flank, the teeth fly apart as far as they go): the same agreement.
+#[test]
+fn single_flank_matches_the_exact_solution() {
+    let case = Case {
+        backlash_m: f64::INFINITY,
+        ..SMOOTH
+    };
+    let tn = 2.0 * PI / omega_n();
+    let every = 50;
+    let n_samples = (t_end() / tn * 10000.0 / every as f64).round() as usize;
+    let dt_sample = t_end() / n_samples as f64;
+    let (eh, es, run) = errors(case, dt_sample, n_samples, every);
+    let far = run.x.iter().fold(f64::INFINITY, |a: f64, &b| a.min(b));
+    println!(
+        "single flank, dt = T_n/10000: history error {eh:.3e}, switch-time error {es:.3e}, {} switches, deepest separation {far:.3e} m",
+        run.switches.len()
+    );
+    assert!(
+        far < -2.0 * B,
+        "flies beyond where a back flank would be: {far}"
+    );
+    assert!(run.switches.len() >= 10);
+    assert!(eh < 1e-6 && es < 1e-6, "{eh} {es}");
 }
