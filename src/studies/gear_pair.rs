@@ -1022,7 +1022,10 @@ pub fn sweep(pair: &GearPair, omegas: &[f64], opts: SweepOptions) -> Result<Vec<
         for i in 1..=n {
             let t = t1 + i as f64 * period / opts.samples_per_period as f64;
             solver.advance(&mut st, t, |s| match (s.from, s.to) {
-                (Region::Drive, Region::Free) => sep += 1,
+                (Region::Drive, to) => {
+                    sep += 1;
+                    back += usize::from(to == Region::Back);
+                }
                 (_, Region::Back) => back += 1,
                 _ => {}
             })?;
