@@ -571,3 +571,65 @@ fn single_flank_matches_the_exact_solution() {
     assert!(run.switches.len() >= 10);
     assert!(eh < 1e-6 && es < 1e-6, "{eh} {es}");
 }
+
+/// Like [`integrate`], but a step in which a flank is hit is split at the impact instant
+/// (cubic Hermite root of the gap over the state-consistent step): a sub-step in free flight
+/// up to the impact, a restart of the integrator there (its acceleration from the
+/// equilibrium in contact, where the dashpot force jumps), and the rest of the step in
+/// contact. Changes dt twice per impact (refactorisations of the small system here).
+fn integrate_split(case: Case, dt: f64, t_end: f64, every: usize) -> Vec<f64> {
+    use gearbox::dynamics::contact::ContactStepper;
+    let p = pair(case);
+    let mut s = stepper(case, dt);
+    let steps = (t_end / dt).round() as usize;
+    let mut x = vec![s.x_v().0];
+    for n in 1..=steps {
+        let (x0, v0) = s.x_v();
+        let t0 = s.time();
+        let (from, _) = s.step();
+        let to = s.state[0];
+        if from == ContactState::Free && to != ContactState::Free {
+            let (x1, v1) = s.x_v();
+            let e = &p.transmission_error;
+            let off = if to == ContactState::Back { B } else { 0.0 };
+            let th = bisect(|th| hermite(x0, v0, x1, v1, dt, th).0 - e.value(t0 + th * dt) + off);
+            if let Some(th) = th.filter(|&th| th > 1e-6 && th < 1.0 - 1e-6) {
+                s.s.undo_step();
+                s.s.set_dt(th * dt).unwrap();
+                s.take_step(&[from]).unwrap();
+                s.restart_in(to);
+                s.s.set_dt((1.0 - th) * dt).unwrap();
+                s.step();
+                s.s.set_dt(dt).unwrap();
+            }
+        }
+        if n % every == 0 {
+            x.push(s.x_v().0);
+        }
+    }
+    x
+}
+
+/// A measurement for the choice of the impact treatment: with the mesh dashpot in contact,
+/// splitting the impact step at the impact instant and restarting there with the contact's
+/// acceleration restores second order (the state iteration alone gives first order, see
+/// [`mesh_dashpot_in_contact_converges_at_first_order_or_better`]).
+#[test]
+fn splitting_the_impact_step_restores_second_order_with_the_dashpot() {
+    let tn = 2.0 * PI / omega_n();
+    let n_samples = (t_end() / tn * 25.0).round() as usize;
+    let dt_sample = t_end() / n_samples as f64;
+    let (xe, _) = exact_history(DASHPOT, dt_sample, n_samples);
+    let mut eh = Vec::new();
+    for level in 0..4 {
+        let every = 8 << level;
+        let x = integrate_split(DASHPOT, dt_sample / every as f64, t_end(), every);
+        eh.push(history_error(&x, &xe));
+    }
+    let o: Vec<f64> = eh.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+    println!(
+        "impact step split, {DASHPOT:?}: history errors {} orders {o:.3?}",
+        sci(&eh)
+    );
+    assert!(o.iter().all(|&o| o > 1.8), "orders {o:?} ({eh:?})");
+}

@@ -139,6 +139,17 @@ impl PairStepper {
     pub fn time(&self) -> f64 {
         self.s.time()
     }
+
+    /// Restarts the integrator at its current state in contact state `st` (acceleration
+    /// from the equilibrium in that state).
+    pub fn restart_in(&mut self, st: ContactState) {
+        let t = self.s.time();
+        self.fill(t, st);
+        let (q, v) = (self.s.q().to_vec(), self.s.v().to_vec());
+        let (d, f) = (self.d, self.f.clone());
+        self.s.set_state(t, &q, &v, &d, &f).unwrap();
+        self.state = [st];
+    }
 }
 
 impl ContactStepper for PairStepper {
