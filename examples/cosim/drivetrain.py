@@ -1,4 +1,5 @@
-"""Drive FMU -> gearbox FMU co-simulation: run-up from rest to 500 rpm against 100 N m.
+"""Drive FMU -> gearbox FMU co-simulation: run-up from rest to 500 rpm against 100 N m, and
+braking (set-point step down to 100 rpm: the torque reverses through the backlash).
 
 The DC motor drive (DcMotorDrive.fmu, speed PI -> current loop -> armature) feeds its shaft
 torque into the gearbox (TwoStageGearbox.fmu, drive = "torque": input.torque applied,
@@ -17,11 +18,16 @@ same way in both hosts:
   links shaft.torque -> input.torque and shaft.input.speed -> shaft.speed, internal step = the
   communication step, parallel (Jacobi) schedule) stepped by FMPy's FMU2Slave.
 
+The braking scenario (`braking`) continues the constant-load run-up with a set-point step to
+100 rpm at 0.4 s: the drive brakes at its torque limit, the teeth of both stages leave their
+drive flanks, cross the backlash and hit the back flanks (contact state, impacts, energy
+balance with the impact losses; plot braking.png).
+
 `speed_driven` runs the gearbox alone in its speed drive with the co-simulation's measured input
 speed (and load) history, for comparison.
 
 Command line (after `bash build/fmu.sh`): see examples/cosim/run.sh, or
-    python examples/cosim/drivetrain.py --gearbox G.fmu --drive D.fmu --out out/cosim
+    python examples/cosim/drivetrain.py --gearbox G.fmu --drive D.fmu --out out/cosim [--scenario braking]
 """
 import argparse
 import math
@@ -45,8 +51,12 @@ W_N = TARGET / RATIO                 # rad/s, nominal output speed
 GEARBOX_OUT = ["shaft.input.speed", "shaft.output.speed", "shaft.input.angle", "stage1.meshForce",
                "stage2.meshForce", "stage1.meshForceStepMax", "stage2.meshForceStepMax",
                "stage1.meshForceStepMean", "stage2.meshForceStepMean", "energy.input", "energy.output", "energy.damping",
-               "energy.excitation", "energy.kinetic", "energy.potential", "power.input", "power.output"]
-DRIVE_OUT = ["shaft.torque", "motor.current", "motor.voltage", "energy.shaft", "energy.electrical"]
+               "energy.excitation", "energy.kinetic", "energy.potential", "power.input", "power.output",
+               "stage1.separationFraction", "stage2.separationFraction"]
+# Integer outputs of the gearbox: contact state (1 drive flanks, 0 free flight, -1 back flanks) at
+# the communication point and the cumulative tooth impacts
+GEARBOX_INT = ["stage1.contactState", "stage2.contactState", "stage1.impacts", "stage2.impacts"]
+DRIVE_OUT = ["shaft.torque", "motor.current", "motor.voltage", "energy.shaft", "energy.electrical", "control.torqueReference"]
 
 
 def load_torque(law, w_out):
@@ -88,9 +98,16 @@ def _result(t, rows):
     return out
 
 
+def constant_setpoint(t):
+    """The run-up's speed set-point (rad/s) at time t (s): 500 rpm throughout."""
+    return TARGET
+
+
 def run_libcosim(gearbox_fmu, drive_fmu, law="constant", step=1e-3, stop=0.5, motor_inertia=5e-3,
-                 drive_params=None):
-    """Runs the loop in libcosim; returns columns 'time', 'setpoint', 'load', 'gb.<var>', 'dr.<var>'."""
+                 drive_params=None, setpoint=constant_setpoint, gearbox_params=None):
+    """Runs the loop in libcosim; returns columns 'time', 'setpoint', 'load', 'gb.<var>', 'dr.<var>'.
+    `setpoint(t)` is the drive's speed set-point (rad/s) over the step that starts at t (s);
+    `gearbox_params` are further gearbox start values (name -> value)."""
     from fmpy import read_model_description
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
@@ -108,10 +125,10 @@ def run_libcosim(gearbox_fmu, drive_fmu, law="constant", step=1e-3, stop=0.5, mo
     dr = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(drive_fmu), instance_name="drive"))
     setters = (lambda vr, x: ex.real_initial_value(gb, vr, x), lambda vr, x: ex.string_initial_value(gb, vr, x),
                lambda vr, x: ex.boolean_initial_value(gb, vr, x))
-    for k, x in gearbox_start(motor_inertia).items():
+    for k, x in {**gearbox_start(motor_inertia), **(gearbox_params or {})}.items():
         _set(setters, k, gv[k], x)
     ex.real_initial_value(gb, gv["output.loadTorque"], load_torque(law, 0.0))
-    ex.real_initial_value(dr, dv["speed.setpoint"], TARGET)
+    ex.real_initial_value(dr, dv["speed.setpoint"], setpoint(0.0))
     for k, x in (drive_params or {}).items():
         ex.real_initial_value(dr, dv[k], x)
     ex.connect_real_variables(dr, dv["shaft.torque"], gb, gv["input.torque"])
@@ -121,14 +138,17 @@ def run_libcosim(gearbox_fmu, drive_fmu, law="constant", step=1e-3, stop=0.5, mo
     manip = CosimManipulator.create_override()
     ex.add_manipulator(manipulator=manip)
     g_refs = [gv[k] for k in GEARBOX_OUT]
+    g_int_refs = [gv[k] for k in GEARBOX_INT]
     d_refs = [dv[k] for k in DRIVE_OUT]
     t, rows = [], []
 
-    def record(k, load):
+    def record(k, load, sp):
         g = obs.last_real_values(slave_index=gb, variable_references=g_refs)
+        gi = obs.last_integer_values(slave_index=gb, variable_references=g_int_refs)
         d = obs.last_real_values(slave_index=dr, variable_references=d_refs)
-        row = {"setpoint": TARGET, "load": load}
+        row = {"setpoint": sp, "load": load}
         row.update({"gb." + name: x for name, x in zip(GEARBOX_OUT, g)})
+        row.update({"gb." + name: x for name, x in zip(GEARBOX_INT, gi)})
         row.update({"dr." + name: x for name, x in zip(DRIVE_OUT, d)})
         t.append(k * step)
         rows.append(row)
@@ -137,9 +157,11 @@ def run_libcosim(gearbox_fmu, drive_fmu, law="constant", step=1e-3, stop=0.5, mo
     load = load_torque(law, 0.0)
     # the first step initialises the slaves (libcosim steps from t = 0 after initialisation)
     for k in range(n):
+        sp = setpoint(k * step)
         manip.slave_real_values(gb, [gv["output.loadTorque"]], [load])
+        manip.slave_real_values(dr, [dv["speed.setpoint"]], [sp])
         assert ex.step(step_count=1)
-        row = record(k + 1, load)
+        row = record(k + 1, load, sp)
         load = load_torque(law, row["gb.shaft.output.speed"])
     return _result(t, rows)
 
@@ -155,7 +177,7 @@ def build_container(gearbox_fmu, drive_fmu, step, workdir):
              f"LINK;{d};shaft.torque;{g};input.torque", f"LINK;{g};shaft.input.speed;{d};shaft.speed",
              f"INPUT;;speed.setpoint;{d};speed.setpoint", f"INPUT;;output.loadTorque;{g};output.loadTorque",
              f"INPUT;;gearbox.initialSpeed;{g};input.speed"]
-    lines += [f"OUTPUT;{g};{v};;gb.{v}" for v in GEARBOX_OUT]
+    lines += [f"OUTPUT;{g};{v};;gb.{v}" for v in GEARBOX_OUT + GEARBOX_INT]
     lines += [f"OUTPUT;{d};{v};;dr.{v}" for v in DRIVE_OUT]
     (workdir / "drivetrain.csv").write_text("\n".join(lines) + "\n")
     exe = pathlib.Path(sys.executable).with_name("fmucontainer")
@@ -169,22 +191,26 @@ def build_container(gearbox_fmu, drive_fmu, step, workdir):
 
 
 def run_container(gearbox_fmu, drive_fmu, law="constant", step=1e-3, stop=0.5, motor_inertia=5e-3,
-                  drive_params=None, workdir=None):
-    """Runs the loop as a container FMU in FMPy; same columns as run_libcosim."""
+                  drive_params=None, workdir=None, setpoint=constant_setpoint, gearbox_params=None,
+                  container=None):
+    """Runs the loop as a container FMU in FMPy; same arguments and columns as run_libcosim,
+    plus the working directory and optionally a container already built by build_container
+    for the same step (built anew when None)."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
     workdir = pathlib.Path(workdir or tempfile.mkdtemp(prefix="drivetrain_"))
-    fmu = build_container(gearbox_fmu, drive_fmu, step, workdir)
+    fmu = container or build_container(gearbox_fmu, drive_fmu, step, workdir)
     md = read_model_description(str(fmu))
     vr = _vrs(md)
-    unzip = extract(str(fmu), unzipdir=str(workdir / "unzipped"))
+    unzip = extract(str(fmu), unzipdir=tempfile.mkdtemp(prefix="unzipped_", dir=workdir))
     s = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier,
                   instanceName="drivetrain")
     s.instantiate()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
-    start = {"twostagegearbox." + k: x for k, x in gearbox_start(motor_inertia).items() if k != "input.speed"}
+    start = {"twostagegearbox." + k: x for k, x in {**gearbox_start(motor_inertia), **(gearbox_params or {})}.items()
+             if k != "input.speed"}
     setters = (lambda v, x: s.setReal([v], [x]), lambda v, x: s.setString([v], [x]),
                lambda v, x: s.setBoolean([v], [x]))
     for k, x in start.items():
@@ -192,18 +218,21 @@ def run_container(gearbox_fmu, drive_fmu, law="constant", step=1e-3, stop=0.5, m
     for k, x in (drive_params or {}).items():
         s.setReal([vr["dcmotordrive." + k]], [x])
     s.setReal([vr["gearbox.initialSpeed"], vr["speed.setpoint"], vr["output.loadTorque"]],
-              [0.0, TARGET, load_torque(law, 0.0)])
+              [0.0, setpoint(0.0), load_torque(law, 0.0)])
     s.exitInitializationMode()
     refs = [vr["gb." + v] for v in GEARBOX_OUT] + [vr["dr." + v] for v in DRIVE_OUT]
     names = ["gb." + v for v in GEARBOX_OUT] + ["dr." + v for v in DRIVE_OUT]
+    int_refs = [vr["gb." + v] for v in GEARBOX_INT]
     n = round(stop / step)
     t, rows = [], []
     load = load_torque(law, 0.0)
     for k in range(n):
-        s.setReal([vr["output.loadTorque"]], [load])
+        sp = setpoint(k * step)
+        s.setReal([vr["output.loadTorque"], vr["speed.setpoint"]], [load, sp])
         s.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
-        row = {"setpoint": TARGET, "load": load}
+        row = {"setpoint": sp, "load": load}
         row.update(dict(zip(names, s.getReal(refs))))
+        row.update({"gb." + v: x for v, x in zip(GEARBOX_INT, s.getInteger(int_refs))})
         t.append((k + 1) * step)
         rows.append(row)
         load = load_torque(law, row["gb.shaft.output.speed"])
@@ -381,6 +410,176 @@ def power_balance(r, stored0):
             "residual_drive": (drive - sink) / drive, "residual_gearbox": (float(e["input"][-1]) - sink) / drive}
 
 
+# ----- braking: torque reversal through the backlash -----------------------------------------
+
+# Braking scenario: the run-up above (500 rpm against the constant 100 N m) until BRAKE_TIME,
+# then the set-point steps down to 100 rpm. The speed PI's output (K_p = 1 N m s/rad times the
+# error plus the integrator's +11.4 N m) reaches its negative torque limit, -30 N m, for the
+# first communication steps (a step to 200 rpm would give only -20 N m); the drive brakes the
+# rotor harder than the load brakes the output inertia, so the torque through both meshes
+# reverses, the teeth leave their drive flanks, cross the backlash and hit the back flanks;
+# when the speed nears 100 rpm the drive torque turns positive again and the teeth return to
+# their drive flanks (rattling between the flanks on the way).
+BRAKE_TIME = 0.4            # s: set-point step (the run-up has settled, README "Co-simulation")
+BRAKE_TARGET = 100.0 * RPM  # rad/s: set-point after the step
+BRAKE_STOP = 0.55           # s: end of the braking run (the teeth are back on their drive flanks)
+
+
+def braking_setpoint(t):
+    """Speed set-point (rad/s) of the braking scenario over the step starting at t (s)."""
+    return TARGET if t < BRAKE_TIME - 1e-12 else BRAKE_TARGET
+
+
+def run_braking(host, gearbox_fmu, drive_fmu, step=1e-3, stop=BRAKE_STOP, workdir=None, gearbox_params=None,
+                container=None):
+    """The braking scenario (constant load) in host 'libcosim' or 'container' (`workdir` and
+    `container` as in run_container)."""
+    if host == "libcosim":
+        return run_libcosim(gearbox_fmu, drive_fmu, step=step, stop=stop, setpoint=braking_setpoint,
+                            gearbox_params=gearbox_params)
+    if host == "container":
+        return run_container(gearbox_fmu, drive_fmu, step=step, stop=stop, setpoint=braking_setpoint,
+                             workdir=workdir, gearbox_params=gearbox_params, container=container)
+    raise ValueError(f"host {host!r}: must be 'libcosim' or 'container'")
+
+
+def contact_events(r, t0=BRAKE_TIME):
+    """Per stage, from the communication points after t0 (s): the end time (s) of the first step
+    with any separation from the drive flanks (separationFraction > 0), the first time the
+    contact state is -1 (back flanks) and 0 (free flight), the last time it is not 1, the
+    impacts counted before t0 and after it, the number of steps that end on the back flanks,
+    and the most negative step mean of the mesh force (N). Times are None when never reached."""
+    w = window(r, t0)
+    t = r["time"][w]
+
+    def first(mask):
+        return float(t[mask][0]) if np.any(mask) else None
+
+    out = []
+    for i in (1, 2):
+        state = r[f"gb.stage{i}.contactState"][w]
+        impacts = r[f"gb.stage{i}.impacts"]
+        before = impacts[~w][-1] if np.any(~w) else 0
+        out.append({"first_separation_s": first(r[f"gb.stage{i}.separationFraction"][w] > 0.0),
+                    "first_free_s": first(state == 0), "first_back_flank_s": first(state == -1),
+                    "last_off_drive_flank_s": float(t[state != 1][-1]) if np.any(state != 1) else None,
+                    "impacts_before": int(before), "impacts_after": int(impacts[-1] - before),
+                    "back_flank_steps": int(np.sum(state == -1)),
+                    "min_step_mean_n": float(np.min(r[f"gb.stage{i}.meshForceStepMean"][w]))})
+    return out
+
+
+def energy_balance_window(r, t_a, t_b):
+    """Energy balance (J) over the communication points t_a < t <= t_b (t_a, t_b on the grid).
+
+    Drive side: the host's drive work, held drive torque times input-shaft rotation per step
+    (what the gearbox receives), and the drive's own shaft energy (its torque times the speed it
+    was given, held over the step: the co-simulation's coupling error is the difference).
+    Gearbox side, from its energy outputs: input - output - damping + excitation = change of
+    kinetic + potential energy; the tooth impacts are inside damping (mesh dashpots) and
+    excitation (the mesh springs' switching). The residuals are relative to the energy moved:
+    half the sum of the magnitudes of all the terms (= the total of the sources when balanced)."""
+    i_a = int(np.argmin(np.abs(r["time"] - t_a)))
+    i_b = int(np.argmin(np.abs(r["time"] - t_b)))
+    assert abs(r["time"][i_a] - t_a) < 1e-9 and abs(r["time"][i_b] - t_b) < 1e-9, (t_a, t_b)
+    torque = np.concatenate([[0.0], r["dr.shaft.torque"][:-1]])  # torque held over each step
+    angle = np.concatenate([[0.0], r["gb.shaft.input.angle"]])
+    host = float(np.sum((torque * np.diff(angle))[i_a + 1:i_b + 1]))
+    d = {k: float(r["gb.energy." + k][i_b] - r["gb.energy." + k][i_a])
+         for k in ("input", "output", "damping", "excitation", "kinetic", "potential")}
+    drive_own = float(r["dr.energy.shaft"][i_b] - r["dr.energy.shaft"][i_a])
+    stored = d["kinetic"] + d["potential"]
+    sinks = d["output"] + d["damping"] - d["excitation"] + stored  # what the input work must equal
+    moved = 0.5 * sum(abs(x) for x in d.values())
+    return {"window_s": (float(r["time"][i_a]), float(r["time"][i_b])), "host_drive_work_j": host,
+            "drive_shaft_energy_j": drive_own, **{k + "_j": x for k, x in d.items()},
+            "stored_change_j": stored, "moved_j": moved,
+            "residual_gearbox": (d["input"] - sinks) / moved, "residual_host_drive": (host - sinks) / moved,
+            "coupling_error": (drive_own - d["input"]) / moved}
+
+
+def plot_braking(results, out_dir, t_from=BRAKE_TIME - 0.03):
+    """Braking plot: input speed and set-point, drive torque, both mesh forces (communication
+    point, step mean, step max) and both contact states against time, from t_from (s)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(5, 1, figsize=(9, 12), sharex=True)
+    styles = {"libcosim": dict(lw=1.2), "fmucontainer+FMPy": dict(lw=0.8, ls="--")}
+    for label, r in results.items():
+        m = r["time"] >= t_from
+        t = r["time"][m]
+        st = styles.get(label, {})
+        ax[0].plot(t, r["gb.shaft.input.speed"][m] / RPM, label=f"{label}: input speed", **st)
+        ax[1].plot(t, r["dr.shaft.torque"][m], label=label, **st)
+        if label == "libcosim":
+            ax[0].step(t, r["setpoint"][m] / RPM, where="pre", color="k", lw=0.6, label="set-point")
+            for i in (1, 2):
+                a = ax[1 + i]
+                a.plot(t, r[f"gb.stage{i}.meshForceStepMean"][m], lw=1.2, label="step mean")
+                a.plot(t, r[f"gb.stage{i}.meshForceStepMax"][m], lw=0.6, alpha=0.7,
+                       label="step max (the least negative on the back flanks)")
+                a.plot(t, r[f"gb.stage{i}.meshForce"][m], ".", ms=2.5, label="at the communication point")
+        for i, off in ((1, 0.04), (2, -0.04)):
+            ax[4].step(t, r[f"gb.stage{i}.contactState"][m] + off, where="post",
+                       label=f"{label}: stage {i}", **st)
+    ax[0].set_ylabel("input speed (rpm)")
+    ax[1].set_ylabel("drive shaft torque (N m)")
+    ax[2].set_ylabel("stage 1 mesh force (N)")
+    ax[3].set_ylabel("stage 2 mesh force (N)")
+    ax[4].set_ylabel("contact state")
+    ax[4].set_yticks([-1, 0, 1], ["back flanks", "free", "drive flanks"])
+    ax[4].set_xlabel("time (s)")
+    for a in ax:
+        a.grid(True, alpha=0.3)
+        a.axvline(BRAKE_TIME, color="k", lw=0.5, ls=":")
+        a.legend(fontsize=7)
+    for a in ax[1:4]:
+        a.axhline(0.0, color="k", lw=0.5)
+    ax[0].set_title(f"set-point step 500 -> {BRAKE_TARGET / RPM:.0f} rpm at {BRAKE_TIME} s, 100 N m constant load, "
+                    "1 ms communication step; mesh forces from libcosim (fmucontainer identical)", fontsize=8)
+    fig.tight_layout()
+    path = pathlib.Path(out_dir) / "braking.png"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def braking(gearbox_fmu, drive_fmu, out_dir, step=1e-3):
+    """Runs the braking scenario in both hosts, prints the figures, plots; returns the plot."""
+    results = {}
+    for label, host in (("libcosim", "libcosim"), ("fmucontainer+FMPy", "container")):
+        t = time.perf_counter()
+        print(f"{label}, braking: {BRAKE_STOP} s in steps of {step} s ...", flush=True)
+        results[label] = run_braking(host, gearbox_fmu, drive_fmu, step=step)
+        print(f"  {time.perf_counter() - t:.1f} s wall", flush=True)
+    a, b = results["libcosim"], results["fmucontainer+FMPy"]
+    for k in ("gb.shaft.input.speed", "gb.stage1.meshForce", "gb.stage2.meshForce", "dr.shaft.torque",
+              "gb.energy.damping"):
+        d = np.max(np.abs(a[k] - b[k])) / np.max(np.abs(a[k]))
+        print(f"hosts: max |libcosim - container| / max |libcosim| of {k}: {d:.2e}")
+    same = all(np.array_equal(a["gb." + k], b["gb." + k]) for k in GEARBOX_INT)
+    print(f"hosts: contact states and impact counts identical: {same}")
+    for label, r in results.items():
+        for i, ev in enumerate(contact_events(r)):
+            print(f"{label}, stage {i + 1}: " + ", ".join(f"{k} {v}" for k, v in ev.items()))
+    ev = contact_events(a)
+    t_b = max(e["last_off_drive_flank_s"] or BRAKE_TIME for e in ev) + 0.01
+    t_b = min(round(t_b / step) * step, float(a["time"][-1]))
+    # the same run with the linear contact (no backlash, the spring also pulls): the difference
+    # in damping is the loss the impacts and the rattle add
+    linear = run_braking("libcosim", gearbox_fmu, drive_fmu, step=step,
+                         gearbox_params={"stage1.mesh.contact": "linear", "stage2.mesh.contact": "linear"})
+    for t_end in (t_b, float(a["time"][-1])):
+        for label, r in (("backlash contact", a), ("linear contact", linear)):
+            e = energy_balance_window(r, BRAKE_TIME, t_end)
+            print(f"energy balance, {label}, {e['window_s'][0]:.3f}-{e['window_s'][1]:.3f} s: "
+                  + ", ".join(f"{k} {v:.6g}" for k, v in e.items() if k != "window_s"))
+    return plot_braking(results, out_dir)
+
+
 # ----- plots --------------------------------------------------------------------------------
 
 def plot(results, speed_run, out_dir, t0):
@@ -447,7 +646,12 @@ def main(argv=None):
     p.add_argument("--out", default=str(root / "out" / "cosim"))
     p.add_argument("--speed-filter", type=float, default=None, metavar="TAU",
                    help="drive parameter control.speedFilterTimeConstant (s) for every run (default: the FMU's, 0 = off)")
+    p.add_argument("--scenario", choices=("all", "runup", "braking"), default="all",
+                   help="run-up scenarios and step study, the braking scenario, or all (default)")
     a = p.parse_args(argv)
+    if a.scenario == "braking":
+        print("plots:", braking(a.gearbox, a.drive, a.out, step=a.step))
+        return
     if a.window < 0.31 or a.window >= a.stop:
         p.error(f"--window {a.window}: must be >= 0.31 s (one intermediate-shaft revolution at 500 rpm plus a cycle) "
                 f"and < --stop {a.stop}")
@@ -480,6 +684,8 @@ def main(argv=None):
         print(f"power balance, {law} load: " + ", ".join(f"{k} {v:.6g}" for k, v in b.items()))
     files = plot(results, speed_run, a.out, t0)
     files.append(step_study(a.gearbox, a.drive, a.stop, t0, a.out, drive_params=params))
+    if a.scenario == "all":
+        files.append(braking(a.gearbox, a.drive, a.out, step=a.step))
     print("plots:", *map(str, files))
 
 

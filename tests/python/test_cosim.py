@@ -50,12 +50,20 @@ def test_drive_speed_filter_through_the_fmu_is_the_first_order_step_response(dri
 
 
 @pytest.fixture(scope="module")
-def runs(fmu_path, drive_fmu_path, tmp_path_factory):
+def container_1ms(fmu_path, drive_fmu_path, tmp_path_factory):
+    """The drive + gearbox container FMU (1 ms step), built once for the run-up and braking runs."""
+    d = tmp_path_factory.mktemp("ctr")
+    return d, dt.build_container(fmu_path, drive_fmu_path, 1e-3, d)
+
+
+@pytest.fixture(scope="module")
+def runs(fmu_path, drive_fmu_path, container_1ms):
     out = {}
     for law in ("constant", "fan"):
         out[("libcosim", law, 1e-3)] = dt.run_libcosim(fmu_path, drive_fmu_path, law=law, step=1e-3, stop=STOP)
     out[("container", "constant", 1e-3)] = dt.run_container(
-        fmu_path, drive_fmu_path, law="constant", step=1e-3, stop=STOP, workdir=tmp_path_factory.mktemp("ctr"))
+        fmu_path, drive_fmu_path, law="constant", step=1e-3, stop=STOP, workdir=container_1ms[0],
+        container=container_1ms[1])
     for h in (h for h in STEPS if h != 1e-3):
         out[("libcosim", "constant", h)] = dt.run_libcosim(fmu_path, drive_fmu_path, step=h, stop=STOP)
     return out
@@ -125,3 +133,64 @@ def test_halving_the_communication_step_changes_the_steady_state_maxima_below_1_
             print(f"{h1:g} -> {h2:g} s, stage {i + 1}: cycle-max mean {100 * robust:+.2f} %, raw max {100 * raw:+.2f} %")
             assert abs(robust) < 0.01, (h1, h2, i + 1, robust)
             assert abs(raw) < 0.06, (h1, h2, i + 1, raw)
+
+
+# ----- braking: set-point step 500 -> 100 rpm at 0.4 s, the torque reverses through the backlash
+
+@pytest.fixture(scope="module")
+def braking(fmu_path, drive_fmu_path, container_1ms):
+    return {host: dt.run_braking(host, fmu_path, drive_fmu_path, step=1e-3, workdir=container_1ms[0],
+                                 container=container_1ms[1])
+            for host in ("libcosim", "container")}
+
+
+def test_braking_libcosim_and_fmucontainer_agree(braking):
+    a, b = braking["libcosim"], braking["container"]
+    assert np.array_equal(a["time"], b["time"])
+    assert np.array_equal(a["setpoint"], b["setpoint"])
+    for k in ("gb.shaft.input.speed", "gb.stage1.meshForce", "gb.stage2.meshForce", "dr.shaft.torque",
+              "gb.stage1.meshForceStepMean", "gb.stage2.meshForceStepMax", "gb.energy.damping",
+              "gb.stage1.separationFraction", "gb.stage2.separationFraction"):
+        scale = np.max(np.abs(a[k]))
+        assert np.max(np.abs(a[k] - b[k])) <= 1e-9 * scale, k
+    for k in dt.GEARBOX_INT:
+        assert np.array_equal(a["gb." + k], b["gb." + k]), k
+
+
+@pytest.mark.parametrize("host", ["libcosim", "container"])
+def test_braking_reaches_the_back_flanks_in_both_stages(braking, host):
+    r = braking[host]
+    before = r["time"] <= dt.BRAKE_TIME + 1e-12
+    after = ~before
+    # the speed PI saturates at its negative torque limit (-30 N m) after the set-point step
+    assert np.min(r["dr.control.torqueReference"][after]) == pytest.approx(-30.0, abs=1e-12)
+    assert np.min(r["dr.shaft.torque"][after]) < -0.9 * 30.0
+    events = dt.contact_events(r)
+    for i, ev in enumerate(events, start=1):
+        print(host, f"stage {i}", ev)
+        state = r[f"gb.stage{i}.contactState"]
+        # the run-up (positive torque) keeps the drive flanks in contact at every communication point
+        assert np.all(state[before & (r["time"] > 0.1)] == 1), i
+        assert ev["first_back_flank_s"] is not None, i
+        # the teeth leave the drive flanks after the step and before (or in the step of) the back-flank hit
+        assert dt.BRAKE_TIME < ev["first_separation_s"] <= ev["first_back_flank_s"] < dt.BRAKE_TIME + 0.03, (i, ev)
+        assert ev["impacts_after"] >= 2, (i, ev)  # the back-flank hit and the return to the drive flanks
+        assert ev["min_step_mean_n"] < 0.0, (i, ev)  # the mesh force is negative on the back flanks
+        # back on the drive flanks (positive torque towards 100 rpm) before the end of the run
+        assert state[-1] == 1 and ev["last_off_drive_flank_s"] < r["time"][-1] - 0.01, (i, ev)
+
+
+def test_braking_energy_balance_closes_within_1_percent(braking):
+    """Over the braking transient (set-point step to the end of the run): the gearbox's input,
+    output, damping and excitation work against the change of its kinetic and potential energy,
+    with the tooth impacts inside damping and excitation; and the host's drive work (held drive
+    torque times input rotation) against the gearbox's input work. Residuals relative to the
+    energy moved (half the sum of the magnitudes of the terms)."""
+    r = braking["libcosim"]
+    e = dt.energy_balance_window(r, dt.BRAKE_TIME, float(r["time"][-1]))
+    print(e)
+    assert e["kinetic_j"] < -10.0       # 500 -> 100 rpm releases about 16 J of rotor and gear kinetic energy
+    assert e["damping_j"] > 0.0
+    assert e["moved_j"] > 10.0
+    assert abs(e["residual_gearbox"]) < 0.01
+    assert abs(e["residual_host_drive"]) < 0.01
