@@ -445,8 +445,9 @@ def run_braking(host, gearbox_fmu, drive_fmu, step=1e-3, stop=BRAKE_STOP, workdi
 
 def contact_events(r, t0=BRAKE_TIME):
     """Per stage, from the communication points after t0 (s): the end time (s) of the first step
-    with any separation from the drive flanks (separationFraction > 0), the first time the
-    contact state is -1 (back flanks) and 0 (free flight), the last time it is not 1, the
+    with any separation from the drive flanks (separationFraction > 0) and of the first step with
+    an impact, the first time the contact state is -1 (back flanks) and 0 (free flight), the
+    last time it is not 1, the
     impacts counted before t0 and after it, the number of steps that end on the back flanks,
     and the most negative step mean of the mesh force (N). Times are None when never reached."""
     w = window(r, t0)
@@ -461,6 +462,7 @@ def contact_events(r, t0=BRAKE_TIME):
         impacts = r[f"gb.stage{i}.impacts"]
         before = impacts[~w][-1] if np.any(~w) else 0
         out.append({"first_separation_s": first(r[f"gb.stage{i}.separationFraction"][w] > 0.0),
+                    "first_impact_s": first(impacts[w] > before),
                     "first_free_s": first(state == 0), "first_back_flank_s": first(state == -1),
                     "last_off_drive_flank_s": float(t[state != 1][-1]) if np.any(state != 1) else None,
                     "impacts_before": int(before), "impacts_after": int(impacts[-1] - before),

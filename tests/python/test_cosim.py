@@ -2,8 +2,10 @@
 FMPy validation of the drive; run-up from rest to 500 rpm against 100 N m (constant and fan
 law) in libcosim and as an fmucontainer container in FMPy; the hosts agree; the loop settles;
 steady-state mesh forces against the speed-driven gearbox; power balance; communication-step
-halving (2 -> 1 -> 0.5 -> 0.25 ms). Runs of 0.75 s simulated (about 1 s wall each) keep the
-file near 9 s wall; longer runs are in the example script."""
+halving (2 -> 1 -> 0.5 -> 0.25 ms); braking (set-point step to 100 rpm at 0.4 s: the torque
+reverses through the backlash, back-flank contact in both stages, both hosts, energy balance
+over the transient). Runs of 0.55-0.75 s simulated (about 1-2 s wall each; one container build
+is shared by the run-up and braking runs); longer runs are in the example script."""
 import pathlib
 import sys
 
@@ -174,6 +176,7 @@ def test_braking_reaches_the_back_flanks_in_both_stages(braking, host):
         assert ev["first_back_flank_s"] is not None, i
         # the teeth leave the drive flanks after the step and before (or in the step of) the back-flank hit
         assert dt.BRAKE_TIME < ev["first_separation_s"] <= ev["first_back_flank_s"] < dt.BRAKE_TIME + 0.03, (i, ev)
+        assert ev["first_separation_s"] <= ev["first_impact_s"] <= ev["first_back_flank_s"], (i, ev)
         assert ev["impacts_after"] >= 2, (i, ev)  # the back-flank hit and the return to the drive flanks
         assert ev["min_step_mean_n"] < 0.0, (i, ev)  # the mesh force is negative on the back flanks
         # back on the drive flanks (positive torque towards 100 rpm) before the end of the run
