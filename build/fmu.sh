@@ -1,10 +1,32 @@
 #!/usr/bin/env bash
-# Builds both FMUs from the release cdylibs: <target>/fmu/TwoStageGearbox.fmu and
-# <target>/fmu/DcMotorDrive.fmu (target = $CARGO_TARGET_DIR or ./target), and prints their
-# paths on the last two lines (gearbox, then drive). Arguments go to the gearbox's packer.
+# Builds both FMUs for the glibc 2.17 floor (manylinux2014) and packs
+# <target>/fmu/TwoStageGearbox.fmu and <target>/fmu/DcMotorDrive.fmu (target = $CARGO_TARGET_DIR
+# or ./target); prints their paths on the last two lines (gearbox, then drive). Arguments go to
+# the gearbox's packer (e.g. --binary win64=TwoStageGearbox.dll, see docs/fmu-packaging.md).
+#
+# The release libraries are linked by Zig's C toolchain against glibc 2.17 (cargo zigbuild,
+# target x86_64-unknown-linux-gnu.2.17; ziglang and cargo-zigbuild pinned in
+# build/zig-requirements.txt, installed into <target>/zig-venv by build/zig_env.sh). The packed
+# .so is stripped (no debug information, no static symbol table); its debug information stays in
+# <target>/fmu/<model>.so.debug (objcopy --only-keep-debug, linked by .gnu_debuglink).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cargo build --release --lib --bin package-fmu >&2
-cargo build --release -p dc-motor-drive --lib --bin package-drive-fmu >&2
-cargo run --quiet --release --bin package-fmu -- "$@"
-cargo run --quiet --release -p dc-motor-drive --bin package-drive-fmu
+target_dir="$(cargo metadata --format-version 1 --no-deps \
+    | python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')"
+bin="$(CARGO_TARGET_DIR="$target_dir" bash build/zig_env.sh)"
+export PATH="$bin:$PATH"
+triple=x86_64-unknown-linux-gnu
+cargo zigbuild --release --target "$triple.2.17" -p gearbox -p dc-motor-drive \
+    --lib --bin package-fmu --bin package-drive-fmu >&2
+dir="$target_dir/$triple/release"
+mkdir -p "$target_dir/fmu"
+strip_lib() { # <cdylib> <model identifier>: writes the stripped copy, prints its path
+    local debug="$target_dir/fmu/$2.so.debug" stripped="$dir/$2.stripped.so"
+    objcopy --only-keep-debug "$1" "$debug"
+    objcopy --strip-all --add-gnu-debuglink="$debug" "$1" "$stripped"
+    echo "$stripped"
+}
+"$dir/package-fmu" --lib "$(strip_lib "$dir/libgearbox.so" TwoStageGearbox)" \
+    --out "$target_dir/fmu/TwoStageGearbox.fmu" "$@"
+"$dir/package-drive-fmu" --lib "$(strip_lib "$dir/libdc_motor_drive.so" DcMotorDrive)" \
+    --out "$target_dir/fmu/DcMotorDrive.fmu"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test of the project on a fresh machine: the Rust test suite (unit, closed-form,
-# invariant, paper, CLI and in-process FMU tests), then the packaged FMU through dlopen, FMPy
+# invariant, paper, CLI and in-process FMU tests), then the packaged FMUs (release, glibc 2.17
+# floor, built by build/fmu.sh) through dlopen, FMPy
 # and libcosimpy (pytest in .venv with pinned packages); the drive FMU likewise, and the
 # drive + gearbox co-simulation scenarios (libcosimpy, fmucontainer + FMPy). Exits non-zero when any test fails,
 # and when pytest collected no test.
@@ -9,14 +10,16 @@ cd "$(dirname "$0")/.."
 target_dir="$(cargo metadata --format-version 1 --no-deps \
     | python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')"
 
-# The FMU, packed from this profile's cdylib (the same code as the release one that
-# build/fmu.sh packs, without a second optimised build of the whole crate).
-cargo build --lib --bin package-fmu --bin gearbox 2>&1
-cargo build -p dc-motor-drive --lib --bin package-drive-fmu --bin drive-simulate 2>&1
-fmu="$target_dir/fmu/TwoStageGearbox.fmu"
-drive_fmu="$target_dir/fmu/DcMotorDrive.fmu"
-"$target_dir/debug/package-fmu" --lib "$target_dir/debug/libgearbox.so" --out "$fmu"
-"$target_dir/debug/package-drive-fmu" --lib "$target_dir/debug/libdc_motor_drive.so" --out "$drive_fmu"
+# The FMUs as they ship: release libraries linked for the glibc 2.17 floor, stripped
+# (build/fmu.sh; the dlopen, thread, glibc, FMPy and libcosim tests run these). The Rust tests
+# themselves build in the dev profile (optimised numerics, debug assertions on).
+fmus="$(bash build/fmu.sh)"
+fmu="$(echo "$fmus" | tail -2 | head -1)"
+drive_fmu="$(echo "$fmus" | tail -1)"
+cargo build --lib --bin gearbox 2>&1
+cargo build -p dc-motor-drive --lib --bin drive-simulate 2>&1
+# Zig (from build/fmu.sh's venv) makes the foreign-platform libraries of the packer test
+export ZIG="$target_dir/zig-venv/bin/python-zig"
 
 GEARBOX_FMU="$fmu" cargo test --all-targets 2>&1
 # the workspace's other packages: the FMI layer and the drive FMU
