@@ -2,9 +2,11 @@
 //! cdylib (`<target>/release/libgearbox.so`) and the documents generated from the variable
 //! table. Run through `bash build/fmu.sh` (which builds the library first).
 //!
-//! Options: `--lib PATH` (the shared library to pack), `--out PATH` (the .fmu to write).
-//! Archive layout: [`gearbox::fmi::archive`] (`modelDescription.xml`,
-//! `binaries/linux64/TwoStageGearbox.so`, `documentation/index.html`, fixed timestamps).
+//! Options: `--lib PATH` (the linux64 shared library to pack), `--binary PLATFORM=PATH`
+//! (repeatable: a library built on another platform, `win64`, `darwin64` or `aarch64-linux`,
+//! checked and merged), `--out PATH` (the .fmu to write). Archive layout:
+//! [`gearbox::fmi::archive`] (`modelDescription.xml`, `binaries/<platform>/TwoStageGearbox.<ext>`,
+//! `documentation/index.html`, fixed timestamps).
 
 use std::process::ExitCode;
 

@@ -6,6 +6,8 @@
 //! packaged FMU; the .so is extracted from the archive), else this profile's cdylib next to
 //! the test binary (`<target>/<profile>/libgearbox.so`).
 
+#![cfg(unix)] // dlopen, nm: a Unix test
+
 use std::ffi::{c_void, CStr, CString};
 use std::io::Read;
 use std::os::raw::{c_char, c_int};

@@ -13,6 +13,8 @@
 //!
 //! One test function, so that no other test of this binary allocates concurrently.
 
+#![cfg(target_os = "linux")] // reads /proc/self/status
+
 use std::ptr;
 
 use gearbox::fmi::types::*;

@@ -3,6 +3,8 @@
 //! set-point, steps, the torque output. Library: `DRIVE_FMU=path/DcMotorDrive.fmu`
 //! (tests/run_all.sh sets it; the .so is extracted), else this profile's cdylib.
 
+#![cfg(unix)] // dlopen, nm: a Unix test
+
 use std::ffi::{c_void, CStr, CString};
 use std::io::Read;
 use std::path::PathBuf;

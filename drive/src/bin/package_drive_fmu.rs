@@ -1,6 +1,7 @@
 //! `package-drive-fmu`: packs `<target>/fmu/DcMotorDrive.fmu` from the drive's cdylib
 //! (`libdc_motor_drive.so` next to this executable unless `--lib`) and the documents
-//! generated from its variable table. Options: `--lib PATH`, `--out PATH`.
+//! generated from its variable table. Options: `--lib PATH`, `--binary PLATFORM=PATH`
+//! (libraries of other platforms, merged), `--out PATH`.
 //! Archive layout: [`fmi2::archive`].
 
 use std::process::ExitCode;
