@@ -154,3 +154,58 @@ fn documentation_lists_every_variable() {
     }
     assert!(html.contains("stop 1.2 s"));
 }
+
+/// The documentation is well-formed (XHTML-compatible: an XML parser reads it, every element
+/// closed and matched), holds the SVG schematic with all parts of the system, the sign
+/// conventions, both drive modes and the sampling advice.
+#[test]
+fn documentation_is_well_formed_with_the_schematic_and_the_conventions() {
+    use quick_xml::events::Event;
+    let html = description::documentation_html();
+    let mut r = quick_xml::Reader::from_str(&html);
+    let (mut depth, mut svg, mut elements) = (0i32, 0, 0);
+    loop {
+        match r.read_event() {
+            Ok(Event::Start(e)) => {
+                depth += 1;
+                elements += 1;
+                if e.name().as_ref() == b"svg" {
+                    svg += 1;
+                }
+            }
+            Ok(Event::End(_)) => depth -= 1,
+            Ok(Event::Empty(_)) => elements += 1,
+            Ok(Event::Eof) => break,
+            Ok(_) => {}
+            Err(e) => panic!("documentation/index.html not well-formed at byte {}: {e}", r.buffer_position()),
+        }
+    }
+    assert_eq!(depth, 0, "every element closed");
+    assert!(elements > 500, "{elements}");
+    assert_eq!(svg, 1, "one SVG schematic");
+    let svg_text = &html[html.find("<svg").unwrap()..html.find("</svg>").unwrap()];
+    for part in [
+        "pinion 1", "gear 1", "pinion 2", "gear 2", "stage 1 mesh", "stage 2 mesh", "input shaft",
+        "intermediate shaft", "output shaft", "input.speed", "input.torque", "drive.inputTorque",
+        "output.loadTorque", "boundary.motorInertia", "boundary.loadInertia",
+    ] {
+        assert!(svg_text.contains(part), "schematic lacks {part:?}");
+    }
+    for i in 1..=6 {
+        assert!(svg_text.contains(&format!("bearing[{i}]")), "schematic lacks bearing {i}");
+    }
+    // 13 + 9 + 10 nodes of the default shafts
+    assert_eq!(svg_text.matches("<circle ").count(), 32);
+    for heading in [
+        "Sign conventions",
+        "Speed drive",
+        "Torque drive",
+        "Sampling the mesh-frequency outputs",
+    ] {
+        assert!(html.contains(heading), "{heading}");
+    }
+    assert!(html.contains("positive = compressive"));
+    assert!(html.contains("stage1.meshForceStepMax") && html.contains("stage2.meshForceStepMean"));
+    // mesh frequencies at the default 500 rpm: 36 teeth x 500/60 and 29 x 200/60
+    assert!(html.contains("300.0 Hz") && html.contains("96.7 Hz"), "mesh frequencies");
+}

@@ -226,13 +226,128 @@ fn esc(s: &str) -> String {
     quick_xml::escape::escape(s).into_owned()
 }
 
-/// `documentation/index.html`.
+/// A `<pre>` block of the lines (escaped).
+fn pre(lines: &[&str]) -> String {
+    format!("<pre>{}</pre>\n", esc(&lines.join("\n")))
+}
+
+/// Start value of a Real or Integer variable of the table, as f64.
+fn start_f64(name: &str) -> f64 {
+    match super::table::by_name(name).and_then(|v| v.spec.start) {
+        Some(Start::Real(x)) => x,
+        Some(Start::Integer(i)) => f64::from(i),
+        _ => panic!("{name}: numeric start value in the table"),
+    }
+}
+
+/// The documentation's sections before the variable table (HTML fragments, well-formed XML).
+fn documentation_sections() -> String {
+    let w = start_f64("input.speed");
+    let z1 = start_f64("gear.pinion1.teeth");
+    let (z2, z3, z4) = (
+        start_f64("gear.gear1.teeth"),
+        start_f64("gear.pinion2.teeth"),
+        start_f64("gear.gear2.teeth"),
+    );
+    let f1 = z1 * w / std::f64::consts::TAU;
+    let f2 = z3 * w * z1 / z2 / std::f64::consts::TAU;
+    let ratio = z2 / z1 * z4 / z3;
+    let h = DEFAULT_STEP_S;
+    let dt = start_f64("solver.timeStep");
+    let mut s = String::new();
+    s.push_str("<h2>The system</h2>\n<figure>\n");
+    s.push_str(&super::schematic::svg());
+    s.push_str(&format!(
+        "<figcaption>Default configuration, drawn to scale: input shaft (pinion 1), intermediate shaft \
+         (gear 1, pinion 2), output shaft (gear 2); bearings 1-2 on the input shaft, 3-4 on the \
+         intermediate, 5-6 on the output shaft; overall ratio {ratio:.4}. The inputs act at the input end \
+         (node 1) and the output end; bearing outputs (bearing[i].force, bearing[i].acceleration) are taken \
+         at the bearing nodes, mesh outputs along each stage's line of action.</figcaption>\n</figure>\n"
+    ));
+    s.push_str(
+        "<h2>Sign conventions</h2>\n<ul>\n\
+         <li><b>Mesh force</b> (stage1.meshForce, stage2.meshForce, and their step statistics): along the \
+         stage's line of action, <b>positive = compressive</b> contact on the loaded flank. Both stages are \
+         positive under the driving torque; a negative value is a mesh pulling, which a real mesh cannot: \
+         mesh.contactLoss is true then, and with mesh.separation = true the force is zero while the teeth \
+         are apart. The transmission error is the mesh deflection along the same direction (positive = \
+         compression).</li>\n\
+         <li><b>Rotation senses</b>: external gears reverse the sense, so the input and output shafts turn \
+         in one sense and the intermediate shaft in the other. Every shaft.*.speed and shaft.*.angle output \
+         is positive when its shaft turns the way the drive turns it (so all three are positive in normal \
+         operation).</li>\n\
+         <li><b>Torques</b>: input.torque is positive when it drives (turns the input shaft forward); \
+         output.loadTorque is positive when it resists the output shaft's rotation (a brake, a pump); \
+         drive.inputTorque is positive when the drive delivers power to the gearbox.</li>\n\
+         <li><b>Bearing outputs</b>: force of the bearing on its shaft and acceleration of the shaft node, \
+         components along y (v) and z (w), the two transverse axes (x along the shafts).</li>\n\
+         <li>Units are SI throughout (rad/s for speeds, with rpm as display unit; N, N.m, m, J, W).</li>\n\
+         </ul>\n",
+    );
+    s.push_str(
+        "<h2>Drive modes and wiring</h2>\n\
+         <p>The parameter <code>drive</code> selects how the input shaft is driven. Both modes take \
+         output.loadTorque at the output end.</p>\n\
+         <h3>Speed drive (drive = \"speed\", the default)</h3>\n\
+         <p>The input end follows the prescribed speed input.speed (an ideal speed source: the input end is \
+         held torsionally, boundary.torsion = auto gives input_held). drive.inputTorque is the torque the \
+         source needs. Use it to run the transmission at an operating point or along a speed profile.</p>\n\
+",
+    );
+    s.push_str(&pre(&[
+        "speed profile (rad/s)  -->  input.speed          TwoStageGearbox",
+        "load model (N.m)       -->  output.loadTorque",
+        "                            drive.inputTorque    -->  torque the motor must supply (N.m)",
+        "                            stage1.meshForceStepMax, stage2.meshForceStepMax  -->  results",
+    ]));
+    s.push_str(
+        "<h3>Torque drive (drive = \"torque\")</h3>\n\
+         <p>input.torque is applied at the input end and the rotation of the whole train is integrated \
+         (boundary.torsion = auto gives inertias: the motor rotor boundary.motorInertia at the input end, \
+         the load boundary.loadInertia at the output end); the initial speed is input.speed. Use it with a \
+         motor model that closes a speed loop. Example with the DC motor drive FMU (DcMotorDrive): count the \
+         rotor inertia once, in the gearbox.</p>\n\
+",
+    );
+    s.push_str(&pre(&[
+        "DcMotorDrive.shaft.torque          -->  TwoStageGearbox.input.torque",
+        "TwoStageGearbox.shaft.input.speed  -->  DcMotorDrive.shaft.speed",
+        "set-point (rad/s)                  -->  DcMotorDrive.speed.setpoint",
+        "load model (N.m)                   -->  TwoStageGearbox.output.loadTorque",
+        "parameters: TwoStageGearbox.drive = \"torque\", TwoStageGearbox.input.speed = 0 (start at rest),",
+        "            TwoStageGearbox.boundary.motorInertia = DcMotorDrive.motor.inertia",
+    ]));
+    s.push_str(
+        "<p>With a zero-order hold between the two FMUs this loop is stable for communication steps up to \
+         2 ms.</p>\n",
+    );
+    s.push_str(&format!(
+        "<h2>Sampling the mesh-frequency outputs</h2>\n\
+         <p>The mesh forces vary at the mesh frequencies: at the default {:.0} rpm input speed {f1:.1} Hz \
+         (stage 1) and {f2:.1} Hz (stage 2), with harmonics. stage1.meshForce and stage2.meshForce are \
+         instantaneous values at the end of each communication step: with the default step of {} s they \
+         sample stage 1 only {:.1} times per mesh cycle and alias. When the communication step is long \
+         against the mesh period, use the per-step statistics, computed over every internal step \
+         (solver.timeStep = {dt} s): <b>stage1.meshForceStepMax</b> / <b>stage2.meshForceStepMax</b> (the \
+         largest force within the step) and <b>stage1.meshForceStepMean</b> / \
+         <b>stage2.meshForceStepMean</b> (the time mean over the step). For spectra, use a communication \
+         step of a tenth of the shortest mesh period or less.</p>\n",
+        w * RPM_PER_RAD_S,
+        h,
+        1.0 / (h * f1)
+    ));
+    s
+}
+
+/// `documentation/index.html`: XHTML-compatible (every element closed, so an XML parser reads
+/// it), with the schematic, the conventions, the drive modes, the sampling advice and the
+/// variable table.
 pub fn documentation_html() -> String {
     let (p, i, o) = super::table::counts();
     let mut s = String::new();
-    s.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
+    s.push_str("<!DOCTYPE html>\n<html lang=\"en\" xmlns=\"http://www.w3.org/1999/xhtml\">\n<head>\n<meta charset=\"utf-8\"/>\n");
     s.push_str(&format!("<title>{MODEL_IDENTIFIER} FMU</title>\n"));
-    s.push_str("<style>body{font-family:sans-serif;max-width:80em;margin:auto}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;text-align:left}</style>\n");
+    s.push_str("<style>body{font-family:sans-serif;max-width:80em;margin:auto;padding:0 1em}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;text-align:left}pre{background:#f6f6f6;padding:6px;overflow-x:auto}figure{margin:0}svg{max-width:100%;height:auto;border:1px solid #ddd}</style>\n");
     s.push_str("</head>\n<body>\n");
     s.push_str(&format!(
         "<h1>{MODEL_IDENTIFIER}: two-stage spur gear transmission (FMI 2.0 Co-Simulation)</h1>\n"
@@ -242,9 +357,11 @@ pub fn documentation_html() -> String {
         "<p>GUID <code>{GUID}</code>, version {}. {p} parameters (all fixed: they are written onto the \
          configuration and the model is built in fmi2ExitInitializationMode), {i} inputs (held over each \
          communication step), {o} outputs. Each fmi2DoStep integrates exactly to t + h with internal Newmark \
-         steps of solver.timeStep, the last one shortened. FMU states can be got, set and serialised.</p>\n",
+         steps of solver.timeStep, the last one shortened, on the calling thread (the FMU starts no threads). \
+         FMU states can be got, set and serialised.</p>\n",
         env!("CARGO_PKG_VERSION")
     ));
+    s.push_str(&documentation_sections());
     s.push_str(&format!(
         "<h2>Default experiment</h2>\n<p>Start {DEFAULT_START_S} s, stop {DEFAULT_STOP_S} s, communication step \
          {DEFAULT_STEP_S} s: the paper's operating point, 500 rpm input speed and 100 N m output torque \

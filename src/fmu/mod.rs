@@ -5,6 +5,7 @@
 //! mod.rs          GearboxFmu: values of parameters and inputs, config built from them in
 //!                 exit_initialization, Simulation stepped in do_step, FMU-state bytes
 //! description.rs  modelDescription.xml, documentation/index.html, README table (from the table)
+//! schematic.rs    the SVG schematic of the documentation (default configuration, to scale)
 //! exports.rs      export_fmi2!(GearboxFmu): the 34 C symbols of the shared library
 //! ```
 //!
@@ -18,6 +19,7 @@
 
 pub mod description;
 pub mod exports;
+pub mod schematic;
 pub mod table;
 
 use std::path::{Path, PathBuf};
@@ -553,6 +555,10 @@ impl CoSimModel for GearboxFmu {
     }
 
     fn new(resources: Option<&Path>) -> Result<Self, ModelError> {
+        // The FMU works on the calling thread: dense factorisations run sequentially, so no
+        // thread pool is started in the importer's process. (Process-wide for this library's
+        // copy of the linear algebra; a host linking the crate as a library is affected too.)
+        faer::set_global_parallelism(faer::Par::Seq);
         Ok(GearboxFmu {
             values: VARS.iter().map(|v| start_value(&v.spec)).collect(),
             resources: resources.map(Path::to_path_buf),
