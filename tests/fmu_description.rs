@@ -169,7 +169,7 @@ fn documentation_is_well_formed_with_the_schematic_and_the_conventions() {
             Ok(Event::Start(e)) => {
                 depth += 1;
                 elements += 1;
-                if e.name().as_ref() == b"svg" {
+                if e.name().as_ref() == "svg" {
                     svg += 1;
                 }
             }

@@ -104,7 +104,7 @@ fn unknown_platform_missing_library_and_a_library_without_the_functions_are_one_
     let (code, e) = pack(&["--lib", lib_s, "--binary", &a, "--out", out_s]);
     assert_eq!(code, 1);
     assert!(
-        one_line(&e).ends_with("is a Elf X86_64 file: must be an ELF AArch64 shared library"),
+        one_line(&e).ends_with("is an ELF x86-64 file: must be an ELF AArch64 shared library"),
         "{e}"
     );
     assert!(!out.exists(), "no archive after an error");
@@ -121,9 +121,18 @@ fn zig() -> Option<PathBuf> {
     z.exists().then_some(z)
 }
 
+/// A library without the C runtime (`-nostdlib`: nothing of it is needed, and building it for
+/// Windows would take minutes).
 fn zig_cc(zig: &Path, target: &str, src: &Path, out: &Path) {
+    let no_entry: &[&str] = if target.contains("windows") {
+        &["-Wl,--no-entry"]
+    } else {
+        &[]
+    };
     let st = Command::new(zig)
-        .args(["cc", "-target", target, "-shared", "-nostdlib", "-O1", "-o"])
+        .args(["cc", "-target", target, "-shared", "-nostdlib", "-O1"])
+        .args(no_entry)
+        .arg("-o")
         .arg(out)
         .arg(src)
         .status()
@@ -168,7 +177,7 @@ fn libraries_of_other_platforms_are_merged_into_one_archive() {
     let (code, e) = pack(&args);
     assert_eq!(code, 0, "{e}");
     let mut zip = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
-    let mut names_in: Vec<String> = zip.file_names().map(str::to_string).collect();
+    let mut names_in: Vec<String> = zip.file_names().map(|n| n.unwrap().to_string()).collect();
     names_in.sort();
     assert_eq!(
         names_in,

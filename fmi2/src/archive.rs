@@ -117,6 +117,26 @@ pub fn platform(folder: &str) -> Result<Platform, String> {
         })
 }
 
+/// "an ELF x86-64", "a PE AArch64", ... for messages.
+fn describe(format: BinaryFormat, arch: Architecture) -> String {
+    let f = match format {
+        BinaryFormat::Elf => "ELF".to_string(),
+        BinaryFormat::Pe => "PE".to_string(),
+        BinaryFormat::MachO => "Mach-O".to_string(),
+        BinaryFormat::Coff => "COFF".to_string(),
+        other => format!("{other:?}"),
+    };
+    let a = match arch {
+        Architecture::X86_64 => "x86-64".to_string(),
+        Architecture::Aarch64 => "AArch64".to_string(),
+        Architecture::I386 => "x86".to_string(),
+        Architecture::Arm => "ARM".to_string(),
+        other => format!("{other:?}"),
+    };
+    let article = if f.starts_with(['E', 'A']) { "an" } else { "a" };
+    format!("{article} {f} {a}")
+}
+
 /// Checks that `bytes` (the file `name`) is a library of `platform` exporting the 34 FMI 2.0
 /// functions; the error says what is wrong in one line.
 pub fn check_binary(platform: &Platform, name: &str, bytes: &[u8]) -> Result<(), String> {
@@ -129,10 +149,9 @@ pub fn check_binary(platform: &Platform, name: &str, bytes: &[u8]) -> Result<(),
     if file.format() != platform.format || !platform.architectures.contains(&file.architecture())
     {
         return Err(format!(
-            "{name} for {}: is a {:?} {:?} file: must be {}",
+            "{name} for {}: is {} file: must be {}",
             platform.folder,
-            file.format(),
-            file.architecture(),
+            describe(file.format(), file.architecture()),
             platform.kind
         ));
     }
@@ -416,7 +435,7 @@ mod tests {
                 "{e}"
             );
             let e = check_binary(&platform("win64").unwrap(), "t", &bytes).unwrap_err();
-            assert_eq!(e, "t for win64: is a Elf X86_64 file: must be a PE x86-64 DLL");
+            assert_eq!(e, "t for win64: is an ELF x86-64 file: must be a PE x86-64 DLL");
             let e = check_binary(&platform("aarch64-linux").unwrap(), "t", &bytes).unwrap_err();
             assert!(e.ends_with("must be an ELF AArch64 shared library"), "{e}");
         }

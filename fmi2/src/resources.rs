@@ -68,7 +68,9 @@ pub fn resource_path(uri: &str, style: PathStyle) -> Result<String, String> {
     };
     let raw = url.path();
     // A path that starts with two slashes after an empty host (`file:////server/share`).
-    let unc_in_path = host.is_none() && raw.starts_with("//");
+    // (the URI parser may fold the extra slashes, so the URI's text is read too)
+    let after_scheme = uri.get(5..).unwrap_or("");
+    let unc_in_path = host.is_none() && (raw.starts_with("//") || after_scheme.starts_with("////"));
     let segments: Vec<String> = raw
         .split('/')
         .filter(|s| !s.is_empty())
