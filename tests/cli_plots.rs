@@ -143,7 +143,7 @@ fn runup_bad_input_names_the_option() {
 fn simulate_plots_png_beside_svg_static_line_and_db_spectra() {
     let dir = tmp("simulate");
     let d = dir.to_str().unwrap();
-    let (code, _, err) = gearbox(&["simulate", "--duration", "0.15", "--discard", "0.05", "--plot", d]);
+    let (code, _, err) = gearbox(&["simulate", "--duration", "0.6", "--discard", "0.1", "--plot", d]);
     assert_eq!(code, 0, "{err}");
     for s in 1..=2 {
         for f in ["mesh_force", "mesh_force_spectrum", "mesh_force_spectrum_db"] {
@@ -157,6 +157,6 @@ fn simulate_plots_png_beside_svg_static_line_and_db_spectra() {
     }
     // the stage-2 spectrum names its largest line, 10 f_m2 at 500 rpm
     let sp = std::fs::read_to_string(dir.join("stage2_mesh_force_spectrum.svg")).unwrap();
-    assert!(sp.contains(">10 f_m2<"), "largest line unnamed");
+    assert!(sp.contains("\n10 f_m2\n"), "largest line unnamed");
     let _ = std::fs::remove_dir_all(&dir);
 }

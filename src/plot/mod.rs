@@ -488,8 +488,9 @@ mod tests {
             .with_reference("static force", 1.5);
         let svg = c.to_svg().unwrap();
         assert!(svg.contains("static force"));
-        assert!(svg.contains(">10000<") || svg.contains(">10000 <"));
-        assert!(!svg.contains("e2<") && !svg.contains("e4<"));
+        let plain = (1..=9).filter(|k| svg.contains(&format!("\n{k}000\n"))).count();
+        assert!(plain >= 3, "plain thousands as tick labels: {plain}");
+        assert!(!svg.contains("e2\n") && !svg.contains("e3\n") && !svg.contains("e4\n"));
     }
 
     #[test]
