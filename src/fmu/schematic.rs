@@ -232,9 +232,9 @@ pub fn svg() -> String {
     s.push_str(&format!(
         "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"#222\" stroke-width=\"1.5\" marker-end=\"url(#arrow)\"/>\n",
         xo + 4.0,
-        yo + 40.0,
+        yo + 58.0,
         xo + 60.0,
-        yo + 40.0
+        yo + 58.0
     ));
     for (k, t) in [
         format!("output end (node {}):", output.first_global + output.elements),
@@ -247,7 +247,7 @@ pub fn svg() -> String {
         s.push_str(&format!(
             "<text x=\"{:.1}\" y=\"{:.1}\">{t}</text>\n",
             xo + 66.0,
-            yo + 44.0 + 14.0 * k as f64
+            yo + 62.0 + 14.0 * k as f64
         ));
     }
 
