@@ -7,7 +7,7 @@ use toml::Value;
 /// Every leaf key of the configuration with its one-line comment. A test keeps this table
 /// and the [`Config`] structure in step.
 pub const KEY_DOCS: &[(&str, &str)] = &[
-    ("shaft.formulation", "shaft element: \"paper\" (seed 3.1: shear + torsion only) | \"timoshenko\" (bending, shear, rotary inertia)"),
+    ("shaft.formulation", "shaft element: \"paper\" (the paper's element: transverse shear and torsion only) | \"timoshenko\" (bending, shear, rotary inertia)"),
     ("shaft.youngs_modulus_pa", "Young's modulus E (Pa); used by the Timoshenko element only (the paper gives none)"),
     ("shaft.shear_modulus_pa", "shear modulus G (Pa), Table 1"),
     ("shaft.density_kg_m3", "density rho (kg/m^3), Table 1"),
@@ -56,7 +56,6 @@ pub const KEY_DOCS: &[(&str, &str)] = &[
     ("gear.gear2.diametral_inertia_kg_m2", "second-stage gear diametral inertia (kg m^2), Timoshenko only; default J_p/2"),
     ("gear.gear2.node", "local 1-based node on the output shaft (global 29)"),
     ("mesh.phase_angle_deg", "two-stage phase angle beta (deg), 54..=306; stage-2 line of action alpha_2 = beta - 90 + alpha"),
-    ("mesh.separation", "tooth separation in dynamics: mesh force zero while the deflection opens (else linear, loss reported)"),
     ("mesh.stage1.model", "stage-1 mesh stiffness: \"constant\" | \"rectangular\" (double contact for eps - 1 of each cycle) | \"iso6336\" | \"potential_energy\" | \"table\""),
     ("mesh.stage1.stiffness_n_per_m", "first-stage mean mesh stiffness (N/m)"),
     ("mesh.stage1.stiffness_ratio", "first-stage double/single contact stiffness ratio (-), rectangular model, >= 1"),
@@ -68,6 +67,9 @@ pub const KEY_DOCS: &[(&str, &str)] = &[
     ("mesh.stage1.damping_ratio", "stage-1 mesh damping ratio zeta (-) of the pair's torsional mesh mode, c = 2 zeta sqrt(k m_e); 0 = none"),
     ("mesh.stage1.te_amplitudes_m", "stage-1 transmission error amplitudes of mesh harmonics 1, 2, ... (m)"),
     ("mesh.stage1.te_phases_deg", "stage-1 transmission error phases of those harmonics (deg)"),
+    ("mesh.stage1.contact", "stage-1 tooth contact in the dynamics: \"backlash\" (drive flank, free flight, back flank) | \"single_flank\" (separation, no back flank) | \"linear\" (the paper's spring, pulls too)"),
+    ("mesh.stage1.backlash_m", "stage-1 normal backlash along the line of action (m), >= 0; default the ISO/TR 10064-2 minimum; j_n = j_t cos(alpha) from a circumferential j_t"),
+    ("mesh.stage1.back_flank_stiffness_ratio", "stage-1 back-flank over drive-flank mesh stiffness (-), > 0; 1 = symmetric teeth"),
     ("mesh.stage2.model", "stage-2 mesh stiffness: \"constant\" | \"rectangular\" (double contact for eps - 1 of each cycle) | \"iso6336\" | \"potential_energy\" | \"table\""),
     ("mesh.stage2.stiffness_n_per_m", "second-stage mean mesh stiffness (N/m)"),
     ("mesh.stage2.stiffness_ratio", "second-stage double/single contact stiffness ratio (-), rectangular model, >= 1"),
@@ -79,6 +81,9 @@ pub const KEY_DOCS: &[(&str, &str)] = &[
     ("mesh.stage2.damping_ratio", "stage-2 mesh damping ratio zeta (-) of the pair's torsional mesh mode, c = 2 zeta sqrt(k m_e); 0 = none"),
     ("mesh.stage2.te_amplitudes_m", "stage-2 transmission error amplitudes of mesh harmonics 1, 2, ... (m)"),
     ("mesh.stage2.te_phases_deg", "stage-2 transmission error phases of those harmonics (deg)"),
+    ("mesh.stage2.contact", "stage-2 tooth contact in the dynamics: \"backlash\" (drive flank, free flight, back flank) | \"single_flank\" (separation, no back flank) | \"linear\" (the paper's spring, pulls too)"),
+    ("mesh.stage2.backlash_m", "stage-2 normal backlash along the line of action (m), >= 0; default the ISO/TR 10064-2 minimum; j_n = j_t cos(alpha) from a circumferential j_t"),
+    ("mesh.stage2.back_flank_stiffness_ratio", "stage-2 back-flank over drive-flank mesh stiffness (-), > 0; 1 = symmetric teeth"),
     ("bearing.stiffness_n_per_m", "static radial stiffness k_bs (N/m) on both transverse directions: mean of 8.95e8 and 8.21e8 (Table 3)"),
     ("bearing.fluctuation_n_per_m", "stiffness fluctuation amplitude k_a (N/m): half the even/odd difference; < k_bs"),
     ("bearing.balls", "number of balls Z, Table 3"),

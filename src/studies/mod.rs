@@ -7,16 +7,20 @@
 //!   k f_m +- f_b;
 //! - [`sweep`]: runs over input speed (rayon), settled windows, peaks and their attribution;
 //! - [`stiffness`], [`rigid`], [`bearing`], [`phase`], [`mounting`]: the parameter studies;
-//! - [`paper`]: `gearbox paper`, all of it in one Markdown report.
+//! - [`paper`]: `gearbox paper`, all of it in one Markdown report;
+//! - [`gear_pair`]: the exact piecewise-analytic response of a single-DOF gear pair with
+//!   backlash, the reference of the contact model.
 //!
 //! Every study returns a serialisable result, renders a text table (`table()`), and writes
 //! its SVG plots (`plots(dir)`).
 
 pub mod bearing;
+pub mod gear_pair;
 pub mod mounting;
 pub mod paper;
 pub mod phase;
 pub mod rigid;
+pub mod runup;
 pub mod spectra;
 pub mod stiffness;
 pub mod sweep;
@@ -136,11 +140,11 @@ impl Signal {
 /// stiffness factor, phase angle, damping, bearing fluctuation, load).
 pub fn config_summary(c: &Config) -> String {
     format!(
-        "{} element, torsion {:?}, mesh {:?}/{:?} k_mean {:.3e}/{:.3e} N/m ratio {}/{}, TE {:?}/{:?} m, shaft factor {}{}, phase angle {} deg, bearing k_bs {:.3e} k_a {:.3e} N/m, Rayleigh zeta {} at {} Hz / {} at {} Hz, output torque {} N m, dt {} s",
+        "{} element, torsion: {}, mesh stiffness {} / {}, k_mean {:.3e}/{:.3e} N/m ratio {}/{}, TE {:?}/{:?} m, shaft factor {}{}, phase angle {} deg, bearing k_bs {:.3e} k_a {:.3e} N/m, Rayleigh zeta {} at {} Hz / {} at {} Hz, output torque {} N m, dt {} s",
         c.shaft.formulation.name(),
-        c.boundary.torsion,
-        c.mesh.stage1.model,
-        c.mesh.stage2.model,
+        crate::words::choice(&c.boundary.torsion),
+        crate::words::choice(&c.mesh.stage1.model),
+        crate::words::choice(&c.mesh.stage2.model),
         c.mesh.stage1.stiffness_n_per_m,
         c.mesh.stage2.stiffness_n_per_m,
         c.mesh.stage1.stiffness_ratio,
