@@ -23,6 +23,7 @@ pub mod gearbox;
 pub mod model;
 pub mod paper;
 pub mod plot;
+pub mod record;
 pub mod report;
 pub mod solve;
 pub mod studies;

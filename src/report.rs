@@ -281,9 +281,93 @@ pub fn progress_bar(show: bool, what: &str) -> indicatif::ProgressBar {
     bar
 }
 
-/// The dynamic run as tables.
+/// Which system a dynamic run simulates: boundary, drive, contact and mesh model (the first
+/// lines of `simulate`, the `system` object of its JSON document).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SystemStatement {
+    /// Torsional boundary (`boundary.torsion`).
+    pub boundary: String,
+    /// Drive (`simulation.drive`).
+    pub drive: String,
+    /// Contact model: "linear" (the mesh spring acts in tension too; negative forces are
+    /// reported as contact loss) or "separation" (no force while the teeth are apart).
+    pub contact: String,
+    /// Mesh stiffness model per stage.
+    pub mesh_models: [String; 2],
+    /// Shaft element (`shaft.formulation`).
+    pub shaft_element: String,
+    /// Degrees of freedom of the assembled model.
+    pub dof: usize,
+    /// Input speed (rpm).
+    pub input_speed_rpm: f64,
+    /// Output torque (N m).
+    pub output_torque_n_m: f64,
+    /// Internal time step (s).
+    pub time_step_s: f64,
+    /// The same in one sentence.
+    pub summary: String,
+}
+
+/// The system statement of `g`.
+pub fn system_statement(g: &Gearbox) -> SystemStatement {
+    use crate::config::{Drive, MeshModel, TorsionBoundary};
+    let c = &g.config;
+    let boundary = match c.boundary.torsion {
+        TorsionBoundary::OutputHeld => ("output_held", "output end held in torsion, input torque applied at the input (the paper's model)"),
+        TorsionBoundary::InputHeld => ("input_held", "input end held at the prescribed speed (an ideal speed source, as a motor-driven rig), load torque at the output"),
+        TorsionBoundary::BothHeld => ("both_held", "both ends held in torsion"),
+        TorsionBoundary::Free => ("free", "no torsional support, input and load torques applied"),
+        TorsionBoundary::Inertias => ("inertias", "motor and load inertias at the ends, input and load torques applied"),
+    };
+    let drive = match c.simulation.drive {
+        Drive::Speed => ("speed", format!("speed drive at {} rpm", c.load.input_speed_rpm)),
+        Drive::Torque => ("torque", "torque drive (rotation integrated)".to_string()),
+    };
+    let contact = if c.mesh.separation {
+        ("separation", "tooth separation (no mesh force while the teeth are apart)")
+    } else {
+        ("linear", "linear contact (the mesh spring also acts in tension; negative forces are reported as contact loss)")
+    };
+    let model = |m: MeshModel| {
+        match m {
+            MeshModel::Constant => "constant",
+            MeshModel::Rectangular => "rectangular",
+            MeshModel::Iso6336 => "iso6336",
+            MeshModel::PotentialEnergy => "potential_energy",
+            MeshModel::Table => "table",
+        }
+        .to_string()
+    };
+    let mesh_models = [model(c.mesh.stage1.model), model(c.mesh.stage2.model)];
+    let summary = format!(
+        "{}; {}; {}; mesh stiffness {} / {}; {} shaft element, {} DOF; output torque {} N m",
+        drive.1,
+        boundary.1,
+        contact.1,
+        mesh_models[0],
+        mesh_models[1],
+        c.shaft.formulation.name(),
+        g.assembly.n(),
+        c.load.output_torque_n_m
+    );
+    SystemStatement {
+        boundary: boundary.0.into(),
+        drive: drive.0.into(),
+        contact: contact.0.into(),
+        mesh_models,
+        shaft_element: c.shaft.formulation.name().to_string(),
+        dof: g.assembly.n(),
+        input_speed_rpm: c.load.input_speed_rpm,
+        output_torque_n_m: c.load.output_torque_n_m,
+        time_step_s: c.simulation.time_step_s,
+        summary,
+    }
+}
+
+/// The dynamic run as tables; the first line says which system it is.
 pub fn simulation_table(g: &Gearbox, r: &crate::dynamics::RunResult) -> String {
-    let mut s = header(g);
+    let mut s = format!("# system: {}\n", system_statement(g).summary);
+    s.push_str(&header(g));
     let c = &g.config;
     let fm = g.mesh_frequencies_hz(c.load.input_speed_rpm);
     let _ = writeln!(
@@ -375,8 +459,27 @@ pub fn simulation_plots(g: &Gearbox, r: &crate::dynamics::RunResult, dir: &Path)
     use crate::plot::{Chart, Marker};
     use crate::solve::spectrum;
     let h = &r.histories;
-    let rpm = g.config.load.input_speed_rpm;
-    let fm = g.mesh_frequencies_hz(rpm);
+    // the input speed over the plotted samples (rpm): a speed-varying run (a schedule, the
+    // torque drive) gets no mesh-harmonic markers, only its speed range in the title
+    let w_rpm: Vec<f64> = h.shaft_speed_rad_s[0]
+        .iter()
+        .map(|w| w * 30.0 / std::f64::consts::PI)
+        .collect();
+    let (lo, hi) = w_rpm
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
+    let varies = !w_rpm.is_empty() && hi - lo > 1e-3 * hi.abs().max(1.0);
+    let rpm = if w_rpm.is_empty() {
+        g.config.load.input_speed_rpm
+    } else {
+        w_rpm.iter().sum::<f64>() / w_rpm.len() as f64
+    };
+    let speed = if varies {
+        format!("input speed varies {lo:.0}-{hi:.0} rpm")
+    } else {
+        format!("{rpm:.1} rpm")
+    };
+    let fm = g.mesh_frequencies_hz(if varies { hi } else { rpm });
     let window = |t: &[f64], x: &[f64]| -> Vec<(f64, f64)> {
         // the last 5 stage-2 mesh periods
         let t_end = *t.last().unwrap_or(&0.0);
@@ -389,7 +492,7 @@ pub fn simulation_plots(g: &Gearbox, r: &crate::dynamics::RunResult, dir: &Path)
     };
     for i in 0..2 {
         Chart::new(
-            &format!("stage {} dynamic mesh force, {rpm} rpm", i + 1),
+            &format!("stage {} dynamic mesh force, {speed}", i + 1),
             "time (s)",
             "mesh force (N)",
         )
@@ -398,7 +501,14 @@ pub fn simulation_plots(g: &Gearbox, r: &crate::dynamics::RunResult, dir: &Path)
         let sp = spectrum::amplitude_spectrum(&h.mesh_force_n[i], h.dt());
         let fmax = 6.0 * fm[0];
         let mut chart = Chart::new(
-            &format!("stage {} mesh force spectrum, {rpm} rpm", i + 1),
+            &if varies {
+                format!(
+                    "stage {} mesh force spectrum, {speed}: frequency spectrum, mesh harmonics not marked",
+                    i + 1
+                )
+            } else {
+                format!("stage {} mesh force spectrum, {speed}", i + 1)
+            },
             "frequency (Hz)",
             "amplitude (N)",
         )
@@ -411,7 +521,7 @@ pub fn simulation_plots(g: &Gearbox, r: &crate::dynamics::RunResult, dir: &Path)
                 .map(|(a, b)| (*a, *b))
                 .collect(),
         );
-        for k in 1..=5 {
+        for k in 1..=if varies { 0 } else { 5 } {
             for (j, f) in fm.iter().enumerate() {
                 if k as f64 * f <= fmax {
                     chart.markers.push(Marker {

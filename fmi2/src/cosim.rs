@@ -137,6 +137,13 @@ pub trait CoSimModel: Sized + Send + 'static {
     /// A numerical failure is an `Err` saying what failed (the FMU then returns fmi2Error).
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError>;
 
+    /// Warnings the model raised in the last call (each one line), taken by the layer after
+    /// `fmi2ExitInitializationMode` and every `fmi2DoStep` and logged with status fmi2Warning
+    /// in category `logStatusWarning` (the call itself still returns fmi2OK).
+    fn take_warnings(&mut self) -> Vec<String> {
+        Vec::new()
+    }
+
     /// Everything needed to continue bit-for-bit later (parameters, inputs, internal state).
     fn save_state(&self) -> Vec<u8>;
     /// Inverse of [`Self::save_state`]. On `Err` the layer puts the previous state back.

@@ -183,6 +183,13 @@ impl<M: CoSimModel> Instance<M> {
         self.logger.log(status, message);
     }
 
+    /// Logs the model's pending warnings (see [`CoSimModel::take_warnings`]).
+    fn log_model_warnings(&mut self, func: &str) {
+        for w in self.model.take_warnings() {
+            self.logger.model_warning(&format!("{func}: {w}"));
+        }
+    }
+
     /// Runs `body` as function `func`: refuses it when the state table forbids it, then turns
     /// a [`Failure`] into the returned status, the log line and the state change. This is the
     /// one place where statuses escalate.
@@ -311,6 +318,7 @@ impl<M: CoSimModel> Instance<M> {
         self.model
             .exit_initialization()
             .map_err(|e| Failure::Failed(format!("initialization failed: {e}")))?;
+        self.log_model_warnings("fmi2ExitInitializationMode");
         self.machine = MachineState::StepComplete;
         self.logger.trace(|| "fmi2ExitInitializationMode".into());
         Ok(())
@@ -497,6 +505,7 @@ impl<M: CoSimModel> Instance<M> {
         self.model.do_step(t, h).map_err(|e| {
             Failure::Failed(format!("step from t = {t} s with h = {h} s failed: {e}"))
         })?;
+        self.log_model_warnings("fmi2DoStep");
         self.time = t + h;
         self.last_successful_time = self.time;
         Ok(())

@@ -141,6 +141,17 @@ impl Logger {
         }
     }
 
+    /// A warning of the model itself (category `logStatusWarning`): reported whether or not
+    /// debug logging is on, like errors, because it says that results are not what they seem;
+    /// the model emits each kind once per instance.
+    pub fn model_warning(&mut self, message: &str) {
+        let category = LOG_CATEGORIES[category_of(Status::Warning)].c_name;
+        let text = escape_message(message);
+        if let Some(sink) = self.sink.as_mut() {
+            sink.emit(&self.instance_name, Status::Warning, category, &text);
+        }
+    }
+
     /// Call trace (`logCalls`, fmi2OK); the message is only formatted when enabled.
     pub fn trace(&mut self, message: impl FnOnce() -> String) {
         if self.enabled(Status::OK) {

@@ -6,15 +6,20 @@
 //! - [`simulation`]: the allocation-free time stepper of one gearbox ([`Simulation`]);
 //! - [`energy`]: exact per-step energy accounting of the torque drive ([`Energies`]);
 //! - [`run`]: a whole run with recorded histories, statistics and contact-loss report;
+//! - [`sampling`]: the internal step against the mesh harmonics, sampling intervals against
+//!   the mesh frequency;
+//! - [`stats`]: statistics in constant memory, fed one sample at a time;
 //! - [`schedule`]: a run driven by input signals from a table, sampled and held per
 //!   communication step like a co-simulation master drives the FMU.
 
 pub mod energy;
 pub mod run;
+pub mod sampling;
 pub mod schedule;
 pub mod simulation;
+pub mod stats;
 
 pub use energy::Energies;
-pub use run::{run, RunOptions, RunResult, SignalStats};
+pub use run::{run, run_streamed, RunOptions, RunResult, SignalStats};
 pub use schedule::{run_scheduled, InputSchedule};
 pub use simulation::{Integrator, Outputs, Simulation, StepWindow};

@@ -2,6 +2,7 @@
 //! dynamic load factors and the contact-loss report.
 
 use super::simulation::{Outputs, Simulation};
+use super::stats::RunAccumulator;
 use crate::error::Result;
 use crate::gearbox::Gearbox;
 use serde::Serialize;
@@ -268,6 +269,39 @@ pub fn run(gb: &Gearbox, opt: &RunOptions, progress: Option<&dyn Fn(f64)>) -> Re
     summarise(gb, &sim, h, opt.duration_s, opt.discard_s)
 }
 
+/// Runs `gb` for `opt.duration_s` without keeping histories: the statistics are
+/// accumulated in constant memory and every sample after `opt.discard_s` (every
+/// `opt.record_every`-th internal step) is handed to `on_sample`, which may write it out.
+/// The statistics are those of [`run`] with the same options, bit for bit; the result's
+/// histories are empty. `progress(fraction)` is called about a hundred times.
+pub fn run_streamed(
+    gb: &Gearbox,
+    opt: &RunOptions,
+    on_sample: &mut dyn FnMut(&Outputs) -> Result<()>,
+    progress: Option<&dyn Fn(f64)>,
+) -> Result<RunResult> {
+    let mut sim = Simulation::new(gb)?;
+    let dt = sim.time_step();
+    let total = (opt.duration_s / dt).round() as u64;
+    let skip = (opt.discard_s / dt).round() as u64;
+    let every = opt.record_every.max(1) as u64;
+    let mut acc = RunAccumulator::new(gb);
+    let tick = (total / 100).max(1);
+    for k in 1..=total {
+        sim.step()?;
+        if k > skip && (k - skip) % every == 0 {
+            acc.push(sim.outputs());
+            on_sample(sim.outputs())?;
+        }
+        if let Some(p) = progress {
+            if k % tick == 0 {
+                p(k as f64 / total as f64);
+            }
+        }
+    }
+    acc.finish(gb, &sim, Histories::default(), opt.duration_s, opt.discard_s)
+}
+
 /// Statistics of the recorded histories `h` of the run `sim` of `gb`.
 pub(super) fn summarise(
     gb: &Gearbox,
@@ -276,70 +310,7 @@ pub(super) fn summarise(
     duration_s: f64,
     discard_s: f64,
 ) -> Result<RunResult> {
-    let dt = sim.time_step();
-    let statics = gb.statics()?;
-    let stages = (0..2)
-        .map(|i| {
-            let f = &h.mesh_force_n[i];
-            let stats = SignalStats::of(f);
-            let loss_n = f.iter().zip(&h.time_s).filter(|(x, _)| **x < 0.0).count()
-                + if gb.config.mesh.separation {
-                    f.iter().filter(|x| **x == 0.0).count()
-                } else {
-                    0
-                };
-            let first = f
-                .iter()
-                .zip(&h.time_s)
-                .find(|(x, _)| **x < 0.0 || (gb.config.mesh.separation && **x == 0.0));
-            StageResult {
-                name: gb.assembly.meshes[i].name.clone(),
-                mesh_force_n: stats,
-                static_force_n: statics.mesh_forces_n[i],
-                dynamic_load_factor: if statics.mesh_forces_n[i] == 0.0 {
-                    f64::NAN
-                } else {
-                    stats.max / statics.mesh_forces_n[i]
-                },
-                transmission_error_m: SignalStats::of(&h.transmission_error_m[i]),
-                contact_loss: ContactLoss {
-                    occurred: loss_n > 0,
-                    samples: loss_n,
-                    fraction: loss_n as f64 / f.len().max(1) as f64,
-                    first_time_s: first.map(|(_, t)| *t),
-                    min_force_n: stats.min.min(0.0),
-                },
-            }
-        })
-        .collect();
-    let bearings = gb
-        .assembly
-        .bearings
-        .iter()
-        .enumerate()
-        .map(|(b, bd)| {
-            let [fv, fw] = &h.bearing_force_n[b];
-            let radial: Vec<f64> = fv.iter().zip(fw).map(|(a, c)| a.hypot(*c)).collect();
-            BearingResult {
-                name: bd.name.clone(),
-                node: bd.node + 1,
-                force_n: [SignalStats::of(fv), SignalStats::of(fw)],
-                radial_force_n: SignalStats::of(&radial),
-                acceleration_m_s2: [
-                    SignalStats::of(&h.bearing_acceleration_m_s2[b][0]),
-                    SignalStats::of(&h.bearing_acceleration_m_s2[b][1]),
-                ],
-            }
-        })
-        .collect();
-    Ok(RunResult {
-        stages,
-        bearings,
-        steps: sim.steps(),
-        factorisations: sim.factorisations(),
-        time_step_s: dt,
-        duration_s,
-        discard_s,
-        histories: h,
-    })
+    let mut acc = RunAccumulator::new(gb);
+    acc.push_histories(&h);
+    acc.finish(gb, sim, h, duration_s, discard_s)
 }

@@ -27,6 +27,7 @@ pub use crate::dynamics::{Outputs, Simulation};
 use crate::error::Error;
 use crate::fmi::variables::Value;
 use crate::fmi::{CoSimModel, ModelError, Phase, Start, ValueRef, VarType, VariableSpec};
+use crate::dynamics::sampling::MeshHarmonics;
 use crate::gearbox::Gearbox;
 use table::{Bind, EnergyOutput, Input, Output, Var, VARS};
 
@@ -85,6 +86,10 @@ struct Run {
     last_good: Outputs,
     /// After a failed step: the outputs reported from then on (`last_good` at the failure).
     failed: Option<Outputs>,
+    /// Mesh harmonics of the gearbox (sampling warning at each step).
+    harmonics: MeshHarmonics,
+    /// The communication-step sampling warning was given (once per run).
+    warned_sampling: bool,
 }
 
 /// The gearbox FMU model.
@@ -93,6 +98,8 @@ pub struct GearboxFmu {
     values: Vec<Value>,
     resources: Option<PathBuf>,
     run: Option<Run>,
+    /// Warnings for the layer to log ([`CoSimModel::take_warnings`]).
+    warnings: Vec<String>,
 }
 
 fn start_value(spec: &VariableSpec) -> Value {
@@ -385,6 +392,10 @@ impl GearboxFmu {
         let config = build_config(&self.values, init, self.resources.as_deref())?;
         let gearbox =
             Gearbox::new(&config).map_err(|e| model_error(e, "gearbox not built", &self.values))?;
+        let harmonics = MeshHarmonics::of(&gearbox);
+        harmonics
+            .check_time_step(config.simulation.time_step_s, config.load.input_speed_rpm)
+            .map_err(|e| model_error(e, "time step", &self.values))?;
         let mut sim = Simulation::new(&gearbox)
             .map_err(|e| model_error(e, "simulation not built", &self.values))?;
         let accounting = VARS
@@ -401,6 +412,8 @@ impl GearboxFmu {
             sim,
             last_good,
             failed: None,
+            harmonics,
+            warned_sampling: false,
         };
         run.apply_inputs(&self.values);
         run.sim.check_state().map_err(|e| {
@@ -557,6 +570,7 @@ impl CoSimModel for GearboxFmu {
             values: VARS.iter().map(|v| start_value(&v.spec)).collect(),
             resources: resources.map(Path::to_path_buf),
             run: None,
+            warnings: Vec::new(),
         })
     }
 
@@ -638,6 +652,21 @@ impl CoSimModel for GearboxFmu {
             .as_mut()
             .ok_or_else(|| ModelError::new("no simulation (not initialised)"))?;
         run.apply_inputs(&self.values);
+        if !run.warned_sampling {
+            let speed = match run.config.simulation.drive {
+                Drive::Speed => input_value(&self.values, Input::Speed),
+                Drive::Torque => run.sim.outputs().shaft_speed_rad_s[0],
+            };
+            if let Some(w) = run.harmonics.aliasing_warning(
+                speed * 30.0 / std::f64::consts::PI,
+                h,
+                "the communication step",
+                "use stage1.meshForceStepMean / stage2.meshForceStepMean and stage1.meshForceStepMax / stage2.meshForceStepMax (mean and maximum over the internal steps of each communication step), or a shorter step",
+            ) {
+                self.warnings.push(w);
+                run.warned_sampling = true;
+            }
+        }
         let result = run.sim.advance(h).and_then(|()| run.sim.check_state());
         if let Err(e) = result {
             let message = format!("gearbox simulation failed at t = {} s: {e}", run.sim.time());
@@ -648,6 +677,10 @@ impl CoSimModel for GearboxFmu {
         }
         run.last_good = *run.sim.outputs();
         Ok(())
+    }
+
+    fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.warnings)
     }
 
     fn save_state(&self) -> Vec<u8> {

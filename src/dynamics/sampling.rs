@@ -1,0 +1,171 @@
+//! Time resolution rules of a run: the internal Newmark step against the mesh harmonics the
+//! model contains, and a recording or communication interval against the mesh frequency.
+//!
+//! - Internal step: at least [`MIN_STEPS_PER_MESH_PERIOD`] steps per period of the highest
+//!   mesh harmonic of the excitation at the run's highest input speed. The harmonics are the
+//!   transmission-error harmonics 1..n of each stage (the highest one with a non-zero
+//!   amplitude, at least the first): a step of 1e-5 s gives 333 steps per stage-1 mesh period
+//!   at 500 rpm and meets the rule up to 8333 rpm.
+//! - Sampling: a sampled history (communication points of the FMU, rows of a recorded
+//!   table) aliases the mesh force as soon as its interval exceeds half the period of the
+//!   highest mesh fundamental (the stage with the most mesh cycles per second); its mean and
+//!   maximum are then those of the samples, not of the signal.
+
+use crate::error::{Error, Result};
+use crate::gearbox::Gearbox;
+
+/// Fewest internal steps per period of the highest mesh harmonic (-).
+pub const MIN_STEPS_PER_MESH_PERIOD: f64 = 20.0;
+
+/// The mesh harmonics of a gearbox as rates per input revolution (so that a running FMU
+/// can ask at any input speed without the gearbox).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshHarmonics {
+    /// Mesh cycles per input revolution, per stage (-).
+    cycles_per_rev: [f64; 2],
+    /// Highest transmission-error harmonic with a non-zero amplitude per stage (>= 1).
+    orders: [usize; 2],
+}
+
+impl MeshHarmonics {
+    /// The harmonics of `gb`.
+    pub fn of(gb: &Gearbox) -> MeshHarmonics {
+        let order = |st: &crate::config::StageConfig| {
+            st.te_amplitudes_m
+                .iter()
+                .rposition(|a| *a != 0.0)
+                .map_or(1, |k| k + 1)
+        };
+        MeshHarmonics {
+            cycles_per_rev: gb.mesh_cycles_per_input_rev(),
+            orders: [order(&gb.config.mesh.stage1), order(&gb.config.mesh.stage2)],
+        }
+    }
+
+    /// Highest mesh harmonic of the excitation at input speed `rpm`: (frequency in Hz,
+    /// stage 1-based, harmonic order).
+    pub fn highest(&self, rpm: f64) -> (f64, usize, usize) {
+        let mut best = (0.0, 1, 1);
+        for i in 0..2 {
+            let f = self.orders[i] as f64 * self.cycles_per_rev[i] * rpm.abs() / 60.0;
+            if f > best.0 {
+                best = (f, i + 1, self.orders[i]);
+            }
+        }
+        best
+    }
+
+    /// Highest mesh fundamental at `rpm` (Hz) and its stage (1-based).
+    pub fn fundamental(&self, rpm: f64) -> (f64, usize) {
+        let f = self.cycles_per_rev.map(|c| c * rpm.abs() / 60.0);
+        if f[1] > f[0] {
+            (f[1], 2)
+        } else {
+            (f[0], 1)
+        }
+    }
+
+    /// Refuses an internal step `dt` (s) that gives fewer than
+    /// [`MIN_STEPS_PER_MESH_PERIOD`] steps per period of the highest mesh harmonic at the
+    /// run's highest input speed `max_rpm`; the error names `simulation.time_step_s`.
+    pub fn check_time_step(&self, dt: f64, max_rpm: f64) -> Result<()> {
+        let (f, stage, order) = self.highest(max_rpm);
+        if f <= 0.0 {
+            return Ok(());
+        }
+        let steps = 1.0 / (f * dt);
+        if steps < MIN_STEPS_PER_MESH_PERIOD {
+            let harmonic = if order == 1 {
+                format!("the stage-{stage} mesh frequency")
+            } else {
+                format!("mesh harmonic {order} of stage {stage}")
+            };
+            return Err(Error::invalid(
+                "simulation.time_step_s",
+                dt,
+                format!(
+                    "must give at least {MIN_STEPS_PER_MESH_PERIOD} steps per period of the highest mesh harmonic: {harmonic} is {f:.1} Hz at {max_rpm} rpm, {steps:.2} steps per period; use at most {:.3e} s",
+                    1.0 / (MIN_STEPS_PER_MESH_PERIOD * f)
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The sampling warning for an interval `interval_s` (s) at input speed `rpm`, or None
+    /// when the interval resolves the mesh frequency (at most half its period). `what`
+    /// names the interval ("communication step", "--hold"), `instead` what to use instead.
+    pub fn aliasing_warning(
+        &self,
+        rpm: f64,
+        interval_s: f64,
+        what: &str,
+        instead: &str,
+    ) -> Option<String> {
+        let (f, stage) = self.fundamental(rpm);
+        if f <= 0.0 || interval_s <= 0.5 / f {
+            return None;
+        }
+        Some(format!(
+            "{what} {interval_s} s is longer than half the stage-{stage} mesh period ({:.3e} s at {f:.1} Hz, {:.1} rpm): the samples alias the mesh force, so their mean and maximum are not the signal's; {instead}",
+            0.5 / f,
+            rpm.abs()
+        ))
+    }
+}
+
+/// [`MeshHarmonics::highest`] of `gb`.
+pub fn highest_mesh_harmonic(gb: &Gearbox, rpm: f64) -> (f64, usize, usize) {
+    MeshHarmonics::of(gb).highest(rpm)
+}
+
+/// [`MeshHarmonics::check_time_step`] of `gb` with its `simulation.time_step_s`.
+pub fn check_time_step(gb: &Gearbox, max_rpm: f64) -> Result<()> {
+    MeshHarmonics::of(gb).check_time_step(gb.config.simulation.time_step_s, max_rpm)
+}
+
+/// [`MeshHarmonics::aliasing_warning`] of `gb`.
+pub fn aliasing_warning(
+    gb: &Gearbox,
+    rpm: f64,
+    interval_s: f64,
+    what: &str,
+    instead: &str,
+) -> Option<String> {
+    MeshHarmonics::of(gb).aliasing_warning(rpm, interval_s, what, instead)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Config;
+
+    #[test]
+    fn default_step_meets_the_rule_up_to_8333_rpm() {
+        let gb = Gearbox::new(&Config::default()).unwrap();
+        let (f, stage, order) = highest_mesh_harmonic(&gb, 500.0);
+        assert!((f - 300.0).abs() < 1e-9 && stage == 1 && order == 1, "{f}");
+        check_time_step(&gb, 8000.0).unwrap();
+        let e = check_time_step(&gb, 9000.0).unwrap_err().to_string();
+        assert!(e.contains("simulation.time_step_s") && e.contains("5400.0 Hz"), "{e}");
+    }
+
+    #[test]
+    fn te_harmonics_raise_the_highest_harmonic() {
+        let mut c = Config::default();
+        c.mesh.stage2.te_amplitudes_m = vec![1e-6, 0.0, 1e-6, 0.0];
+        let gb = Gearbox::new(&c).unwrap();
+        let (f, stage, order) = highest_mesh_harmonic(&gb, 500.0);
+        // stage 2: 29 teeth at 500 * 36 / 90 rpm, third harmonic
+        assert_eq!((stage, order), (2, 3));
+        assert!((f - 3.0 * 29.0 * 200.0 / 60.0).abs() < 1e-9, "{f}");
+    }
+
+    #[test]
+    fn warning_only_beyond_half_the_mesh_period() {
+        let gb = Gearbox::new(&Config::default()).unwrap();
+        assert!(aliasing_warning(&gb, 500.0, 1.0e-3, "step", "x").is_none());
+        let w = aliasing_warning(&gb, 500.0, 2.0e-3, "step", "use y").unwrap();
+        assert!(w.contains("stage-1") && w.ends_with("use y"), "{w}");
+    }
+}

@@ -1,0 +1,240 @@
+//! Statistics of a run in constant memory: every recorded sample is fed once, nothing is
+//! kept, so a run of any duration needs the same memory. The recorded-history path
+//! ([`super::run::run`]) feeds its histories through the same accumulators, so both give
+//! bit-identical statistics.
+
+use super::run::{BearingResult, ContactLoss, Histories, RunResult, SignalStats, StageResult};
+use super::simulation::{Outputs, Simulation};
+use crate::error::Result;
+use crate::gearbox::Gearbox;
+
+/// Running max, min, sum and sum of squares of one signal (its unit).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Accumulator {
+    n: u64,
+    max: f64,
+    min: f64,
+    sum: f64,
+    sum_sq: f64,
+}
+
+impl Default for Accumulator {
+    fn default() -> Self {
+        Accumulator {
+            n: 0,
+            max: f64::MIN,
+            min: f64::MAX,
+            sum: 0.0,
+            sum_sq: 0.0,
+        }
+    }
+}
+
+impl Accumulator {
+    /// Adds one sample.
+    #[inline]
+    pub fn push(&mut self, x: f64) {
+        self.n += 1;
+        self.max = self.max.max(x);
+        self.min = self.min.min(x);
+        self.sum += x;
+        self.sum_sq += x * x;
+    }
+
+    /// Samples so far.
+    pub fn count(&self) -> u64 {
+        self.n
+    }
+
+    /// Max, min, mean and RMS of the samples so far (zeros when there are none).
+    pub fn stats(&self) -> SignalStats {
+        if self.n == 0 {
+            return SignalStats::default();
+        }
+        let n = self.n as f64;
+        SignalStats {
+            max: self.max,
+            min: self.min,
+            mean: self.sum / n,
+            rms: (self.sum_sq / n).sqrt(),
+        }
+    }
+}
+
+/// Everything the summary of a run needs, fed one recorded sample at a time.
+#[derive(Debug, Clone)]
+pub struct RunAccumulator {
+    separation: bool,
+    mesh_force_n: [Accumulator; 2],
+    transmission_error_m: [Accumulator; 2],
+    loss_samples: [u64; 2],
+    first_loss_s: [Option<f64>; 2],
+    bearing_force_n: [[Accumulator; 2]; 6],
+    radial_force_n: [Accumulator; 6],
+    bearing_acceleration_m_s2: [[Accumulator; 2]; 6],
+}
+
+impl RunAccumulator {
+    /// Empty statistics for a run of `gb` (its `mesh.separation` decides what counts as
+    /// contact loss).
+    pub fn new(gb: &Gearbox) -> RunAccumulator {
+        RunAccumulator {
+            separation: gb.config.mesh.separation,
+            mesh_force_n: Default::default(),
+            transmission_error_m: Default::default(),
+            loss_samples: [0; 2],
+            first_loss_s: [None; 2],
+            bearing_force_n: Default::default(),
+            radial_force_n: Default::default(),
+            bearing_acceleration_m_s2: Default::default(),
+        }
+    }
+
+    /// Adds one sample at time `t` (s): mesh force (N) and transmission error (m) per stage,
+    /// bearing force components (N) and node accelerations (m/s^2) per bearing.
+    #[inline]
+    pub fn push_values(
+        &mut self,
+        t: f64,
+        mesh_force_n: [f64; 2],
+        transmission_error_m: [f64; 2],
+        bearing_force_n: &[[f64; 2]; 6],
+        bearing_acceleration_m_s2: &[[f64; 2]; 6],
+    ) {
+        for i in 0..2 {
+            let f = mesh_force_n[i];
+            self.mesh_force_n[i].push(f);
+            self.transmission_error_m[i].push(transmission_error_m[i]);
+            if f < 0.0 || (self.separation && f == 0.0) {
+                self.loss_samples[i] += 1;
+                if self.first_loss_s[i].is_none() {
+                    self.first_loss_s[i] = Some(t);
+                }
+            }
+        }
+        for b in 0..6 {
+            let [v, w] = bearing_force_n[b];
+            self.bearing_force_n[b][0].push(v);
+            self.bearing_force_n[b][1].push(w);
+            self.radial_force_n[b].push(v.hypot(w));
+            self.bearing_acceleration_m_s2[b][0].push(bearing_acceleration_m_s2[b][0]);
+            self.bearing_acceleration_m_s2[b][1].push(bearing_acceleration_m_s2[b][1]);
+        }
+    }
+
+    /// Adds the outputs of one step.
+    #[inline]
+    pub fn push(&mut self, o: &Outputs) {
+        self.push_values(
+            o.time_s,
+            o.mesh_force_n,
+            o.transmission_error_m,
+            &o.bearing_force_n,
+            &o.bearing_acceleration_m_s2,
+        );
+    }
+
+    /// Adds every sample of recorded histories.
+    pub fn push_histories(&mut self, h: &Histories) {
+        let nb = h.bearing_force_n.len().min(6);
+        for k in 0..h.time_s.len() {
+            let mut bf = [[0.0; 2]; 6];
+            let mut ba = [[0.0; 2]; 6];
+            for b in 0..nb {
+                bf[b] = [h.bearing_force_n[b][0][k], h.bearing_force_n[b][1][k]];
+                ba[b] = [
+                    h.bearing_acceleration_m_s2[b][0][k],
+                    h.bearing_acceleration_m_s2[b][1][k],
+                ];
+            }
+            self.push_values(
+                h.time_s[k],
+                [h.mesh_force_n[0][k], h.mesh_force_n[1][k]],
+                [h.transmission_error_m[0][k], h.transmission_error_m[1][k]],
+                &bf,
+                &ba,
+            );
+        }
+    }
+
+    /// The run's result: statistics per stage and bearing, the step counts of `sim`, and
+    /// `histories` (empty for a streamed run).
+    pub fn finish(
+        &self,
+        gb: &Gearbox,
+        sim: &Simulation,
+        histories: Histories,
+        duration_s: f64,
+        discard_s: f64,
+    ) -> Result<RunResult> {
+        let statics = gb.statics()?;
+        let stages = (0..2)
+            .map(|i| {
+                let stats = self.mesh_force_n[i].stats();
+                let n = self.mesh_force_n[i].count();
+                let loss_n = self.loss_samples[i] as usize;
+                StageResult {
+                    name: gb.assembly.meshes[i].name.clone(),
+                    mesh_force_n: stats,
+                    static_force_n: statics.mesh_forces_n[i],
+                    dynamic_load_factor: if statics.mesh_forces_n[i] == 0.0 {
+                        f64::NAN
+                    } else {
+                        stats.max / statics.mesh_forces_n[i]
+                    },
+                    transmission_error_m: self.transmission_error_m[i].stats(),
+                    contact_loss: ContactLoss {
+                        occurred: loss_n > 0,
+                        samples: loss_n,
+                        fraction: loss_n as f64 / n.max(1) as f64,
+                        first_time_s: self.first_loss_s[i],
+                        min_force_n: stats.min.min(0.0),
+                    },
+                }
+            })
+            .collect();
+        let bearings = gb
+            .assembly
+            .bearings
+            .iter()
+            .enumerate()
+            .map(|(b, bd)| BearingResult {
+                name: bd.name.clone(),
+                node: bd.node + 1,
+                force_n: [
+                    self.bearing_force_n[b][0].stats(),
+                    self.bearing_force_n[b][1].stats(),
+                ],
+                radial_force_n: self.radial_force_n[b].stats(),
+                acceleration_m_s2: [
+                    self.bearing_acceleration_m_s2[b][0].stats(),
+                    self.bearing_acceleration_m_s2[b][1].stats(),
+                ],
+            })
+            .collect();
+        Ok(RunResult {
+            stages,
+            bearings,
+            steps: sim.steps(),
+            factorisations: sim.factorisations(),
+            time_step_s: sim.time_step(),
+            duration_s,
+            discard_s,
+            histories,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn accumulator_equals_the_batch_statistics() {
+        let x: Vec<f64> = (0..1000).map(|k| (k as f64 * 0.37).sin() * 3.0 + 1.0).collect();
+        let mut a = Accumulator::default();
+        x.iter().for_each(|v| a.push(*v));
+        assert_eq!(a.stats(), SignalStats::of(&x));
+        assert_eq!(Accumulator::default().stats(), SignalStats::default());
+    }
+}
