@@ -10,6 +10,8 @@ use std::process::ExitCode;
 
 #[path = "gearbox/bench.rs"]
 mod bench;
+#[path = "gearbox/simulate.rs"]
+mod simulate;
 
 #[derive(Parser)]
 #[command(
@@ -40,16 +42,16 @@ struct ModelArgs {
 #[derive(Args, Clone)]
 struct RunArgs {
     /// Input speed (rpm); overrides load.input_speed_rpm.
-    #[arg(long, value_name = "RPM")]
+    #[arg(long, value_name = "RPM", allow_negative_numbers = true)]
     speed_rpm: Option<f64>,
     /// Output torque (N m); overrides load.output_torque_n_m.
-    #[arg(long, value_name = "N_M")]
+    #[arg(long, value_name = "N_M", allow_negative_numbers = true)]
     output_torque: Option<f64>,
     /// Simulated duration (s); overrides simulation.duration_s.
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
     duration: Option<f64>,
     /// Discarded transient (s); overrides simulation.discard_s.
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
     discard: Option<f64>,
 }
 
@@ -84,7 +86,7 @@ struct SweepArgs {
     #[arg(long, default_value_t = 50.0)]
     step: f64,
     /// Output torque (N m); overrides load.output_torque_n_m.
-    #[arg(long, value_name = "N_M")]
+    #[arg(long, value_name = "N_M", allow_negative_numbers = true)]
     output_torque: Option<f64>,
     /// Recorded stage-2 mesh cycles per speed.
     #[arg(long, default_value_t = 50.0)]
@@ -173,8 +175,16 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         inputs: Option<PathBuf>,
         /// Communication step (s) of --inputs: inputs sampled and outputs recorded at k hold.
-        #[arg(long, value_name = "S", default_value_t = 1e-3, requires = "inputs")]
+        #[arg(long, value_name = "S", default_value_t = 1e-3, requires = "inputs", allow_negative_numbers = true)]
         hold: f64,
+        /// Interval of the --csv rows (s), a whole multiple of simulation.time_step_s
+        /// [default: every internal step].
+        #[arg(long, value_name = "S", allow_negative_numbers = true)]
+        output_interval: Option<f64>,
+        /// The paper's system: output end held in torsion, input torque applied (the default
+        /// is the FMU's: input end held at the prescribed speed, load torque at the output).
+        #[arg(long)]
+        paper: bool,
     },
     /// Windowed amplitude spectrum of one output, largest peaks named (k f_m, f_b, sidebands).
     Spectrum {
@@ -304,6 +314,23 @@ enum Command {
     },
 }
 
+/// True when `key` is written in the `--config` file or a `--set` (under its configuration
+/// key or its FMU name).
+fn written(args: &ModelArgs, key: &str) -> bool {
+    let in_sets = args.sets.iter().any(|s| {
+        s.split_once('=').is_some_and(|(k, _)| {
+            let k = k.trim();
+            k == key || gearbox::config::names::config_key_of(k).is_some_and(|c| c == key)
+        })
+    });
+    let in_file = args.config.as_ref().is_some_and(|p| {
+        std::fs::read_to_string(p)
+            .ok()
+            .is_some_and(|t| gearbox::config::overrides::line_of(&t, key).is_some())
+    });
+    in_sets || in_file
+}
+
 fn load(args: &ModelArgs) -> Result<Config> {
     let base = match &args.config {
         Some(p) => Config::load(p)?,
@@ -360,50 +387,24 @@ fn run(cli: Cli) -> Result<()> {
             plot,
             inputs,
             hold,
+            output_interval,
+            paper,
         } => {
-            let mut cfg = run.apply(load(&model)?);
-            let schedule = match &inputs {
-                Some(p) => {
-                    let s = gearbox::dynamics::InputSchedule::load(p)?;
-                    s.apply_initial(&mut cfg);
-                    Some(s)
-                }
-                None => None,
-            };
-            let g = Gearbox::new(&cfg)?;
-            let bar = report::progress_bar(!model.json, "simulate");
-            let tick = |f: f64| bar.set_position((f * 100.0) as u64);
-            let r = match &schedule {
-                Some(s) => gearbox::dynamics::run_scheduled(
-                    &g,
-                    s,
+            let cfg = run.apply(load(&model)?);
+            let boundary_written = written(&model, "boundary.torsion");
+            simulate::simulate(
+                cfg,
+                simulate::SimulateArgs {
+                    json: model.json,
+                    csv,
+                    plot,
+                    inputs,
                     hold,
-                    cfg.simulation.duration_s,
-                    Some(&tick),
-                )?,
-                None => gearbox::dynamics::run(
-                    &g,
-                    &gearbox::dynamics::RunOptions::from_config(&g),
-                    Some(&tick),
-                )?,
-            };
-            bar.finish_and_clear();
-            if let Some(p) = csv {
-                let names: Vec<String> =
-                    g.assembly.bearings.iter().map(|b| b.name.clone()).collect();
-                report::write_atomic(&p, &r.histories.to_csv(&names, 1))?;
-            }
-            if let Some(dir) = plot {
-                report::simulation_plots(&g, &r, &dir)?;
-            }
-            if model.json {
-                println!(
-                    "{}",
-                    serde_json::to_string_pretty(&r).expect("serialisable")
-                );
-            } else {
-                print!("{}", report::simulation_table(&g, &r));
-            }
+                    output_interval,
+                    paper,
+                    boundary_written,
+                },
+            )?;
         }
         Command::Spectrum {
             model,
@@ -638,6 +639,24 @@ fn locate(e: Error) -> Error {
     });
     let rule = match line {
         Some((f, n)) => format!("{rule} ({f} line {n})"),
+        None => rule,
+    };
+    // a key that a run option sets: name the option when it was given
+    let flag = [
+        ("load.input_speed_rpm", "--speed-rpm"),
+        ("load.output_torque_n_m", "--output-torque"),
+        ("simulation.duration_s", "--duration"),
+        ("simulation.discard_s", "--discard"),
+    ]
+    .iter()
+    .find(|(k, _)| *k == key)
+    .map(|(_, f)| *f)
+    .filter(|f| {
+        args.iter()
+            .any(|a| a == f || a.starts_with(&format!("{f}=")))
+    });
+    let rule = match flag {
+        Some(f) => format!("{rule} (set by {f})"),
         None => rule,
     };
     Error::InvalidParameter { key, value, rule }

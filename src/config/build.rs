@@ -509,6 +509,19 @@ impl Config {
             ));
         }
         non_negative("load.input_speed_rpm", self.load.input_speed_rpm)?;
+        let sim = &self.simulation;
+        positive("simulation.duration_s", sim.duration_s)?;
+        non_negative("simulation.discard_s", sim.discard_s)?;
+        if sim.discard_s >= sim.duration_s {
+            return Err(Error::invalid(
+                "simulation.discard_s",
+                sim.discard_s,
+                format!(
+                    "must be < simulation.duration_s = {} s (the statistics are over the time after the discarded transient)",
+                    sim.duration_s
+                ),
+            ));
+        }
         Ok(())
     }
 

@@ -2,11 +2,13 @@
 //! the paper's system (Tables 1-3, MODEL.md), validated when the system is built.
 //!
 //! - [`docs`]: one documentation line (with unit) per key, and the commented default file;
+//! - [`names`]: the FMU variable names accepted as keys, and "did you mean";
 //! - [`overrides`]: loading a file and `--set key=value` overrides with clear errors;
 //! - [`build`]: validation with key names, and the [`crate::model::System`] it describes.
 
 pub mod build;
 pub mod docs;
+pub mod names;
 pub mod overrides;
 
 use crate::model::Formulation;

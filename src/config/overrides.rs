@@ -45,19 +45,85 @@ pub fn line_of(text: &str, key: &str) -> Option<usize> {
     None
 }
 
-/// Puts `new` at `key` of `base`, checking that the key exists and the type matches.
+fn exists(base: &Value, key: &str) -> bool {
+    let mut slot = base;
+    for part in key.split('.') {
+        match slot {
+            Value::Table(t) => match t.get(part) {
+                Some(v) => slot = v,
+                None => return false,
+            },
+            _ => return false,
+        }
+    }
+    true
+}
+
+/// Puts `new` at `key` of `base`, checking that the key exists and the type matches. A key
+/// that is an FMU variable name ([`super::names`]) writes the configuration key it stands
+/// for; an unknown key gets the nearest known name.
 fn assign(base: &mut Value, key: &str, new: Value, line: Option<usize>) -> Result<()> {
     let at = |msg: String| match line {
         Some(l) => Error::Config(format!("line {l}: {msg}")),
         None => Error::Config(msg),
     };
+    if !exists(base, key) {
+        use super::names::{resolve, unknown_key_message, Alias};
+        return match resolve(key) {
+            Some(Alias::Key(k)) => assign(base, k, new, line),
+            Some(Alias::InputSpeedRadS) => {
+                let w = match new {
+                    Value::Float(x) => x,
+                    Value::Integer(i) => i as f64,
+                    other => {
+                        return Err(at(format!(
+                            "{key} = {other}: expected a number (rad/s), got {}",
+                            type_name(&other)
+                        )))
+                    }
+                };
+                assign(
+                    base,
+                    "load.input_speed_rpm",
+                    Value::Float(w * 30.0 / std::f64::consts::PI),
+                    line,
+                )
+            }
+            Some(Alias::Element(k, i)) => {
+                let Some(Value::Array(mut items)) = get(base, k).cloned() else {
+                    return Err(at(format!("{key}: {k} is not an array")));
+                };
+                let filler = match items.first() {
+                    Some(Value::Float(_)) | None => Value::Float(0.0),
+                    Some(other) => other.clone(),
+                };
+                if items.len() <= i {
+                    items.resize(i + 1, filler);
+                }
+                let new = match (&items[i], new) {
+                    (Value::Float(_), Value::Integer(n)) => Value::Float(n as f64),
+                    (_, v) => v,
+                };
+                if std::mem::discriminant(&items[i]) != std::mem::discriminant(&new) {
+                    return Err(at(format!(
+                        "{key} = {new}: expected {}, got {}",
+                        type_name(&items[i]),
+                        type_name(&new)
+                    )));
+                }
+                items[i] = new;
+                assign(base, k, Value::Array(items), line)
+            }
+            None => Err(at(unknown_key_message(key))),
+        };
+    }
     let mut slot = &mut *base;
     for part in key.split('.') {
         slot = match slot {
             Value::Table(t) => t
                 .get_mut(part)
-                .ok_or_else(|| at(format!("unknown key {key}")))?,
-            _ => return Err(at(format!("unknown key {key}"))),
+                .ok_or_else(|| at(super::names::unknown_key_message(key)))?,
+            _ => return Err(at(super::names::unknown_key_message(key))),
         };
     }
     let new = match (&*slot, new) {
@@ -77,6 +143,14 @@ fn assign(base: &mut Value, key: &str, new: Value, line: Option<usize>) -> Resul
     }
     *slot = new;
     Ok(())
+}
+
+fn get<'a>(base: &'a Value, key: &str) -> Option<&'a Value> {
+    let mut slot = base;
+    for part in key.split('.') {
+        slot = slot.as_table()?.get(part)?;
+    }
+    Some(slot)
 }
 
 fn merge(base: &mut Value, prefix: &str, file: &toml::Table, text: &str) -> Result<()> {

@@ -169,6 +169,13 @@ impl InputSchedule {
         })
     }
 
+    /// Largest absolute value of `input` over the table (its unit), or None without such a
+    /// column (linear interpolation never exceeds the samples).
+    pub fn max_abs(&self, input: Input) -> Option<f64> {
+        let (_, y) = self.columns.iter().find(|(i, _)| *i == input)?;
+        Some(y.iter().fold(0.0_f64, |m, v| m.max(v.abs())))
+    }
+
     /// Writes the values at t = 0 onto the configuration (`load.input_speed_rpm`,
     /// `load.output_torque_n_m`), so that the static start matches the first inputs.
     pub fn apply_initial(&self, c: &mut Config) {
