@@ -3,8 +3,8 @@
 //! - [`CsvStream`]: the CSV table written row by row as the run goes, one row every
 //!   `every`-th recorded step, into a temporary file renamed over the target at the end (a
 //!   failed run leaves no half-written file);
-//! - [`PlotBuffer`]: the latest [`PlotBuffer::CAPACITY`] samples of time, mesh forces and
-//!   input speed (a ring), from which the plots and spectra of a run of any length are
+//! - [`PlotBuffer`]: the latest [`PlotBuffer::CAPACITY`] samples of time and mesh forces
+//!   (a ring), from which the plots and spectra of a run of any length are
 //!   drawn: the spectrum of a longer run is that of its last `CAPACITY` samples.
 
 use crate::dynamics::run::Histories;
@@ -139,11 +139,10 @@ fn io(path: &Path, e: std::io::Error) -> Error {
     }
 }
 
-/// The latest samples of time (s), mesh forces (N) and input speed (rad/s), in a ring.
+/// The latest samples of time (s) and mesh forces (N), in a ring.
 pub struct PlotBuffer {
     time_s: Vec<f64>,
     mesh_force_n: [Vec<f64>; 2],
-    input_speed_rad_s: Vec<f64>,
     next: usize,
     full: bool,
 }
@@ -158,7 +157,6 @@ impl PlotBuffer {
         PlotBuffer {
             time_s: v(),
             mesh_force_n: [v(), v()],
-            input_speed_rad_s: v(),
             next: 0,
             full: false,
         }
@@ -171,7 +169,6 @@ impl PlotBuffer {
         self.time_s[i] = o.time_s;
         self.mesh_force_n[0][i] = o.mesh_force_n[0];
         self.mesh_force_n[1][i] = o.mesh_force_n[1];
-        self.input_speed_rad_s[i] = o.shaft_speed_rad_s[0];
         self.next = (i + 1) % Self::CAPACITY;
         self.full |= self.next == 0;
     }
@@ -181,8 +178,8 @@ impl PlotBuffer {
         self.full
     }
 
-    /// The kept samples in time order as histories (time, mesh forces and input speed; the
-    /// other signals empty).
+    /// The kept samples in time order as histories (time and mesh forces; the other
+    /// signals empty).
     pub fn histories(&self) -> Histories {
         let order = |x: &[f64]| -> Vec<f64> {
             if self.full {
@@ -194,7 +191,6 @@ impl PlotBuffer {
         Histories {
             time_s: order(&self.time_s),
             mesh_force_n: [order(&self.mesh_force_n[0]), order(&self.mesh_force_n[1])],
-            shaft_speed_rad_s: [order(&self.input_speed_rad_s), Vec::new(), Vec::new()],
             ..Default::default()
         }
     }

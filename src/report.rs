@@ -454,26 +454,26 @@ pub fn simulation_table(g: &Gearbox, r: &crate::dynamics::RunResult) -> String {
     s
 }
 
-/// SVG plots of a run: mesh force histories and spectra.
+/// SVG plots of a run at the configured input speed: mesh force histories and spectra.
 pub fn simulation_plots(g: &Gearbox, r: &crate::dynamics::RunResult, dir: &Path) -> Result<()> {
+    let rpm = g.config.load.input_speed_rpm;
+    simulation_plots_over(g, r, dir, [rpm, rpm])
+}
+
+/// SVG plots of a run whose prescribed input speed spans `rpm_range` (rpm): a run whose
+/// speed varies gets no mesh-harmonic markers, only its speed range in the titles.
+pub fn simulation_plots_over(
+    g: &Gearbox,
+    r: &crate::dynamics::RunResult,
+    dir: &Path,
+    rpm_range: [f64; 2],
+) -> Result<()> {
     use crate::plot::{Chart, Marker};
     use crate::solve::spectrum;
     let h = &r.histories;
-    // the input speed over the plotted samples (rpm): a speed-varying run (a schedule, the
-    // torque drive) gets no mesh-harmonic markers, only its speed range in the title
-    let w_rpm: Vec<f64> = h.shaft_speed_rad_s[0]
-        .iter()
-        .map(|w| w * 30.0 / std::f64::consts::PI)
-        .collect();
-    let (lo, hi) = w_rpm
-        .iter()
-        .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
-    let varies = !w_rpm.is_empty() && hi - lo > 1e-3 * hi.abs().max(1.0);
-    let rpm = if w_rpm.is_empty() {
-        g.config.load.input_speed_rpm
-    } else {
-        w_rpm.iter().sum::<f64>() / w_rpm.len() as f64
-    };
+    let [lo, hi] = rpm_range;
+    let varies = hi - lo > 1e-6 * hi.abs().max(1.0);
+    let rpm = hi;
     let speed = if varies {
         format!("input speed varies {lo:.0}-{hi:.0} rpm")
     } else {

@@ -160,7 +160,7 @@ fn simulate_writes_csv_and_plots() {
     assert!(text.starts_with("time_s,stage1_mesh_force_n,stage2_mesh_force_n"));
     assert_eq!(text.lines().count(), 1 + 4000);
     let svg = std::fs::read_to_string(dir.join("stage1_mesh_force_spectrum.svg")).unwrap();
-    assert!(svg.starts_with("<svg") && svg.contains("f_m1"));
+    assert!(svg.starts_with("<svg") && svg.contains("f_m1") && svg.contains("spectrum, 500.0 rpm"));
     std::fs::remove_dir_all(dir).unwrap();
 }
 
@@ -377,4 +377,189 @@ fn zero_load_torque_runs_with_a_zero_static_solution() {
     let (code, _, err) = gearbox(&["static", "--set", "boundary.torsion=both_held"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("both_held"), "{err}");
+}
+
+/// One line on stderr, exit code 2, nothing on stdout.
+fn refused(args: &[&str]) -> String {
+    let (code, out, err) = gearbox(args);
+    assert_eq!(code, 2, "{args:?}: {err}");
+    assert!(out.is_empty(), "{args:?}: {out}");
+    assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    err
+}
+
+#[test]
+fn a_discard_beyond_the_duration_is_refused() {
+    let err = refused(&["simulate", "--duration", "0.1", "--discard", "0.2"]);
+    assert!(
+        err.contains("simulation.discard_s = 0.2: must be < simulation.duration_s = 0.1 s")
+            && err.contains("--discard"),
+        "{err}"
+    );
+    let err = refused(&["simulate", "--duration", "0"]);
+    assert!(err.contains("simulation.duration_s = 0"), "{err}");
+}
+
+#[test]
+fn a_time_step_that_does_not_resolve_the_mesh_is_refused() {
+    let err = refused(&["simulate", "--set", "simulation.time_step_s=1e-2"]);
+    assert!(
+        err.contains("simulation.time_step_s = 0.01")
+            && err.contains("at least 20 steps per period")
+            && err.contains("300.0 Hz at 500 rpm"),
+        "{err}"
+    );
+    // the rule follows the speed: 1e-4 s resolves 500 rpm (33 steps) but not 2000 rpm
+    let err = refused(&[
+        "simulate", "--set", "simulation.time_step_s=1e-4", "--speed-rpm", "2000",
+    ]);
+    assert!(err.contains("1200.0 Hz at 2000 rpm"), "{err}");
+}
+
+#[test]
+fn negative_numbers_reach_the_parameter_rules() {
+    for args in [
+        &["simulate", "--speed-rpm", "-5"][..],
+        &["simulate", "--speed-rpm=-5"][..],
+    ] {
+        let err = refused(args);
+        assert!(
+            err.contains("load.input_speed_rpm = -5: must be finite and >= 0")
+                && err.contains("--speed-rpm"),
+            "{err}"
+        );
+    }
+    let err = refused(&["simulate", "--duration", "-1"]);
+    assert!(err.contains("simulation.duration_s = -1"), "{err}");
+}
+
+#[test]
+fn fmu_names_are_keys_and_misspelt_keys_get_the_nearest() {
+    let (code, out, err) = gearbox(&["config", "--set", "stage1.mesh.stiffness=3e8"]);
+    assert_eq!(code, 0, "{err}");
+    let stage1 = out.split("[mesh.stage1]").nth(1).unwrap();
+    assert!(
+        stage1.contains("stiffness_n_per_m = 300000000.0"),
+        "{}",
+        &stage1[..300.min(stage1.len())]
+    );
+    let (code, out, _) = gearbox(&["config", "--set", "stage2.te.amplitude[2]=1e-6"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("te_amplitudes_m = [0.000002, 0.000001]"), "{out}");
+    let err = refused(&["simulate", "--set", "mesh.stage1.stifness_n_per_m=3e8"]);
+    assert!(
+        err.contains("unknown key mesh.stage1.stifness_n_per_m (did you mean mesh.stage1.stiffness_n_per_m?)"),
+        "{err}"
+    );
+    let err = refused(&["static", "--set", "stage1.mesh.stifness=3e8"]);
+    assert!(err.contains("did you mean stage1.mesh.stiffness?"), "{err}");
+    // the same in a configuration file, with its line
+    let dir = std::env::temp_dir().join(format!("gearbox-names-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cfg = dir.join("c.toml");
+    std::fs::write(&cfg, "[mesh.stage1]\nstiffness_n_per_m = 2.4e8\nstifness_ratio = 1.8\n").unwrap();
+    let err = refused(&["static", "--config", cfg.to_str().unwrap()]);
+    assert!(
+        err.contains("line 3") && err.contains("did you mean mesh.stage1.stiffness_ratio?"),
+        "{err}"
+    );
+    // FMU names in a file
+    std::fs::write(&cfg, "[stage1.mesh]\nstiffness = 3e8\n").unwrap();
+    let (code, out, err) = gearbox(&["static", "--json", "--config", cfg.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let (code, ref_out, _) = gearbox(&[
+        "static", "--json", "--set", "mesh.stage1.stiffness_n_per_m=3e8",
+    ]);
+    assert_eq!(code, 0);
+    assert_eq!(out, ref_out);
+    std::fs::remove_dir_all(dir).unwrap();
+    // the mapping itself
+    let (code, out, _) = gearbox(&["config", "--names"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("| `stage1.mesh.stiffness` | `mesh.stage1.stiffness_n_per_m` | N/m |"), "{out}");
+}
+
+#[test]
+fn simulate_says_which_system_first_and_keeps_the_paper_one_flag_away() {
+    let (code, out, err) = gearbox(&["simulate", "--duration", "0.03", "--discard", "0.01"]);
+    assert_eq!(code, 0, "{err}");
+    let first = out.lines().next().unwrap();
+    assert!(
+        first.starts_with("# system: speed drive at 500 rpm; input end held at the prescribed speed")
+            && first.contains("linear contact")
+            && first.contains("mesh stiffness rectangular / rectangular"),
+        "{first}"
+    );
+    let (code, out, _) = gearbox(&["simulate", "--paper", "--duration", "0.03", "--discard", "0.01"]);
+    assert_eq!(code, 0);
+    assert!(out.lines().next().unwrap().contains("output end held in torsion"));
+    // a boundary written by the user is kept
+    let (code, out, _) = gearbox(&[
+        "simulate", "--set", "boundary.torsion=output_held", "--duration", "0.03", "--discard", "0.01", "--json",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["system"]["boundary"], "output_held");
+}
+
+#[test]
+fn csv_is_streamed_at_the_output_interval() {
+    let dir = std::env::temp_dir().join(format!("gearbox-interval-{}", std::process::id()));
+    let csv = dir.join("h.csv");
+    let (code, out, err) = gearbox(&[
+        "simulate", "--duration", "0.05", "--discard", "0.01", "--output-interval", "1e-4",
+        "--csv", csv.to_str().unwrap(), "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.is_empty(), "1e-4 s resolves 300 Hz: {err}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    assert_eq!(rows.len(), 400, "0.04 s every 1e-4 s");
+    let t0: f64 = rows[0].split(',').next().unwrap().parse().unwrap();
+    let t1: f64 = rows[1].split(',').next().unwrap().parse().unwrap();
+    assert!((t1 - t0 - 1e-4).abs() < 1e-9, "{t0} {t1}");
+    // the statistics stay those of every internal step
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let (code, out_all, _) = gearbox(&["simulate", "--duration", "0.05", "--discard", "0.01", "--json"]);
+    assert_eq!(code, 0);
+    let w: serde_json::Value = serde_json::from_str(&out_all).unwrap();
+    assert_eq!(v["stages"], w["stages"]);
+    // an interval that aliases the mesh force is warned about, one that is no multiple refused
+    let (code, _, err) = gearbox(&[
+        "simulate", "--duration", "0.05", "--discard", "0.01", "--output-interval", "2e-3",
+        "--csv", csv.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0);
+    assert!(err.contains("warning: --output-interval 0.002 s is longer than half the stage-1 mesh period"), "{err}");
+    let err = refused(&[
+        "simulate", "--duration", "0.05", "--discard", "0.01", "--output-interval", "1.5e-5",
+        "--csv", csv.to_str().unwrap(),
+    ]);
+    assert!(err.contains("--output-interval = 0.000015: must be a whole multiple"), "{err}");
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn speed_varying_runs_warn_about_the_hold_and_say_that_the_speed_varies() {
+    let dir = std::env::temp_dir().join(format!("gearbox-ramp-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let inputs = dir.join("ramp.csv");
+    // 500 -> 1000 rpm in 0.1 s
+    std::fs::write(
+        &inputs,
+        "time,input.speed,output.loadTorque\n0,52.35987755982988,100\n0.1,104.71975511965977,100\n",
+    )
+    .unwrap();
+    let (code, _, err) = gearbox(&[
+        "simulate", "--inputs", inputs.to_str().unwrap(), "--hold", "1e-3", "--duration", "0.1",
+        "--plot", dir.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    // at 1000 rpm f_m1 = 600 Hz: 1 ms > 0.83 ms
+    assert!(err.contains("warning: --hold 0.001 s is longer than half the stage-1 mesh period"), "{err}");
+    let svg = std::fs::read_to_string(dir.join("stage1_mesh_force_spectrum.svg")).unwrap();
+    assert!(svg.contains("input speed varies 500-"), "title");
+    assert!(!svg.contains("f_m1"), "no harmonics of one speed marked");
+    std::fs::remove_dir_all(dir).unwrap();
 }

@@ -138,6 +138,10 @@ enum Command {
     Config {
         #[command(flatten)]
         model: ModelArgs,
+        /// Print the FMU variable names accepted as keys, with the configuration key each one
+        /// writes (Markdown table).
+        #[arg(long)]
+        names: bool,
     },
     /// Static deflection, mesh forces, bearing reactions and force balance under the operating load.
     Static {
@@ -285,7 +289,7 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },
-    /// Performance suite (issue 5): Newmark steps/s, real-time factor, modal/static wall
+    /// Performance suite: Newmark steps/s, the whole simulate run beside the kernel, real-time factor, modal/static wall
     /// time, element scaling, the 951-speed sweep, modal-reduction error; medians of repeats.
     Bench {
         /// Print a JSON document instead of tables.
@@ -300,6 +304,9 @@ enum Command {
         /// Skip the 951-speed sweep.
         #[arg(long)]
         no_sweep: bool,
+        /// Durations (s) of the two `simulate` runs whose peak resident memory is measured.
+        #[arg(long, num_args = 2, value_names = ["S1", "S2"], default_values_t = [2.0, 20.0])]
+        memory_durations: Vec<f64>,
     },
     /// Static transmission error over one mesh cycle of each stage.
     Ste {
@@ -341,10 +348,14 @@ fn load(args: &ModelArgs) -> Result<Config> {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Config { model } => {
+        Command::Config { model, names } => {
             let cfg = load(&model)?;
             cfg.validate()?;
-            print!("{}", cfg.to_documented_toml());
+            if names {
+                print!("{}", gearbox::config::names::mapping_markdown());
+            } else {
+                print!("{}", cfg.to_documented_toml());
+            }
         }
         Command::Static { model } => {
             let g = Gearbox::new(&load(&model)?)?;
@@ -567,12 +578,14 @@ fn run(cli: Cli) -> Result<()> {
             repeats,
             steps,
             no_sweep,
+            memory_durations,
         } => {
             let command = std::env::args().collect::<Vec<_>>().join(" ");
             let opts = bench::BenchOptions {
                 repeats: repeats.max(1),
                 steps: steps.max(100),
                 sweep: !no_sweep,
+                memory_durations_s: [memory_durations[0], memory_durations[1]],
             };
             let r = bench::run(opts, command)?;
             if json {

@@ -112,7 +112,22 @@ fn assign(base: &mut Value, key: &str, new: Value, line: Option<usize>) -> Resul
                     )));
                 }
                 items[i] = new;
-                assign(base, k, Value::Array(items), line)
+                let len = items.len();
+                assign(base, k, Value::Array(items), line)?;
+                // a transmission-error harmonic needs its amplitude and its phase
+                let sibling = k
+                    .strip_suffix(".te_amplitudes_m")
+                    .map(|s| format!("{s}.te_phases_deg"))
+                    .or_else(|| k.strip_suffix(".te_phases_deg").map(|s| format!("{s}.te_amplitudes_m")));
+                if let Some(sib) = sibling {
+                    if let Some(Value::Array(mut other)) = get(base, &sib).cloned() {
+                        if other.len() < len {
+                            other.resize(len, Value::Float(0.0));
+                            assign(base, &sib, Value::Array(other), line)?;
+                        }
+                    }
+                }
+                Ok(())
             }
             None => Err(at(unknown_key_message(key))),
         };

@@ -169,11 +169,11 @@ impl InputSchedule {
         })
     }
 
-    /// Largest absolute value of `input` over the table (its unit), or None without such a
-    /// column (linear interpolation never exceeds the samples).
-    pub fn max_abs(&self, input: Input) -> Option<f64> {
+    /// Smallest and largest value of `input` over the table (its unit), or None without
+    /// such a column (linear interpolation never leaves the samples' range).
+    pub fn range(&self, input: Input) -> Option<[f64; 2]> {
         let (_, y) = self.columns.iter().find(|(i, _)| *i == input)?;
-        Some(y.iter().fold(0.0_f64, |m, v| m.max(v.abs())))
+        Some(y.iter().fold([f64::MAX, f64::MIN], |[a, b], v| [a.min(*v), b.max(*v)]))
     }
 
     /// Writes the values at t = 0 onto the configuration (`load.input_speed_rpm`,

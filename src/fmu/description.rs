@@ -72,12 +72,18 @@ pub fn used_units() -> Vec<&'static UnitDef> {
 }
 
 /// One-paragraph description of the model.
-pub const MODEL_SUMMARY: &str = "Finite-element dynamic model of the two-stage spur gear \
+pub const MODEL_SUMMARY: &str = "System at the start values: speed drive with the input end \
+held at the prescribed input.speed (an ideal speed source), output.loadTorque at the output, \
+linear mesh contact (mesh.separation false), rectangular mesh stiffness in both stages, paper \
+shaft element (95 DOF): the system of 'gearbox simulate' (the paper's own, output end held, is \
+'gearbox simulate --paper'). Finite-element dynamic model of the two-stage spur gear \
 transmission of 'Finite Element Modeling of Two-Stage Spur Gear Transmission Systems': three \
 shafts, four spur gears, two time-varying gear meshes with transmission error, six ball \
 bearings with varying stiffness, Rayleigh damping, Newmark time integration. Speed drive: \
 input.speed prescribed, drive.inputTorque the torque needed; torque drive: input.torque \
-applied, shaft.input.speed integrated. output.loadTorque acts at the output in both.";
+applied, shaft.input.speed integrated. output.loadTorque acts at the output in both. A \
+communication step longer than half the mesh period aliases stageN.meshForce: use \
+stageN.meshForceStepMean and stageN.meshForceStepMax (a warning is logged once).";
 
 fn real_text(x: f64) -> String {
     format!("{x:?}")

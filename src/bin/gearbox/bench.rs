@@ -1,4 +1,4 @@
-//! `gearbox bench`: the performance suite of issue 5. Every figure is the median of
+//! `gearbox bench`: the performance suite. Every figure is the median of
 //! `repeats` runs (wall clock, one core unless stated); the machine is shared and noisy, so
 //! medians only, and timings never enter tests.
 
@@ -20,6 +20,8 @@ pub struct BenchOptions {
     pub steps: usize,
     /// Run the 951-speed sweep.
     pub sweep: bool,
+    /// Durations (s) of the `simulate` memory figures.
+    pub memory_durations_s: [f64; 2],
 }
 
 #[derive(Debug, Serialize)]
@@ -73,12 +75,41 @@ pub struct ReductionError {
     pub speed_up: f64,
 }
 
+/// The whole `simulate` run (set-up, stepping, statistics in constant memory) beside the
+/// bare kernel on the same system, interleaved run by run.
+#[derive(Debug, Serialize)]
+pub struct WholeRun {
+    /// The system: `simulate`'s default (speed drive, input end held).
+    pub model: String,
+    /// Internal steps per run.
+    pub steps: u64,
+    /// Kernel: `Simulation::step` alone (steps/s).
+    pub kernel_steps_per_s_median: f64,
+    /// The whole run: `run_streamed`, from the gearbox to the statistics (steps/s).
+    pub run_steps_per_s_median: f64,
+    /// run / kernel (-).
+    pub ratio: f64,
+}
+
+/// Peak resident memory of `gearbox simulate --duration D` (a child process of this binary,
+/// its `VmHWM` read from /proc while it runs) for two durations: flat memory means equal
+/// figures.
+#[derive(Debug, Serialize)]
+pub struct SimulateMemory {
+    pub duration_s: f64,
+    pub peak_rss_mb: f64,
+    pub wall_s: f64,
+}
+
 #[derive(Debug, Serialize)]
 pub struct Report {
     pub machine: Machine,
     pub command: String,
     pub repeats: usize,
     pub step_rates: Vec<StepRate>,
+    pub whole_run: WholeRun,
+    /// Empty where /proc is not available.
+    pub simulate_memory: Vec<SimulateMemory>,
     /// Real-time factor of 1 ms communication steps at dt = 1e-5 s, `Simulation::advance`
     /// (what `fmi2DoStep` runs), paper configuration (output end held in torsion). The
     /// FMU's own figure through the C API: `cargo bench --bench fmu_rtf`.
@@ -256,6 +287,79 @@ fn reduction_error(rpm: f64, modes: usize, opts: BenchOptions) -> Result<Reducti
     })
 }
 
+/// [`WholeRun`] with `steps` steps per run.
+fn whole_run(steps: usize, repeats: usize) -> Result<WholeRun> {
+    use gearbox::dynamics::{run_streamed, RunOptions};
+    let mut c = Config::default();
+    c.boundary.torsion = TorsionBoundary::InputHeld;
+    let g = Gearbox::new(&c)?;
+    let dt = c.simulation.time_step_s;
+    let opts = RunOptions {
+        duration_s: steps as f64 * dt,
+        discard_s: 0.2 * steps as f64 * dt,
+        record_every: 1,
+    };
+    let (mut kernel, mut run) = (Vec::new(), Vec::new());
+    for _ in 0..repeats {
+        kernel.push(1.0 / step_runs(&g, Integrator::Banded, steps, 1)?[0]);
+        let t = Instant::now();
+        let r = run_streamed(&g, &opts, &mut |_| Ok(()), None)?;
+        run.push(r.steps as f64 / t.elapsed().as_secs_f64());
+        std::hint::black_box(r);
+    }
+    let (k, r) = (median(kernel), median(run));
+    Ok(WholeRun {
+        model: "simulate default (speed drive, input end held)".into(),
+        steps: steps as u64,
+        kernel_steps_per_s_median: k,
+        run_steps_per_s_median: r,
+        ratio: r / k,
+    })
+}
+
+/// [`SimulateMemory`] of one duration, or None without /proc.
+fn simulate_memory(duration_s: f64) -> Result<Option<SimulateMemory>> {
+    let io = |e: std::io::Error| gearbox::error::Error::Io {
+        path: "gearbox simulate (child)".into(),
+        message: e.to_string(),
+    };
+    let exe = std::env::current_exe().map_err(io)?;
+    let t = Instant::now();
+    let mut child = std::process::Command::new(exe)
+        .args(["simulate", "--json", "--duration", &duration_s.to_string()])
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .map_err(io)?;
+    let status = format!("/proc/{}/status", child.id());
+    let mut peak_kb: Option<f64> = None;
+    let exit = loop {
+        if let Ok(text) = std::fs::read_to_string(&status) {
+            let kb = text
+                .lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1))
+                .and_then(|v| v.parse::<f64>().ok());
+            if let Some(kb) = kb {
+                peak_kb = Some(peak_kb.map_or(kb, |p| p.max(kb)));
+            }
+        }
+        if let Some(st) = child.try_wait().map_err(io)? {
+            break st;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    };
+    if !exit.success() {
+        return Err(gearbox::error::Error::Numerical(format!(
+            "gearbox simulate --duration {duration_s} failed ({exit})"
+        )));
+    }
+    Ok(peak_kb.map(|kb| SimulateMemory {
+        duration_s,
+        peak_rss_mb: kb / 1024.0,
+        wall_s: t.elapsed().as_secs_f64(),
+    }))
+}
+
 /// Runs the suite.
 pub fn run(opts: BenchOptions, command: String) -> Result<Report> {
     let (steps, repeats) = (opts.steps, opts.repeats);
@@ -269,6 +373,11 @@ pub fn run(opts: BenchOptions, command: String) -> Result<Report> {
         rate(&paper, "paper", Integrator::Dense, steps / 10, repeats)?,
         rate(&timo, "timoshenko", Integrator::Dense, steps / 10, repeats)?,
     ];
+    let whole_run = whole_run(steps, repeats)?;
+    let mut memory = Vec::new();
+    for d in opts.memory_durations_s {
+        memory.extend(simulate_memory(d)?);
+    }
     // real-time factor: 1 s of 1 ms communication steps
     let rtf_runs = |g: &Gearbox| -> Result<Vec<f64>> {
         let base = Simulation::new(g)?;
@@ -327,6 +436,8 @@ pub fn run(opts: BenchOptions, command: String) -> Result<Report> {
         command,
         repeats,
         step_rates,
+        whole_run,
+        simulate_memory: memory,
         fmu_real_time_factor_median: median(rtf),
         fmu_real_time_factor_input_held_median: median(rtf_input_held),
         modal_analysis_ms_median: median(modal),
@@ -348,6 +459,17 @@ pub fn table(r: &Report) -> String {
         s += &format!(
             "{:<11} {:>4}  {:<10} {:>11.0} {:>9.3}\n",
             x.model, x.dof, x.integrator, x.steps_per_s_median, x.us_per_step_median
+        );
+    }
+    let w = &r.whole_run;
+    s += &format!(
+        "whole simulate run, {} ({} steps): {:.0} steps/s against the kernel's {:.0} steps/s on the same system ({:.1} %)\n",
+        w.model, w.steps, w.run_steps_per_s_median, w.kernel_steps_per_s_median, 100.0 * w.ratio
+    );
+    for m in &r.simulate_memory {
+        s += &format!(
+            "simulate --duration {} s: peak resident memory {:.1} MB ({:.1} s wall)\n",
+            m.duration_s, m.peak_rss_mb, m.wall_s
         );
     }
     s += &format!(

@@ -72,12 +72,17 @@ pub fn simulate(mut cfg: Config, a: SimulateArgs) -> Result<()> {
         None => None,
     };
     let g = Gearbox::new(&cfg)?;
-    let max_rpm = schedule
-        .as_ref()
-        .and_then(|s| s.max_abs(dynamics::schedule::Input::Speed))
-        .map(|w| w * 30.0 / std::f64::consts::PI)
-        .unwrap_or(0.0)
-        .max(cfg.load.input_speed_rpm);
+    let rpm = cfg.load.input_speed_rpm;
+    // prescribed input speed range (rpm): the schedule's (speed drive), else the configured
+    let rpm_range = match (&schedule, cfg.simulation.drive) {
+        (Some(s), Drive::Speed) => s
+            .range(dynamics::schedule::Input::Speed)
+            .map(|r| r.map(|w| w.abs() * 30.0 / std::f64::consts::PI))
+            .map(|[a, b]| [a.min(b).min(rpm), a.max(b).max(rpm)])
+            .unwrap_or([rpm, rpm]),
+        _ => [rpm, rpm],
+    };
+    let max_rpm = rpm_range[1];
     sampling::check_time_step(&g, max_rpm)?;
     let harmonics = MeshHarmonics::of(&g);
     let dt = cfg.simulation.time_step_s;
@@ -159,7 +164,7 @@ pub fn simulate(mut cfg: Config, a: SimulateArgs) -> Result<()> {
     };
     bar.finish_and_clear();
     if let Some(dir) = &a.plot {
-        report::simulation_plots(&g, &r, dir)?;
+        report::simulation_plots_over(&g, &r, dir, rpm_range)?;
     }
     if a.json {
         let doc = Document {

@@ -1,0 +1,255 @@
+//! One model: `gearbox simulate` and the FMU at their defaults are the same system (input
+//! end held at the prescribed speed) and give the same operating point; the FMU refuses an
+//! internal step that does not resolve the mesh and warns once when the communication step
+//! aliases the mesh force.
+
+use std::ffi::{c_void, CStr};
+use std::process::Command;
+use std::ptr;
+use std::sync::Mutex;
+
+use gearbox::fmi::types::*;
+use gearbox::fmu::exports::*;
+use gearbox::fmu::table::by_name;
+use gearbox::fmu::GUID;
+
+/// (status, category, message) of every log line.
+#[derive(Default)]
+struct Log(Mutex<Vec<(Status, String, String)>>);
+
+/// Logger without the C-variadic tail (ABI-compatible on x86_64 / AArch64 when no variadic
+/// arguments are passed, as the layer never does; see tests/fmi_layer.rs).
+unsafe extern "C" fn record(
+    env: *mut c_void,
+    _name: fmi2String,
+    status: Status,
+    category: fmi2String,
+    message: fmi2String,
+) {
+    let log = unsafe { &*env.cast::<Log>() };
+    let text = |p: fmi2String| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
+    let line = (status, text(category), text(message).replace("%%", "%"));
+    log.0.lock().unwrap().push(line);
+}
+
+type VariadicLogger =
+    unsafe extern "C" fn(*mut c_void, fmi2String, Status, fmi2String, fmi2String, ...);
+type FixedLogger = unsafe extern "C" fn(*mut c_void, fmi2String, Status, fmi2String, fmi2String);
+
+struct Fmu {
+    c: fmi2Component,
+    log: Box<Log>,
+}
+
+fn vr(name: &str) -> u32 {
+    by_name(name).unwrap_or_else(|| panic!("{name}")).spec.vr
+}
+
+impl Fmu {
+    /// An instance with debug logging off (as FMPy's default).
+    fn new() -> Fmu {
+        let log = Box::new(Log::default());
+        let fixed: FixedLogger = record;
+        // SAFETY: see `record`.
+        let logger = unsafe { std::mem::transmute::<FixedLogger, VariadicLogger>(fixed) };
+        let cb = fmi2CallbackFunctions {
+            logger: Some(logger),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: (&*log as *const Log).cast_mut().cast(),
+        };
+        let guid = std::ffi::CString::new(GUID).unwrap();
+        let c = unsafe {
+            fmi2Instantiate(
+                c"gb".as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                ptr::null(),
+                &cb,
+                fmi2False,
+                fmi2False,
+            )
+        };
+        drop(std::panic::take_hook());
+        assert!(!c.is_null());
+        Fmu { c, log }
+    }
+    fn lines(&self) -> Vec<(Status, String, String)> {
+        self.log.0.lock().unwrap().clone()
+    }
+    fn init(&self) -> Status {
+        unsafe {
+            assert_eq!(
+                fmi2SetupExperiment(self.c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
+                Status::OK
+            );
+            assert_eq!(fmi2EnterInitializationMode(self.c), Status::OK);
+            fmi2ExitInitializationMode(self.c)
+        }
+    }
+    fn set(&self, name: &str, x: f64) {
+        let r = vr(name);
+        assert_eq!(unsafe { fmi2SetReal(self.c, &r, 1, &x) }, Status::OK);
+    }
+    fn get(&self, names: &[u32], out: &mut [f64]) {
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, names.as_ptr(), names.len(), out.as_mut_ptr()) },
+            Status::OK
+        );
+    }
+    fn step(&self, t: f64, h: f64) -> Status {
+        unsafe { fmi2DoStep(self.c, t, h, fmi2True) }
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+/// max, min, mean, rms accumulated in sample order (as the CLI's statistics).
+fn stats(x: &[f64]) -> [f64; 4] {
+    let n = x.len() as f64;
+    [
+        x.iter().cloned().fold(f64::MIN, f64::max),
+        x.iter().cloned().fold(f64::MAX, f64::min),
+        x.iter().sum::<f64>() / n,
+        (x.iter().map(|v| v * v).sum::<f64>() / n).sqrt(),
+    ]
+}
+
+#[test]
+fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
+    let (duration, discard, dt) = (0.3, 0.1, 1e-5);
+    let out = Command::new(env!("CARGO_BIN_EXE_gearbox"))
+        .args(["simulate", "--duration", "0.3", "--discard", "0.1", "--json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["system"]["boundary"], "input_held");
+    assert_eq!(v["system"]["drive"], "speed");
+
+    // The FMU at its start values, one internal step per communication step.
+    let fmu = Fmu::new();
+    assert_eq!(fmu.init(), Status::OK);
+    let names = [
+        vr("stage1.meshForce"),
+        vr("stage2.meshForce"),
+        vr("stage1.transmissionError"),
+        vr("stage2.transmissionError"),
+    ];
+    let total = (duration / dt as f64).round() as usize;
+    let skip = (discard / dt as f64).round() as usize;
+    let mut series = vec![Vec::with_capacity(total - skip); 4];
+    let mut y = [0.0; 4];
+    for i in 0..total {
+        assert_eq!(fmu.step(i as f64 * dt, dt), Status::OK);
+        if i + 1 > skip {
+            fmu.get(&names, &mut y);
+            for (s, x) in series.iter_mut().zip(y) {
+                s.push(x);
+            }
+        }
+    }
+    let keys = ["max", "min", "mean", "rms"];
+    for stage in 0..2 {
+        let cli = &v["stages"][stage];
+        for (what, s) in [("mesh_force_n", &series[stage]), ("transmission_error_m", &series[2 + stage])] {
+            let f = stats(s);
+            for (k, fmu_value) in keys.iter().zip(f) {
+                let c = cli[what][k].as_f64().unwrap();
+                assert!(
+                    (c - fmu_value).abs() <= 1e-6 * c.abs().max(1e-30),
+                    "stage {} {what}.{k}: CLI {c}, FMU {fmu_value}",
+                    stage + 1
+                );
+            }
+        }
+    }
+    // and the CLI's paper system is a different one, said so
+    let out = Command::new(env!("CARGO_BIN_EXE_gearbox"))
+        .args(["simulate", "--paper", "--duration", "0.3", "--discard", "0.1", "--json"])
+        .output()
+        .unwrap();
+    let p: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(p["system"]["boundary"], "output_held");
+    let (a, b) = (
+        p["stages"][0]["mesh_force_n"]["max"].as_f64().unwrap(),
+        v["stages"][0]["mesh_force_n"]["max"].as_f64().unwrap(),
+    );
+    assert!((a - b).abs() > 10.0, "paper {a} N, FMU system {b} N");
+}
+
+#[test]
+fn a_communication_step_that_aliases_the_mesh_is_warned_once() {
+    // 500 rpm: stage-1 mesh frequency 300 Hz, half period 1.67 ms
+    let fmu = Fmu::new();
+    assert_eq!(fmu.init(), Status::OK);
+    for i in 0..3 {
+        assert_eq!(fmu.step(i as f64 * 2e-3, 2e-3), Status::OK);
+    }
+    let warnings: Vec<_> = fmu
+        .lines()
+        .into_iter()
+        .filter(|(s, _, _)| *s == Status::Warning)
+        .collect();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    let (_, category, message) = &warnings[0];
+    assert_eq!(category, "logStatusWarning");
+    assert!(
+        message.contains("stage1.meshForceStepMean") && message.contains("stage1.meshForceStepMax"),
+        "{message}"
+    );
+
+    // 1 ms resolves the mesh frequency: no warning
+    let fmu = Fmu::new();
+    assert_eq!(fmu.init(), Status::OK);
+    for i in 0..3 {
+        assert_eq!(fmu.step(i as f64 * 1e-3, 1e-3), Status::OK);
+    }
+    assert!(fmu.lines().iter().all(|(s, _, _)| *s != Status::Warning));
+
+    // a higher input speed makes the same 1 ms step alias: 2000 rpm, f_m1 = 1200 Hz
+    let fmu = Fmu::new();
+    fmu.set("input.speed", 2000.0 * std::f64::consts::PI / 30.0);
+    assert_eq!(fmu.init(), Status::OK);
+    assert_eq!(fmu.step(0.0, 1e-3), Status::OK);
+    assert_eq!(
+        fmu.lines().iter().filter(|(s, _, _)| *s == Status::Warning).count(),
+        1
+    );
+}
+
+#[test]
+fn an_internal_step_that_does_not_resolve_the_mesh_is_refused_at_initialisation() {
+    let fmu = Fmu::new();
+    fmu.set("solver.timeStep", 1e-3);
+    assert_eq!(fmu.init(), Status::Error);
+    let (_, _, m) = fmu.lines().last().cloned().unwrap();
+    assert!(
+        m.contains("solver.timeStep = 0.001") && m.contains("20 steps per period"),
+        "{m}"
+    );
+}
+
+#[test]
+fn the_documented_name_mapping_is_the_generated_one() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/simulate.md");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let (begin, end) = ("<!-- names:begin -->\n", "<!-- names:end -->");
+    let i = text.find(begin).expect("begin marker") + begin.len();
+    let j = text[i..].find(end).expect("end marker") + i;
+    let generated = gearbox::config::names::mapping_markdown();
+    if std::env::var_os("GEARBOX_BLESS").is_some() && text[i..j] != generated {
+        std::fs::write(&path, format!("{}{}{}", &text[..i], generated, &text[j..])).unwrap();
+        return;
+    }
+    assert!(
+        text[i..j] == generated,
+        "docs/simulate.md's name table differs from src/fmu/table.rs; regenerate with \
+         GEARBOX_BLESS=1 cargo test --test cli_fmu_agreement"
+    );
+}
