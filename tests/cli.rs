@@ -407,14 +407,14 @@ fn a_time_step_that_does_not_resolve_the_mesh_is_refused() {
     assert!(
         err.contains("simulation.time_step_s = 0.01")
             && err.contains("at least 20 steps per period")
-            && err.contains("300.0 Hz at 500 rpm"),
+            && err.contains("300.0 Hz at 500.0 rpm"),
         "{err}"
     );
     // the rule follows the speed: 1e-4 s resolves 500 rpm (33 steps) but not 2000 rpm
     let err = refused(&[
         "simulate", "--set", "simulation.time_step_s=1e-4", "--speed-rpm", "2000",
     ]);
-    assert!(err.contains("1200.0 Hz at 2000 rpm"), "{err}");
+    assert!(err.contains("1200.0 Hz at 2000.0 rpm"), "{err}");
 }
 
 #[test]
@@ -531,7 +531,7 @@ fn csv_is_streamed_at_the_output_interval() {
         "--csv", csv.to_str().unwrap(),
     ]);
     assert_eq!(code, 0);
-    assert!(err.contains("warning: --output-interval 0.002 s is longer than half the stage-1 mesh period"), "{err}");
+    assert!(err.contains("warning: --output-interval 0.002 s is longer than half the period of mesh harmonic 16 of stage 1"), "{err}");
     let err = refused(&[
         "simulate", "--duration", "0.05", "--discard", "0.01", "--output-interval", "1.5e-5",
         "--csv", csv.to_str().unwrap(),
@@ -556,8 +556,12 @@ fn speed_varying_runs_warn_about_the_hold_and_say_that_the_speed_varies() {
         "--plot", dir.to_str().unwrap(),
     ]);
     assert_eq!(code, 0, "{err}");
-    // at 1000 rpm f_m1 = 600 Hz: 1 ms > 0.83 ms
-    assert!(err.contains("warning: --hold 0.001 s is longer than half the stage-1 mesh period"), "{err}");
+    // at 1000 rpm the 1e-5 s step resolves harmonic 8 of f_m1 = 600 Hz: 1 ms > 0.104 ms
+    assert!(
+        err.contains("warning: --hold 0.001 s is longer than half the period of mesh harmonic 8 of stage 1 (4800.0 Hz at 1000.0 rpm"),
+        "{err}"
+    );
+    assert_eq!(err.lines().count(), 1, "{err}");
     let svg = std::fs::read_to_string(dir.join("stage1_mesh_force_spectrum.svg")).unwrap();
     assert!(svg.contains("input speed varies 500-"), "title");
     assert!(!svg.contains("f_m1"), "no harmonics of one speed marked");

@@ -185,42 +185,33 @@ fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
 
 #[test]
 fn a_communication_step_that_aliases_the_mesh_is_warned_once() {
-    // 500 rpm: stage-1 mesh frequency 300 Hz, half period 1.67 ms
-    let fmu = Fmu::new();
-    assert_eq!(fmu.init(), Status::OK);
-    for i in 0..3 {
-        assert_eq!(fmu.step(i as f64 * 2e-3, 2e-3), Status::OK);
+    // 500 rpm, internal step 1e-5 s: it resolves mesh harmonic 16 of stage 1 (4.8 kHz, 20
+    // steps per period), whose half period is 0.104 ms
+    let warnings = |h: f64, steps: usize| {
+        let fmu = Fmu::new();
+        assert_eq!(fmu.init(), Status::OK);
+        for i in 0..steps {
+            assert_eq!(fmu.step(i as f64 * h, h), Status::OK);
+        }
+        fmu.lines()
+            .into_iter()
+            .filter(|(s, _, _)| *s == Status::Warning)
+            .collect::<Vec<_>>()
+    };
+    for h in [2e-3, 1e-3] {
+        let w = warnings(h, 5);
+        assert_eq!(w.len(), 1, "h = {h}: {w:?}");
+        let (_, category, message) = &w[0];
+        assert_eq!(category, "logStatusWarning");
+        assert!(
+            message.contains("stage1.meshForceStepMean")
+                && message.contains("stage1.meshForceStepMax")
+                && message.contains("mesh harmonic 16 of stage 1"),
+            "{message}"
+        );
     }
-    let warnings: Vec<_> = fmu
-        .lines()
-        .into_iter()
-        .filter(|(s, _, _)| *s == Status::Warning)
-        .collect();
-    assert_eq!(warnings.len(), 1, "{warnings:?}");
-    let (_, category, message) = &warnings[0];
-    assert_eq!(category, "logStatusWarning");
-    assert!(
-        message.contains("stage1.meshForceStepMean") && message.contains("stage1.meshForceStepMax"),
-        "{message}"
-    );
-
-    // 1 ms resolves the mesh frequency: no warning
-    let fmu = Fmu::new();
-    assert_eq!(fmu.init(), Status::OK);
-    for i in 0..3 {
-        assert_eq!(fmu.step(i as f64 * 1e-3, 1e-3), Status::OK);
-    }
-    assert!(fmu.lines().iter().all(|(s, _, _)| *s != Status::Warning));
-
-    // a higher input speed makes the same 1 ms step alias: 2000 rpm, f_m1 = 1200 Hz
-    let fmu = Fmu::new();
-    fmu.set("input.speed", 2000.0 * std::f64::consts::PI / 30.0);
-    assert_eq!(fmu.init(), Status::OK);
-    assert_eq!(fmu.step(0.0, 1e-3), Status::OK);
-    assert_eq!(
-        fmu.lines().iter().filter(|(s, _, _)| *s == Status::Warning).count(),
-        1
-    );
+    // 0.1 ms resolves it: no warning
+    assert!(warnings(1e-4, 5).is_empty());
 }
 
 #[test]

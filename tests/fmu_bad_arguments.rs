@@ -765,8 +765,20 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
     const TINY: f64 = 1e-300;
     let cases = [
         Numerical {
-            name: "Newmark beta = 0.05 (conditionally stable) with a 1 ms time step",
-            reals: &[("solver.newmarkBeta", 0.05), ("solver.timeStep", 1e-3)],
+            name: "a 1 ms time step: 3.3 steps per stage-1 mesh period",
+            reals: &[("solver.timeStep", 1e-3)],
+            strings: &[],
+            h: 1e-3,
+            fails_at_init: true,
+            needles: &[
+                "fmi2ExitInitializationMode",
+                "solver.timeStep = 0.001",
+                "at least 20 steps per period",
+            ],
+        },
+        Numerical {
+            name: "Newmark beta = 0.05 (conditionally stable) with a 0.15 ms time step",
+            reals: &[("solver.newmarkBeta", 0.05), ("solver.timeStep", 1.5e-4)],
             strings: &[],
             h: 1e-3,
             fails_at_init: false,

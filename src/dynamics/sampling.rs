@@ -7,9 +7,11 @@
 //!   amplitude, at least the first): a step of 1e-5 s gives 333 steps per stage-1 mesh period
 //!   at 500 rpm and meets the rule up to 8333 rpm.
 //! - Sampling: a sampled history (communication points of the FMU, rows of a recorded
-//!   table) aliases the mesh force as soon as its interval exceeds half the period of the
-//!   highest mesh fundamental (the stage with the most mesh cycles per second); its mean and
-//!   maximum are then those of the samples, not of the signal.
+//!   table) aliases the mesh force as soon as its interval exceeds half the period of a mesh
+//!   harmonic that the internal step resolves (by the rule above: up to 1 / (20 dt), 5 kHz at
+//!   the default step); its mean and maximum are then those of the samples, not of the
+//!   signal. The default 1e-5 s step at 500 rpm resolves harmonic 16 of stage 1 (4.8 kHz), so
+//!   intervals above 0.104 ms alias.
 
 use crate::error::{Error, Result};
 use crate::gearbox::Gearbox;
@@ -84,7 +86,8 @@ impl MeshHarmonics {
                 "simulation.time_step_s",
                 dt,
                 format!(
-                    "must give at least {MIN_STEPS_PER_MESH_PERIOD} steps per period of the highest mesh harmonic: {harmonic} is {f:.1} Hz at {max_rpm} rpm, {steps:.2} steps per period; use at most {:.3e} s",
+                    "must give at least {MIN_STEPS_PER_MESH_PERIOD} steps per period of the highest mesh harmonic: {harmonic} is {f:.1} Hz at {:.1} rpm, {steps:.2} steps per period; use at most {:.3e} s",
+                    max_rpm.abs(),
                     1.0 / (MIN_STEPS_PER_MESH_PERIOD * f)
                 ),
             ));
@@ -92,24 +95,46 @@ impl MeshHarmonics {
         Ok(())
     }
 
-    /// The sampling warning for an interval `interval_s` (s) at input speed `rpm`, or None
-    /// when the interval resolves the mesh frequency (at most half its period). `what`
-    /// names the interval ("communication step", "--hold"), `instead` what to use instead.
+    /// Highest mesh harmonic that an internal step `dt` (s) resolves with at least
+    /// [`MIN_STEPS_PER_MESH_PERIOD`] steps per period at input speed `rpm`: (frequency in
+    /// Hz, stage 1-based, harmonic order), or None when not even the fundamental is.
+    pub fn highest_resolved(&self, rpm: f64, dt: f64) -> Option<(f64, usize, usize)> {
+        let limit = 1.0 / (MIN_STEPS_PER_MESH_PERIOD * dt);
+        let mut best: Option<(f64, usize, usize)> = None;
+        for i in 0..2 {
+            let f = self.cycles_per_rev[i] * rpm.abs() / 60.0;
+            if f <= 0.0 || f > limit * (1.0 + 1e-12) {
+                continue;
+            }
+            let k = ((limit / f) * (1.0 + 1e-12)).floor().max(1.0);
+            if best.is_none_or(|(b, _, _)| k * f > b) {
+                best = Some((k * f, i + 1, k as usize));
+            }
+        }
+        best
+    }
+
+    /// The sampling warning for an interval `interval_s` (s) of a run with internal step
+    /// `dt` (s) at input speed `rpm`, or None: the samples alias the mesh force as soon as
+    /// the interval is longer than half the period of a mesh harmonic that the internal
+    /// step resolves ([`Self::highest_resolved`]). `what` names the interval ("the
+    /// communication step", "--hold"), `instead` what to use instead.
     pub fn aliasing_warning(
         &self,
         rpm: f64,
+        dt: f64,
         interval_s: f64,
         what: &str,
         instead: &str,
     ) -> Option<String> {
-        let (f, stage) = self.fundamental(rpm);
-        if f <= 0.0 || interval_s <= 0.5 / f {
+        let (f, stage, order) = self.highest_resolved(rpm, dt)?;
+        if interval_s <= 0.5 / f * (1.0 + 1e-9) {
             return None;
         }
         Some(format!(
-            "{what} {interval_s} s is longer than half the stage-{stage} mesh period ({:.3e} s at {f:.1} Hz, {:.1} rpm): the samples alias the mesh force, so their mean and maximum are not the signal's; {instead}",
+            "{what} {interval_s} s is longer than half the period of mesh harmonic {order} of stage {stage} ({f:.1} Hz at {:.1} rpm, half period {:.3e} s), the highest one the internal step of {dt} s resolves with {MIN_STEPS_PER_MESH_PERIOD} steps per period: the samples alias the mesh force, so their mean and maximum are not the signal's; {instead}",
+            rpm.abs(),
             0.5 / f,
-            rpm.abs()
         ))
     }
 }
@@ -124,7 +149,7 @@ pub fn check_time_step(gb: &Gearbox, max_rpm: f64) -> Result<()> {
     MeshHarmonics::of(gb).check_time_step(gb.config.simulation.time_step_s, max_rpm)
 }
 
-/// [`MeshHarmonics::aliasing_warning`] of `gb`.
+/// [`MeshHarmonics::aliasing_warning`] of `gb` with its `simulation.time_step_s`.
 pub fn aliasing_warning(
     gb: &Gearbox,
     rpm: f64,
@@ -132,7 +157,13 @@ pub fn aliasing_warning(
     what: &str,
     instead: &str,
 ) -> Option<String> {
-    MeshHarmonics::of(gb).aliasing_warning(rpm, interval_s, what, instead)
+    MeshHarmonics::of(gb).aliasing_warning(
+        rpm,
+        gb.config.simulation.time_step_s,
+        interval_s,
+        what,
+        instead,
+    )
 }
 
 #[cfg(test)]
@@ -154,6 +185,7 @@ mod tests {
     fn te_harmonics_raise_the_highest_harmonic() {
         let mut c = Config::default();
         c.mesh.stage2.te_amplitudes_m = vec![1e-6, 0.0, 1e-6, 0.0];
+        c.mesh.stage2.te_phases_deg = vec![0.0; 4];
         let gb = Gearbox::new(&c).unwrap();
         let (f, stage, order) = highest_mesh_harmonic(&gb, 500.0);
         // stage 2: 29 teeth at 500 * 36 / 90 rpm, third harmonic
@@ -162,10 +194,16 @@ mod tests {
     }
 
     #[test]
-    fn warning_only_beyond_half_the_mesh_period() {
+    fn warning_beyond_half_the_period_of_the_highest_resolved_harmonic() {
         let gb = Gearbox::new(&Config::default()).unwrap();
-        assert!(aliasing_warning(&gb, 500.0, 1.0e-3, "step", "x").is_none());
-        let w = aliasing_warning(&gb, 500.0, 2.0e-3, "step", "use y").unwrap();
-        assert!(w.contains("stage-1") && w.ends_with("use y"), "{w}");
+        // dt 1e-5 s resolves up to 5 kHz: harmonic 16 of 300 Hz, 4800 Hz
+        let h = MeshHarmonics::of(&gb);
+        let (f, stage, order) = h.highest_resolved(500.0, 1e-5).unwrap();
+        assert_eq!((stage, order), (1, 16));
+        assert!((f - 4800.0).abs() < 1e-9, "{f}");
+        assert!(aliasing_warning(&gb, 500.0, 1.0e-4, "step", "x").is_none());
+        let w = aliasing_warning(&gb, 500.0, 1.0e-3, "step", "use y").unwrap();
+        assert!(w.contains("mesh harmonic 16 of stage 1") && w.ends_with("use y"), "{w}");
+        assert!(aliasing_warning(&gb, 0.0, 1.0, "step", "x").is_none());
     }
 }

@@ -659,6 +659,7 @@ impl CoSimModel for GearboxFmu {
             };
             if let Some(w) = run.harmonics.aliasing_warning(
                 speed * 30.0 / std::f64::consts::PI,
+                run.config.simulation.time_step_s,
                 h,
                 "the communication step",
                 "use stage1.meshForceStepMean / stage2.meshForceStepMean and stage1.meshForceStepMax / stage2.meshForceStepMax (mean and maximum over the internal steps of each communication step), or a shorter step",

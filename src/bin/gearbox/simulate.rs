@@ -114,6 +114,7 @@ pub fn simulate(mut cfg: Config, a: SimulateArgs) -> Result<()> {
         Some(s) => {
             if let Some(w) = harmonics.aliasing_warning(
                 max_rpm,
+                dt,
                 a.hold,
                 "--hold",
                 "the recorded samples and the statistics over them alias it; use a shorter --hold",
@@ -130,6 +131,7 @@ pub fn simulate(mut cfg: Config, a: SimulateArgs) -> Result<()> {
             if a.csv.is_some() {
                 if let Some(w) = harmonics.aliasing_warning(
                     cfg.load.input_speed_rpm,
+                    dt,
                     every as f64 * dt,
                     "--output-interval",
                     "the CSV rows alias it (the printed statistics are over every internal step)",
