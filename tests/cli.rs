@@ -531,7 +531,7 @@ fn csv_is_streamed_at_the_output_interval() {
         "--csv", csv.to_str().unwrap(),
     ]);
     assert_eq!(code, 0);
-    assert!(err.contains("warning: --output-interval 0.002 s is longer than half the period of mesh harmonic 16 of stage 1"), "{err}");
+    assert!(err.contains("warning: --output-interval 0.002 s is longer than half the period of mesh harmonic 51 of stage 2"), "{err}");
     let err = refused(&[
         "simulate", "--duration", "0.05", "--discard", "0.01", "--output-interval", "1.5e-5",
         "--csv", csv.to_str().unwrap(),
@@ -556,9 +556,9 @@ fn speed_varying_runs_warn_about_the_hold_and_say_that_the_speed_varies() {
         "--plot", dir.to_str().unwrap(),
     ]);
     assert_eq!(code, 0, "{err}");
-    // at 1000 rpm the 1e-5 s step resolves harmonic 8 of f_m1 = 600 Hz: 1 ms > 0.104 ms
+    // at 1000 rpm the 1e-5 s step resolves harmonic 25 of f_m2 = 193.3 Hz: 1 ms > 0.103 ms
     assert!(
-        err.contains("warning: --hold 0.001 s is longer than half the period of mesh harmonic 8 of stage 1 (4800.0 Hz at 1000.0 rpm"),
+        err.contains("warning: --hold 0.001 s is longer than half the period of mesh harmonic 25 of stage 2 (4833.3 Hz at 1000.0 rpm"),
         "{err}"
     );
     assert_eq!(err.lines().count(), 1, "{err}");

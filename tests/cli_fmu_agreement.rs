@@ -185,8 +185,8 @@ fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
 
 #[test]
 fn a_communication_step_that_aliases_the_mesh_is_warned_once() {
-    // 500 rpm, internal step 1e-5 s: it resolves mesh harmonic 16 of stage 1 (4.8 kHz, 20
-    // steps per period), whose half period is 0.104 ms
+    // 500 rpm, internal step 1e-5 s: it resolves mesh harmonic 51 of stage 2 (4.93 kHz, 20
+    // steps per period), whose half period is 0.101 ms
     let warnings = |h: f64, steps: usize| {
         let fmu = Fmu::new();
         assert_eq!(fmu.init(), Status::OK);
@@ -206,7 +206,7 @@ fn a_communication_step_that_aliases_the_mesh_is_warned_once() {
         assert!(
             message.contains("stage1.meshForceStepMean")
                 && message.contains("stage1.meshForceStepMax")
-                && message.contains("mesh harmonic 16 of stage 1"),
+                && message.contains("mesh harmonic 51 of stage 2"),
             "{message}"
         );
     }

@@ -10,8 +10,8 @@
 //!   table) aliases the mesh force as soon as its interval exceeds half the period of a mesh
 //!   harmonic that the internal step resolves (by the rule above: up to 1 / (20 dt), 5 kHz at
 //!   the default step); its mean and maximum are then those of the samples, not of the
-//!   signal. The default 1e-5 s step at 500 rpm resolves harmonic 16 of stage 1 (4.8 kHz), so
-//!   intervals above 0.104 ms alias.
+//!   signal. The default 1e-5 s step at 500 rpm resolves harmonic 51 of stage 2 (4.93 kHz),
+//!   so intervals above 0.101 ms alias.
 
 use crate::error::{Error, Result};
 use crate::gearbox::Gearbox;
@@ -184,26 +184,27 @@ mod tests {
     #[test]
     fn te_harmonics_raise_the_highest_harmonic() {
         let mut c = Config::default();
-        c.mesh.stage2.te_amplitudes_m = vec![1e-6, 0.0, 1e-6, 0.0];
+        c.mesh.stage2.te_amplitudes_m = vec![1e-6, 0.0, 0.0, 1e-6];
         c.mesh.stage2.te_phases_deg = vec![0.0; 4];
         let gb = Gearbox::new(&c).unwrap();
         let (f, stage, order) = highest_mesh_harmonic(&gb, 500.0);
-        // stage 2: 29 teeth at 500 * 36 / 90 rpm, third harmonic
-        assert_eq!((stage, order), (2, 3));
-        assert!((f - 3.0 * 29.0 * 200.0 / 60.0).abs() < 1e-9, "{f}");
+        // stage 2: 29 teeth at 500 * 36 / 90 rpm, fourth harmonic (above stage 1's 300 Hz)
+        assert_eq!((stage, order), (2, 4));
+        assert!((f - 4.0 * 29.0 * 200.0 / 60.0).abs() < 1e-9, "{f}");
     }
 
     #[test]
     fn warning_beyond_half_the_period_of_the_highest_resolved_harmonic() {
         let gb = Gearbox::new(&Config::default()).unwrap();
-        // dt 1e-5 s resolves up to 5 kHz: harmonic 16 of 300 Hz, 4800 Hz
+        // dt 1e-5 s resolves up to 5 kHz: harmonic 51 of stage 2's 96.67 Hz (4930 Hz) is
+        // above harmonic 16 of stage 1's 300 Hz (4800 Hz)
         let h = MeshHarmonics::of(&gb);
         let (f, stage, order) = h.highest_resolved(500.0, 1e-5).unwrap();
-        assert_eq!((stage, order), (1, 16));
-        assert!((f - 4800.0).abs() < 1e-9, "{f}");
+        assert_eq!((stage, order), (2, 51));
+        assert!((f - 51.0 * 29.0 * 200.0 / 60.0).abs() < 1e-9, "{f}");
         assert!(aliasing_warning(&gb, 500.0, 1.0e-4, "step", "x").is_none());
         let w = aliasing_warning(&gb, 500.0, 1.0e-3, "step", "use y").unwrap();
-        assert!(w.contains("mesh harmonic 16 of stage 1") && w.ends_with("use y"), "{w}");
+        assert!(w.contains("mesh harmonic 51 of stage 2") && w.ends_with("use y"), "{w}");
         assert!(aliasing_warning(&gb, 0.0, 1.0, "step", "x").is_none());
     }
 }
