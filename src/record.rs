@@ -183,7 +183,11 @@ impl PlotBuffer {
     pub fn histories(&self) -> Histories {
         let order = |x: &[f64]| -> Vec<f64> {
             if self.full {
-                x[self.next..].iter().chain(&x[..self.next]).copied().collect()
+                x[self.next..]
+                    .iter()
+                    .chain(&x[..self.next])
+                    .copied()
+                    .collect()
             } else {
                 x[..self.next].to_vec()
             }
@@ -236,6 +240,9 @@ mod tests {
         let row = String::from_utf8(row).unwrap();
         let header = csv_header(&(1..=6).map(|i| format!("b{i}")).collect::<Vec<_>>());
         assert_eq!(row.split(',').count(), header.split(',').count());
-        assert!(row.starts_with("0.50000000,457.200000,1418.900000,"), "{row}");
+        assert!(
+            row.starts_with("0.50000000,457.200000,1418.900000,"),
+            "{row}"
+        );
     }
 }

@@ -320,11 +320,17 @@ pub fn system_statement(g: &Gearbox) -> SystemStatement {
         TorsionBoundary::Inertias => ("inertias", "motor and load inertias at the ends, input and load torques applied"),
     };
     let drive = match c.simulation.drive {
-        Drive::Speed => ("speed", format!("speed drive at {} rpm", c.load.input_speed_rpm)),
+        Drive::Speed => (
+            "speed",
+            format!("speed drive at {} rpm", c.load.input_speed_rpm),
+        ),
         Drive::Torque => ("torque", "torque drive (rotation integrated)".to_string()),
     };
     let contact = if c.mesh.separation {
-        ("separation", "tooth separation (no mesh force while the teeth are apart)")
+        (
+            "separation",
+            "tooth separation (no mesh force while the teeth are apart)",
+        )
     } else {
         ("linear", "linear contact (the mesh spring also acts in tension; negative forces are reported as contact loss)")
     };

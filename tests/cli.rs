@@ -412,7 +412,11 @@ fn a_time_step_that_does_not_resolve_the_mesh_is_refused() {
     );
     // the rule follows the speed: 1e-4 s resolves 500 rpm (33 steps) but not 2000 rpm
     let err = refused(&[
-        "simulate", "--set", "simulation.time_step_s=1e-4", "--speed-rpm", "2000",
+        "simulate",
+        "--set",
+        "simulation.time_step_s=1e-4",
+        "--speed-rpm",
+        "2000",
     ]);
     assert!(err.contains("1200.0 Hz at 2000.0 rpm"), "{err}");
 }
@@ -446,7 +450,10 @@ fn fmu_names_are_keys_and_misspelt_keys_get_the_nearest() {
     );
     let (code, out, _) = gearbox(&["config", "--set", "stage2.te.amplitude[2]=1e-6"]);
     assert_eq!(code, 0);
-    assert!(out.contains("te_amplitudes_m = [0.000002, 0.000001]"), "{out}");
+    assert!(
+        out.contains("te_amplitudes_m = [0.000002, 0.000001]"),
+        "{out}"
+    );
     let err = refused(&["simulate", "--set", "mesh.stage1.stifness_n_per_m=3e8"]);
     assert!(
         err.contains("unknown key mesh.stage1.stifness_n_per_m (did you mean mesh.stage1.stiffness_n_per_m?)"),
@@ -458,7 +465,11 @@ fn fmu_names_are_keys_and_misspelt_keys_get_the_nearest() {
     let dir = std::env::temp_dir().join(format!("gearbox-names-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let cfg = dir.join("c.toml");
-    std::fs::write(&cfg, "[mesh.stage1]\nstiffness_n_per_m = 2.4e8\nstifness_ratio = 1.8\n").unwrap();
+    std::fs::write(
+        &cfg,
+        "[mesh.stage1]\nstiffness_n_per_m = 2.4e8\nstifness_ratio = 1.8\n",
+    )
+    .unwrap();
     let err = refused(&["static", "--config", cfg.to_str().unwrap()]);
     assert!(
         err.contains("line 3") && err.contains("did you mean mesh.stage1.stiffness_ratio?"),
@@ -469,7 +480,10 @@ fn fmu_names_are_keys_and_misspelt_keys_get_the_nearest() {
     let (code, out, err) = gearbox(&["static", "--json", "--config", cfg.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     let (code, ref_out, _) = gearbox(&[
-        "static", "--json", "--set", "mesh.stage1.stiffness_n_per_m=3e8",
+        "static",
+        "--json",
+        "--set",
+        "mesh.stage1.stiffness_n_per_m=3e8",
     ]);
     assert_eq!(code, 0);
     assert_eq!(out, ref_out);
@@ -477,7 +491,10 @@ fn fmu_names_are_keys_and_misspelt_keys_get_the_nearest() {
     // the mapping itself
     let (code, out, _) = gearbox(&["config", "--names"]);
     assert_eq!(code, 0);
-    assert!(out.contains("| `stage1.mesh.stiffness` | `mesh.stage1.stiffness_n_per_m` | N/m |"), "{out}");
+    assert!(
+        out.contains("| `stage1.mesh.stiffness` | `mesh.stage1.stiffness_n_per_m` | N/m |"),
+        "{out}"
+    );
 }
 
 #[test]
@@ -486,17 +503,36 @@ fn simulate_says_which_system_first_and_keeps_the_paper_one_flag_away() {
     assert_eq!(code, 0, "{err}");
     let first = out.lines().next().unwrap();
     assert!(
-        first.starts_with("# system: speed drive at 500 rpm; input end held at the prescribed speed")
-            && first.contains("linear contact")
+        first.starts_with(
+            "# system: speed drive at 500 rpm; input end held at the prescribed speed"
+        ) && first.contains("linear contact")
             && first.contains("mesh stiffness rectangular / rectangular"),
         "{first}"
     );
-    let (code, out, _) = gearbox(&["simulate", "--paper", "--duration", "0.03", "--discard", "0.01"]);
+    let (code, out, _) = gearbox(&[
+        "simulate",
+        "--paper",
+        "--duration",
+        "0.03",
+        "--discard",
+        "0.01",
+    ]);
     assert_eq!(code, 0);
-    assert!(out.lines().next().unwrap().contains("output end held in torsion"));
+    assert!(out
+        .lines()
+        .next()
+        .unwrap()
+        .contains("output end held in torsion"));
     // a boundary written by the user is kept
     let (code, out, _) = gearbox(&[
-        "simulate", "--set", "boundary.torsion=output_held", "--duration", "0.03", "--discard", "0.01", "--json",
+        "simulate",
+        "--set",
+        "boundary.torsion=output_held",
+        "--duration",
+        "0.03",
+        "--discard",
+        "0.01",
+        "--json",
     ]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
@@ -508,8 +544,16 @@ fn csv_is_streamed_at_the_output_interval() {
     let dir = std::env::temp_dir().join(format!("gearbox-interval-{}", std::process::id()));
     let csv = dir.join("h.csv");
     let (code, out, err) = gearbox(&[
-        "simulate", "--duration", "0.05", "--discard", "0.01", "--output-interval", "1e-4",
-        "--csv", csv.to_str().unwrap(), "--json",
+        "simulate",
+        "--duration",
+        "0.05",
+        "--discard",
+        "0.01",
+        "--output-interval",
+        "1e-4",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--json",
     ]);
     assert_eq!(code, 0, "{err}");
     assert!(err.is_empty(), "1e-4 s resolves 300 Hz: {err}");
@@ -521,22 +565,46 @@ fn csv_is_streamed_at_the_output_interval() {
     assert!((t1 - t0 - 1e-4).abs() < 1e-9, "{t0} {t1}");
     // the statistics stay those of every internal step
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    let (code, out_all, _) = gearbox(&["simulate", "--duration", "0.05", "--discard", "0.01", "--json"]);
+    let (code, out_all, _) = gearbox(&[
+        "simulate",
+        "--duration",
+        "0.05",
+        "--discard",
+        "0.01",
+        "--json",
+    ]);
     assert_eq!(code, 0);
     let w: serde_json::Value = serde_json::from_str(&out_all).unwrap();
     assert_eq!(v["stages"], w["stages"]);
     // an interval that aliases the mesh force is warned about, one that is no multiple refused
     let (code, _, err) = gearbox(&[
-        "simulate", "--duration", "0.05", "--discard", "0.01", "--output-interval", "2e-3",
-        "--csv", csv.to_str().unwrap(),
+        "simulate",
+        "--duration",
+        "0.05",
+        "--discard",
+        "0.01",
+        "--output-interval",
+        "2e-3",
+        "--csv",
+        csv.to_str().unwrap(),
     ]);
     assert_eq!(code, 0);
     assert!(err.contains("warning: --output-interval 0.002 s is longer than half the period of mesh harmonic 51 of stage 2"), "{err}");
     let err = refused(&[
-        "simulate", "--duration", "0.05", "--discard", "0.01", "--output-interval", "1.5e-5",
-        "--csv", csv.to_str().unwrap(),
+        "simulate",
+        "--duration",
+        "0.05",
+        "--discard",
+        "0.01",
+        "--output-interval",
+        "1.5e-5",
+        "--csv",
+        csv.to_str().unwrap(),
     ]);
-    assert!(err.contains("--output-interval = 0.000015: must be a whole multiple"), "{err}");
+    assert!(
+        err.contains("--output-interval = 0.000015: must be a whole multiple"),
+        "{err}"
+    );
     std::fs::remove_dir_all(dir).unwrap();
 }
 
@@ -552,8 +620,15 @@ fn speed_varying_runs_warn_about_the_hold_and_say_that_the_speed_varies() {
     )
     .unwrap();
     let (code, _, err) = gearbox(&[
-        "simulate", "--inputs", inputs.to_str().unwrap(), "--hold", "1e-3", "--duration", "0.1",
-        "--plot", dir.to_str().unwrap(),
+        "simulate",
+        "--inputs",
+        inputs.to_str().unwrap(),
+        "--hold",
+        "1e-3",
+        "--duration",
+        "0.1",
+        "--plot",
+        dir.to_str().unwrap(),
     ]);
     assert_eq!(code, 0, "{err}");
     // at 1000 rpm the 1e-5 s step resolves harmonic 25 of f_m2 = 193.3 Hz: 1 ms > 0.103 ms

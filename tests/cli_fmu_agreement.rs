@@ -124,10 +124,21 @@ fn stats(x: &[f64]) -> [f64; 4] {
 fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
     let (duration, discard, dt) = (0.3, 0.1, 1e-5);
     let out = Command::new(env!("CARGO_BIN_EXE_gearbox"))
-        .args(["simulate", "--duration", "0.3", "--discard", "0.1", "--json"])
+        .args([
+            "simulate",
+            "--duration",
+            "0.3",
+            "--discard",
+            "0.1",
+            "--json",
+        ])
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["system"]["boundary"], "input_held");
     assert_eq!(v["system"]["drive"], "speed");
@@ -157,7 +168,10 @@ fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
     let keys = ["max", "min", "mean", "rms"];
     for stage in 0..2 {
         let cli = &v["stages"][stage];
-        for (what, s) in [("mesh_force_n", &series[stage]), ("transmission_error_m", &series[2 + stage])] {
+        for (what, s) in [
+            ("mesh_force_n", &series[stage]),
+            ("transmission_error_m", &series[2 + stage]),
+        ] {
             let f = stats(s);
             for (k, fmu_value) in keys.iter().zip(f) {
                 let c = cli[what][k].as_f64().unwrap();
@@ -171,7 +185,15 @@ fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
     }
     // and the CLI's paper system is a different one, said so
     let out = Command::new(env!("CARGO_BIN_EXE_gearbox"))
-        .args(["simulate", "--paper", "--duration", "0.3", "--discard", "0.1", "--json"])
+        .args([
+            "simulate",
+            "--paper",
+            "--duration",
+            "0.3",
+            "--discard",
+            "0.1",
+            "--json",
+        ])
         .output()
         .unwrap();
     let p: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();

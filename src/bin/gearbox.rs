@@ -179,7 +179,13 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         inputs: Option<PathBuf>,
         /// Communication step (s) of --inputs: inputs sampled and outputs recorded at k hold.
-        #[arg(long, value_name = "S", default_value_t = 1e-3, requires = "inputs", allow_negative_numbers = true)]
+        #[arg(
+            long,
+            value_name = "S",
+            default_value_t = 1e-3,
+            requires = "inputs",
+            allow_negative_numbers = true
+        )]
         hold: f64,
         /// Interval of the --csv rows (s), a whole multiple of simulation.time_step_s
         /// [default: every internal step].

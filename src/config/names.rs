@@ -109,9 +109,7 @@ pub fn unknown_key_message(key: &str) -> String {
 
 /// The mapping as a Markdown table: FMU name, configuration key, unit.
 pub fn mapping_markdown() -> String {
-    let mut s = String::from(
-        "| FMU name | configuration key | unit |\n|---|---|---|\n",
-    );
+    let mut s = String::from("| FMU name | configuration key | unit |\n|---|---|---|\n");
     for v in VARS.iter() {
         let Some(a) = resolve(v.spec.name) else {
             continue;
@@ -119,7 +117,9 @@ pub fn mapping_markdown() -> String {
         let key = match a {
             Alias::Key(k) => k.to_string(),
             Alias::Element(k, i) => format!("{k}[{i}] (element {}, 1-based)", i + 1),
-            Alias::InputSpeedRadS => "load.input_speed_rpm (value in rad/s, converted to rpm)".into(),
+            Alias::InputSpeedRadS => {
+                "load.input_speed_rpm (value in rad/s, converted to rpm)".into()
+            }
         };
         s.push_str(&format!(
             "| `{}` | `{}` | {} |\n",

@@ -118,7 +118,10 @@ fn assign(base: &mut Value, key: &str, new: Value, line: Option<usize>) -> Resul
                 let sibling = k
                     .strip_suffix(".te_amplitudes_m")
                     .map(|s| format!("{s}.te_phases_deg"))
-                    .or_else(|| k.strip_suffix(".te_phases_deg").map(|s| format!("{s}.te_amplitudes_m")));
+                    .or_else(|| {
+                        k.strip_suffix(".te_phases_deg")
+                            .map(|s| format!("{s}.te_amplitudes_m"))
+                    });
                 if let Some(sib) = sibling {
                     if let Some(Value::Array(mut other)) = get(base, &sib).cloned() {
                         if other.len() < len {

@@ -299,7 +299,13 @@ pub fn run_streamed(
             }
         }
     }
-    acc.finish(gb, &sim, Histories::default(), opt.duration_s, opt.discard_s)
+    acc.finish(
+        gb,
+        &sim,
+        Histories::default(),
+        opt.duration_s,
+        opt.discard_s,
+    )
 }
 
 /// Statistics of the recorded histories `h` of the run `sim` of `gb`.

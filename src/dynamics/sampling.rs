@@ -178,7 +178,10 @@ mod tests {
         assert!((f - 300.0).abs() < 1e-9 && stage == 1 && order == 1, "{f}");
         check_time_step(&gb, 8000.0).unwrap();
         let e = check_time_step(&gb, 9000.0).unwrap_err().to_string();
-        assert!(e.contains("simulation.time_step_s") && e.contains("5400.0 Hz"), "{e}");
+        assert!(
+            e.contains("simulation.time_step_s") && e.contains("5400.0 Hz"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -204,7 +207,10 @@ mod tests {
         assert!((f - 51.0 * 29.0 * 200.0 / 60.0).abs() < 1e-9, "{f}");
         assert!(aliasing_warning(&gb, 500.0, 1.0e-4, "step", "x").is_none());
         let w = aliasing_warning(&gb, 500.0, 1.0e-3, "step", "use y").unwrap();
-        assert!(w.contains("mesh harmonic 51 of stage 2") && w.ends_with("use y"), "{w}");
+        assert!(
+            w.contains("mesh harmonic 51 of stage 2") && w.ends_with("use y"),
+            "{w}"
+        );
         assert!(aliasing_warning(&gb, 0.0, 1.0, "step", "x").is_none());
     }
 }

@@ -173,7 +173,10 @@ impl InputSchedule {
     /// such a column (linear interpolation never leaves the samples' range).
     pub fn range(&self, input: Input) -> Option<[f64; 2]> {
         let (_, y) = self.columns.iter().find(|(i, _)| *i == input)?;
-        Some(y.iter().fold([f64::MAX, f64::MIN], |[a, b], v| [a.min(*v), b.max(*v)]))
+        Some(
+            y.iter()
+                .fold([f64::MAX, f64::MIN], |[a, b], v| [a.min(*v), b.max(*v)]),
+        )
     }
 
     /// Writes the values at t = 0 onto the configuration (`load.input_speed_rpm`,

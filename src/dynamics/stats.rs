@@ -231,7 +231,9 @@ mod tests {
 
     #[test]
     fn accumulator_equals_the_batch_statistics() {
-        let x: Vec<f64> = (0..1000).map(|k| (k as f64 * 0.37).sin() * 3.0 + 1.0).collect();
+        let x: Vec<f64> = (0..1000)
+            .map(|k| (k as f64 * 0.37).sin() * 3.0 + 1.0)
+            .collect();
         let mut a = Accumulator::default();
         x.iter().for_each(|v| a.push(*v));
         assert_eq!(a.stats(), SignalStats::of(&x));

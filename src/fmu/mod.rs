@@ -23,11 +23,11 @@ pub mod table;
 use std::path::{Path, PathBuf};
 
 use crate::config::{Config, Drive};
+use crate::dynamics::sampling::MeshHarmonics;
 pub use crate::dynamics::{Outputs, Simulation};
 use crate::error::Error;
 use crate::fmi::variables::Value;
 use crate::fmi::{CoSimModel, ModelError, Phase, Start, ValueRef, VarType, VariableSpec};
-use crate::dynamics::sampling::MeshHarmonics;
 use crate::gearbox::Gearbox;
 use table::{Bind, EnergyOutput, Input, Output, Var, VARS};
 
