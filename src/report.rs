@@ -289,9 +289,9 @@ pub struct SystemStatement {
     pub boundary: String,
     /// Drive (`simulation.drive`).
     pub drive: String,
-    /// Contact model: "linear" (the mesh spring acts in tension too; negative forces are
-    /// reported as contact loss) or "separation" (no force while the teeth are apart).
-    pub contact: String,
+    /// Tooth contact model per stage (`mesh.stageN.contact`): "backlash", "single_flank"
+    /// or "linear".
+    pub contact: [String; 2],
     /// Mesh stiffness model per stage.
     pub mesh_models: [String; 2],
     /// Shaft element (`shaft.formulation`).
@@ -310,7 +310,7 @@ pub struct SystemStatement {
 
 /// The system statement of `g`.
 pub fn system_statement(g: &Gearbox) -> SystemStatement {
-    use crate::config::{Drive, MeshModel, TorsionBoundary};
+    use crate::config::{ContactModel, Drive, MeshModel, TorsionBoundary};
     let c = &g.config;
     let boundary = match c.boundary.torsion {
         TorsionBoundary::OutputHeld => ("output_held", "output end held in torsion, input torque applied at the input (the paper's model)"),
@@ -326,13 +326,41 @@ pub fn system_statement(g: &Gearbox) -> SystemStatement {
         ),
         Drive::Torque => ("torque", "torque drive (rotation integrated)".to_string()),
     };
-    let contact = if c.mesh.separation {
-        (
-            "separation",
-            "tooth separation (no mesh force while the teeth are apart)",
+    let contact_of = |st: &crate::config::StageConfig| match st.contact {
+        ContactModel::Linear => {
+            "linear (the spring also pulls; negative forces are reported as contact loss)"
+                .to_string()
+        }
+        ContactModel::SingleFlank => "single_flank (the teeth separate, no back flank)".to_string(),
+        ContactModel::Backlash => format!(
+            "backlash {:.1} um (drive flank, free flight, back flank)",
+            st.backlash_m * 1e6
+        ),
+    };
+    let contact = [
+        c.mesh.stage1.contact.name().to_string(),
+        c.mesh.stage2.contact.name().to_string(),
+    ];
+    let contact_text = if c.mesh.stage1.contact != c.mesh.stage2.contact {
+        format!(
+            "tooth contact stage 1 {}, stage 2 {}",
+            contact_of(&c.mesh.stage1),
+            contact_of(&c.mesh.stage2)
         )
+    } else if c.mesh.stage1.contact == ContactModel::Backlash {
+        format!(
+            "tooth contact backlash {:.1} / {:.1} um (drive flank, free flight, back flank)",
+            c.mesh.stage1.backlash_m * 1e6,
+            c.mesh.stage2.backlash_m * 1e6
+        )
+    } else if c.mesh.stage1.contact == c.mesh.stage2.contact {
+        format!("tooth contact {}", contact_of(&c.mesh.stage1))
     } else {
-        ("linear", "linear contact (the mesh spring also acts in tension; negative forces are reported as contact loss)")
+        format!(
+            "tooth contact stage 1 {}, stage 2 {}",
+            contact_of(&c.mesh.stage1),
+            contact_of(&c.mesh.stage2)
+        )
     };
     let model = |m: MeshModel| {
         match m {
@@ -349,7 +377,7 @@ pub fn system_statement(g: &Gearbox) -> SystemStatement {
         "{}; {}; {}; mesh stiffness {} / {}; {} shaft element, {} DOF; output torque {} N m",
         drive.1,
         boundary.1,
-        contact.1,
+        contact_text,
         mesh_models[0],
         mesh_models[1],
         c.shaft.formulation.name(),
@@ -359,7 +387,7 @@ pub fn system_statement(g: &Gearbox) -> SystemStatement {
     SystemStatement {
         boundary: boundary.0.into(),
         drive: drive.0.into(),
-        contact: contact.0.into(),
+        contact,
         mesh_models,
         shaft_element: c.shaft.formulation.name().to_string(),
         dof: g.assembly.n(),

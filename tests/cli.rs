@@ -357,8 +357,15 @@ fn zero_load_torque_runs_with_a_zero_static_solution() {
         forces.iter().all(|f| f.as_f64().unwrap() == 0.0),
         "{forces:?}"
     );
+    // the paper's system with its linear contact: the transmission error excites a mesh
+    // force (with backlash contact and no load the teeth float inside the backlash, force 0)
     let (code, out, err) = gearbox(&[
         "simulate",
+        "--paper",
+        "--set",
+        "mesh.stage1.contact=linear",
+        "--set",
+        "mesh.stage2.contact=linear",
         "--set",
         "load.output_torque_n_m=0",
         "--duration",
@@ -505,7 +512,7 @@ fn simulate_says_which_system_first_and_keeps_the_paper_one_flag_away() {
     assert!(
         first.starts_with(
             "# system: speed drive at 500 rpm; input end held at the prescribed speed"
-        ) && first.contains("linear contact")
+        ) && first.contains("tooth contact backlash 101.5 / 102.2 um")
             && first.contains("mesh stiffness rectangular / rectangular"),
         "{first}"
     );

@@ -151,11 +151,13 @@ fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
         vr("stage2.meshForce"),
         vr("stage1.transmissionError"),
         vr("stage2.transmissionError"),
+        vr("stage1.meshForceStepMax"),
+        vr("stage2.meshForceStepMax"),
     ];
     let total = (duration / dt as f64).round() as usize;
     let skip = (discard / dt as f64).round() as usize;
-    let mut series = vec![Vec::with_capacity(total - skip); 4];
-    let mut y = [0.0; 4];
+    let mut series = vec![Vec::with_capacity(total - skip); names.len()];
+    let mut y = [0.0; 6];
     for i in 0..total {
         assert_eq!(fmu.step(i as f64 * dt, dt), Status::OK);
         if i + 1 > skip {
@@ -165,23 +167,45 @@ fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
             }
         }
     }
-    let keys = ["max", "min", "mean", "rms"];
+    let close = |what: String, c: f64, f: f64| {
+        assert!(
+            (c - f).abs() <= 1e-6 * c.abs().max(1e-30),
+            "{what}: CLI {c}, FMU {f}"
+        );
+    };
+    let cli = |stage: usize, what: &str, k: &str| v["stages"][stage][what][k].as_f64().unwrap();
     for stage in 0..2 {
-        let cli = &v["stages"][stage];
-        for (what, s) in [
-            ("mesh_force_n", &series[stage]),
-            ("transmission_error_m", &series[2 + stage]),
-        ] {
-            let f = stats(s);
-            for (k, fmu_value) in keys.iter().zip(f) {
-                let c = cli[what][k].as_f64().unwrap();
-                assert!(
-                    (c - fmu_value).abs() <= 1e-6 * c.abs().max(1e-30),
-                    "stage {} {what}.{k}: CLI {c}, FMU {fmu_value}",
-                    stage + 1
-                );
-            }
+        let n = stage + 1;
+        // transmission error: the four statistics of the samples
+        let te = stats(&series[2 + stage]);
+        for (k, f) in ["max", "min", "mean", "rms"].iter().zip(te) {
+            close(
+                format!("stage {n} transmission_error_m.{k}"),
+                cli(stage, "transmission_error_m", k),
+                f,
+            );
         }
+        // mesh force: mean and RMS of the samples; the maximum includes the stiffness jumps
+        // inside the steps, the FMU's step maximum too
+        let f = stats(&series[stage]);
+        close(
+            format!("stage {n} mesh_force_n.mean"),
+            cli(stage, "mesh_force_n", "mean"),
+            f[2],
+        );
+        close(
+            format!("stage {n} mesh_force_n.rms"),
+            cli(stage, "mesh_force_n", "rms"),
+            f[3],
+        );
+        let step_max = series[4 + stage].iter().cloned().fold(f64::MIN, f64::max);
+        close(
+            format!("stage {n} mesh_force_n.max"),
+            cli(stage, "mesh_force_n", "max"),
+            step_max,
+        );
+        // the minimum with the jumps inside the steps is at most the sampled one
+        assert!(cli(stage, "mesh_force_n", "min") <= f[1] + 1e-9 * f[1].abs());
     }
     // and the CLI's paper system is a different one, said so
     let out = Command::new(env!("CARGO_BIN_EXE_gearbox"))

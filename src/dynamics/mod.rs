@@ -12,13 +12,16 @@
 //! - [`schedule`]: a run driven by input signals from a table, sampled and held per
 //!   communication step like a co-simulation master drives the FMU.
 
+pub mod contact;
 pub mod energy;
+pub mod growth;
 pub mod run;
 pub mod sampling;
 pub mod schedule;
 pub mod simulation;
 pub mod stats;
 
+pub use contact::{ContactModel, ContactState, ContactStats};
 pub use energy::Energies;
 pub use run::{run, run_streamed, RunOptions, RunResult, SignalStats};
 pub use schedule::{run_scheduled, InputSchedule};

@@ -3,7 +3,9 @@
 //! ([`super::run::run`]) feeds its histories through the same accumulators, so both give
 //! bit-identical statistics.
 
-use super::run::{BearingResult, ContactLoss, Histories, RunResult, SignalStats, StageResult};
+use super::run::{
+    BearingResult, ContactLoss, ContactReport, Histories, RunResult, SignalStats, StageResult,
+};
 use super::simulation::{Outputs, Simulation};
 use crate::error::Result;
 use crate::gearbox::Gearbox;
@@ -64,38 +66,39 @@ impl Accumulator {
 /// Everything the summary of a run needs, fed one recorded sample at a time.
 #[derive(Debug, Clone)]
 pub struct RunAccumulator {
-    separation: bool,
+    /// Per stage: the linear contact model (contact loss = negative force; otherwise a
+    /// force <= 0, the teeth apart).
+    linear: [bool; 2],
     mesh_force_n: [Accumulator; 2],
     transmission_error_m: [Accumulator; 2],
     loss_samples: [u64; 2],
-    first_loss_s: [Option<f64>; 2],
     bearing_force_n: [[Accumulator; 2]; 6],
     radial_force_n: [Accumulator; 6],
     bearing_acceleration_m_s2: [[Accumulator; 2]; 6],
 }
 
 impl RunAccumulator {
-    /// Empty statistics for a run of `gb` (its `mesh.separation` decides what counts as
-    /// contact loss).
-    pub fn new(gb: &Gearbox) -> RunAccumulator {
+    /// Empty statistics for the run `sim` of `gb` (its contact models decide what counts
+    /// as contact loss).
+    pub fn new(_gb: &Gearbox, sim: &Simulation) -> RunAccumulator {
+        let models = sim.contact_models();
         RunAccumulator {
-            separation: gb.config.mesh.separation,
+            linear: [0, 1].map(|i| models[i].name() == "linear"),
             mesh_force_n: Default::default(),
             transmission_error_m: Default::default(),
             loss_samples: [0; 2],
-            first_loss_s: [None; 2],
             bearing_force_n: Default::default(),
             radial_force_n: Default::default(),
             bearing_acceleration_m_s2: Default::default(),
         }
     }
 
-    /// Adds one sample at time `t` (s): mesh force (N) and transmission error (m) per stage,
+    /// Adds one sample at time `_t` (s): mesh force (N) and transmission error (m) per stage,
     /// bearing force components (N) and node accelerations (m/s^2) per bearing.
     #[inline]
     pub fn push_values(
         &mut self,
-        t: f64,
+        _t: f64,
         mesh_force_n: [f64; 2],
         transmission_error_m: [f64; 2],
         bearing_force_n: &[[f64; 2]; 6],
@@ -105,11 +108,8 @@ impl RunAccumulator {
             let f = mesh_force_n[i];
             self.mesh_force_n[i].push(f);
             self.transmission_error_m[i].push(transmission_error_m[i]);
-            if f < 0.0 || (self.separation && f == 0.0) {
+            if f < 0.0 || (!self.linear[i] && f == 0.0) {
                 self.loss_samples[i] += 1;
-                if self.first_loss_s[i].is_none() {
-                    self.first_loss_s[i] = Some(t);
-                }
             }
         }
         for b in 0..6 {
@@ -170,8 +170,15 @@ impl RunAccumulator {
         let statics = gb.statics()?;
         let stages = (0..2)
             .map(|i| {
-                let stats = self.mesh_force_n[i].stats();
+                let mut stats = self.mesh_force_n[i].stats();
                 let n = self.mesh_force_n[i].count();
+                // extremes inside the steps (stiffness jumps) since the recorded window began
+                let [lo, hi] = sim.force_range()[i];
+                if n > 0 && lo <= hi {
+                    stats.max = stats.max.max(hi);
+                    stats.min = stats.min.min(lo);
+                }
+                let contact = ContactReport::of(sim, i);
                 let loss_n = self.loss_samples[i] as usize;
                 StageResult {
                     name: gb.assembly.meshes[i].name.clone(),
@@ -184,12 +191,17 @@ impl RunAccumulator {
                     },
                     transmission_error_m: self.transmission_error_m[i].stats(),
                     contact_loss: ContactLoss {
-                        occurred: loss_n > 0,
+                        occurred: loss_n > 0 || contact.separation_fraction > 0.0,
                         samples: loss_n,
-                        fraction: loss_n as f64 / n.max(1) as f64,
-                        first_time_s: self.first_loss_s[i],
+                        fraction: if contact.separation_fraction.is_finite() {
+                            contact.separation_fraction
+                        } else {
+                            loss_n as f64 / n.max(1) as f64
+                        },
+                        first_time_s: contact.first_separation_s,
                         min_force_n: stats.min.min(0.0),
                     },
+                    contact,
                 }
             })
             .collect();

@@ -43,7 +43,7 @@ const fn u(name: &'static str, kg: i32, m: i32, s: i32, rad: i32, factor: f64) -
 }
 
 /// Every unit the table may use.
-pub const UNITS: [UnitDef; 17] = [
+pub const UNITS: [UnitDef; 18] = [
     u("rad/s", 0, 0, -1, 1, 1.0),
     u("N.m", 1, 2, -2, 0, 1.0),
     u("N", 1, 1, -2, 0, 1.0),
@@ -61,6 +61,7 @@ pub const UNITS: [UnitDef; 17] = [
     u("deg", 0, 0, 0, 1, 0.017453292519943295),
     u("J", 1, 2, -2, 0, 1.0),
     u("W", 1, 2, -3, 0, 1.0),
+    u("1", 0, 0, 0, 0, 1.0),
 ];
 
 /// The units the table uses, in the order of [`UNITS`].
@@ -74,7 +75,7 @@ pub fn used_units() -> Vec<&'static UnitDef> {
 /// One-paragraph description of the model.
 pub const MODEL_SUMMARY: &str = "System at the start values: speed drive with the input end \
 held at the prescribed input.speed (an ideal speed source), output.loadTorque at the output, \
-linear mesh contact (mesh.separation false), rectangular mesh stiffness in both stages, paper \
+backlash tooth contact (stageN.mesh.contact), rectangular mesh stiffness in both stages, paper \
 shaft element (95 DOF): the system of 'gearbox simulate' (the paper's own, output end held, is \
 'gearbox simulate --paper'). Finite-element dynamic model of the two-stage spur gear \
 transmission of 'Finite Element Modeling of Two-Stage Spur Gear Transmission Systems': three \
@@ -82,8 +83,9 @@ shafts, four spur gears, two time-varying gear meshes with transmission error, s
 bearings with varying stiffness, Rayleigh damping, Newmark time integration. Speed drive: \
 input.speed prescribed, drive.inputTorque the torque needed; torque drive: input.torque \
 applied, shaft.input.speed integrated. output.loadTorque acts at the output in both. A \
-communication step longer than half the mesh period aliases stageN.meshForce: use \
-stageN.meshForceStepMean and stageN.meshForceStepMax (a warning is logged once).";
+communication step longer than half the period of the highest mesh harmonic the internal step \
+resolves aliases stageN.meshForce: use stageN.meshForceStepMean and stageN.meshForceStepMax \
+(a warning is logged once).";
 
 fn real_text(x: f64) -> String {
     format!("{x:?}")
