@@ -25,5 +25,7 @@ pub mod paper;
 pub mod plot;
 pub mod record;
 pub mod report;
+pub mod shape_plots;
 pub mod solve;
 pub mod studies;
+pub mod words;

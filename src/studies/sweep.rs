@@ -156,13 +156,7 @@ pub struct PointContact {
 impl PointContact {
     /// From a stage's contact report over a window of `duration_s` s.
     pub fn of(c: &crate::dynamics::run::ContactReport, duration_s: f64) -> PointContact {
-        let per_s = |n: u64| {
-            if duration_s > 0.0 {
-                n as f64 / duration_s
-            } else {
-                0.0
-            }
-        };
+        let per_s = |n: u64| if duration_s > 0.0 { n as f64 / duration_s } else { 0.0 };
         PointContact {
             separation_fraction: c.separation_fraction,
             separations_per_s: per_s(c.separations),
@@ -508,11 +502,7 @@ pub fn sweep(
         Direction::Up | Direction::Down | Direction::Both => {
             let up: Vec<f64> = speeds.clone();
             let down: Vec<f64> = speeds.iter().rev().copied().collect();
-            let first_run = if opt.direction == Direction::Down {
-                &down
-            } else {
-                &up
-            };
+            let first_run = if opt.direction == Direction::Down { &down } else { &up };
             let (mut a, sa) = continuation(base, &gb0, first, first_run, opt, &tick)?;
             steps += sa;
             a.sort_by(|x, y| x.rpm.total_cmp(&y.rpm));
@@ -604,8 +594,8 @@ pub fn sweep(
     })
 }
 
-/// A jump of a continuation branch: the largest relative change of a stage's maximum mesh
-/// force between two neighbouring speeds.
+/// A jump of a continuation branch: the largest relative change of a stage's dynamic RMS
+/// mesh force between two neighbouring speeds.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Jump {
     /// Stage 1 or 2.
@@ -616,13 +606,13 @@ pub struct Jump {
     pub from_rpm: f64,
     /// See `from_rpm`.
     pub to_rpm: f64,
-    /// Maximum mesh force before and after the jump (N).
+    /// Dynamic RMS mesh force before and after the jump (N).
     pub from_n: f64,
     /// See `from_n`.
     pub to_n: f64,
 }
 
-/// Jumps larger than 25 % per branch and stage (the largest one of each).
+/// Jumps larger than 25 % of the dynamic RMS per branch and stage (the largest one of each).
 fn jumps(speeds: &[f64], a: &[SweepPoint], b: &[SweepPoint], dir: Direction) -> Vec<Jump> {
     let mut out = Vec::new();
     let branches: Vec<(&'static str, &[SweepPoint])> = match dir {
@@ -636,12 +626,8 @@ fn jumps(speeds: &[f64], a: &[SweepPoint], b: &[SweepPoint], dir: Direction) -> 
         for stage in 0..2 {
             let mut best: Option<(f64, Jump)> = None;
             for w in pts.windows(2) {
-                let (p, q) = if name == "up" {
-                    (&w[0], &w[1])
-                } else {
-                    (&w[1], &w[0])
-                };
-                let (x, y) = (p.mesh_max_n[stage], q.mesh_max_n[stage]);
+                let (p, q) = if name == "up" { (&w[0], &w[1]) } else { (&w[1], &w[0]) };
+                let (x, y) = (p.mesh_dynamic_rms_n[stage], q.mesh_dynamic_rms_n[stage]);
                 if !(x.is_finite() && y.is_finite()) || x.min(y) <= 0.0 {
                     continue;
                 }
@@ -689,9 +675,7 @@ fn independent_point(
         None,
     );
     let r = match r {
-        Err(Error::Unbounded(_)) => {
-            return Ok((unstable_point(rpm, w, gb.assembly.bearings.len()), 0))
-        }
+        Err(Error::Unbounded(_)) => return Ok((unstable_point(rpm, w, gb.assembly.bearings.len()), 0)),
         r => r?,
     };
     let st = |i: usize| &r.stages[i].mesh_force_n;
@@ -918,10 +902,7 @@ pub fn table(r: &SweepResult) -> String {
         Direction::Down => vec![("down", &r.points)],
         Direction::Both => vec![("up", &r.points), ("down", &r.down_points)],
     };
-    let _ = writeln!(
-        s,
-        "\ncontact (fraction of time without drive-flank contact):"
-    );
+    let _ = writeln!(s, "\ncontact (fraction of time without drive-flank contact):");
     for (name, pts) in &branches {
         for stage in 0..2 {
             let lost: Vec<&SweepPoint> = pts
@@ -938,9 +919,7 @@ pub fn table(r: &SweepResult) -> String {
                 .filter(|p| p.contact[stage].back_impacts_per_s > 0.0)
                 .collect();
             let span = |v: &[&SweepPoint]| match (v.first(), v.last()) {
-                (Some(a), Some(b)) => {
-                    format!("{} speed(s) in {:.0}..{:.0} rpm", v.len(), a.rpm, b.rpm)
-                }
+                (Some(a), Some(b)) => format!("{} speed(s) in {:.0}..{:.0} rpm", v.len(), a.rpm, b.rpm),
                 _ => "none".into(),
             };
             let _ = writeln!(
@@ -952,10 +931,7 @@ pub fn table(r: &SweepResult) -> String {
                 if unstable.is_empty() {
                     String::new()
                 } else {
-                    format!(
-                        "; unstable (linear model, parametric instability) at {} rpm",
-                        unstable.join(", ")
-                    )
+                    format!("; unstable (linear model, parametric instability) at {} rpm", unstable.join(", "))
                 }
             );
         }
@@ -963,7 +939,7 @@ pub fn table(r: &SweepResult) -> String {
     for j in &r.jumps {
         let _ = writeln!(
             s,
-            "  jump in the {} sweep, stage {}: {:.0} -> {:.0} rpm, max mesh force {:.1} -> {:.1} N",
+            "  jump in the {} sweep, stage {}: {:.0} -> {:.0} rpm, dynamic RMS mesh force {:.1} -> {:.1} N",
             j.branch, j.stage, j.from_rpm, j.to_rpm, j.from_n, j.to_n
         );
     }
@@ -975,16 +951,7 @@ pub fn table(r: &SweepResult) -> String {
         let _ = writeln!(
             s,
             "\n{name}:\n{:>8} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10} {:>9} {:>9}  {}",
-            "rpm",
-            "F1 max (N)",
-            "F2 max (N)",
-            "F1 rms' (N)",
-            "F2 rms' (N)",
-            "acc (m/s2)",
-            "dt (us)",
-            "sep1 (%)",
-            "sep2 (%)",
-            "regime (stage 1 / stage 2)"
+            "rpm", "F1 max (N)", "F2 max (N)", "F1 rms' (N)", "F2 rms' (N)", "acc (m/s2)", "dt (us)", "sep1 (%)", "sep2 (%)", "regime (stage 1 / stage 2)"
         );
         for (i, p) in pts.iter().enumerate() {
             if p.unstable {
@@ -1037,7 +1004,7 @@ pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
     let speed_markers: Vec<Marker> = res
         .iter()
         .map(|p| Marker {
-            label: format!("{:.0}", p.peak.rpm),
+            label: format!("{:.0} rpm", p.peak.rpm),
             x: p.peak.rpm,
         })
         .collect();
@@ -1048,22 +1015,8 @@ pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
     );
     let both = r.direction == Direction::Both;
     for (name, label) in [
-        (
-            "stage 1 max",
-            if both {
-                "stage 1 max (up)"
-            } else {
-                "stage 1 max"
-            },
-        ),
-        (
-            "stage 2 max",
-            if both {
-                "stage 2 max (up)"
-            } else {
-                "stage 2 max"
-            },
-        ),
+        ("stage 1 max", if both { "stage 1 max (up)" } else { "stage 1 max" }),
+        ("stage 2 max", if both { "stage 2 max (up)" } else { "stage 2 max" }),
         ("stage 1 max (down)", "stage 1 max (down)"),
         ("stage 2 max (down)", "stage 2 max (down)"),
         ("stage 1 dynamic RMS", "stage 1 dynamic RMS"),
@@ -1074,6 +1027,7 @@ pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
         }
     }
     c.markers = speed_markers;
+    c.legend = crate::plot::Legend::MiddleRight;
     c.write(&dir.join(format!("{prefix}sweep_mesh_force.svg")))?;
     if let Some(cv) = r.curve("bearing acceleration RMS") {
         let mut c = Chart::new(
@@ -1086,7 +1040,7 @@ pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
             .peaks
             .iter()
             .map(|p| Marker {
-                label: format!("{:.0}", p.peak.rpm),
+                label: format!("{:.0} rpm", p.peak.rpm),
                 x: p.peak.rpm,
             })
             .collect();
@@ -1119,18 +1073,24 @@ pub fn campbell(r: &SweepResult) -> Chart {
             };
             if b_clip > a {
                 c = c.with(
-                    &format!("{k} f_m{}", s + 1),
+                    &if k == 1 {
+                        format!("f_m{}", s + 1)
+                    } else {
+                        format!("{k} f_m{}", s + 1)
+                    },
                     vec![(a, f(a)), (b_clip, f(b_clip))],
                 );
             }
         }
     }
-    c = c.with("", vec![(a, 0.0), (a, f_top)]);
+    // room above the top mode for the resonance-speed labels
+    c.y_range = Some((0.0, 1.1 * f_top));
+    c.x_range = Some((a, b));
     c.h_markers = r
         .modes
         .iter()
         .map(|m| Marker {
-            label: format!("f{} {:.0} {}", m.order, m.frequency_hz, m.kind),
+            label: format!("mode {} {:.0} Hz {}", m.order, m.frequency_hz, m.kind),
             x: m.frequency_hz,
         })
         .collect();
@@ -1138,10 +1098,12 @@ pub fn campbell(r: &SweepResult) -> Chart {
         .resonance_speeds()
         .iter()
         .map(|p| Marker {
-            label: format!("{:.0}", p.peak.rpm),
+            label: format!("{:.0} rpm", p.peak.rpm),
             x: p.peak.rpm,
         })
         .collect();
     c.size = (1000, 700);
+    c.legend = crate::plot::Legend::AtLineEnds;
+    c.h_labels_left = true;
     c
 }
