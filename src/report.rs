@@ -304,9 +304,127 @@ pub fn progress_bar(show: bool, what: &str) -> indicatif::ProgressBar {
     bar
 }
 
-/// The dynamic run as tables.
+/// Which system a dynamic run simulates: boundary, drive, contact and mesh model (the first
+/// lines of `simulate`, the `system` object of its JSON document).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SystemStatement {
+    /// Torsional boundary (`boundary.torsion`).
+    pub boundary: String,
+    /// Drive (`simulation.drive`).
+    pub drive: String,
+    /// Tooth contact model per stage (`mesh.stageN.contact`): "backlash", "single_flank"
+    /// or "linear".
+    pub contact: [String; 2],
+    /// Mesh stiffness model per stage.
+    pub mesh_models: [String; 2],
+    /// Shaft element (`shaft.formulation`).
+    pub shaft_element: String,
+    /// Degrees of freedom of the assembled model.
+    pub dof: usize,
+    /// Input speed (rpm).
+    pub input_speed_rpm: f64,
+    /// Output torque (N m).
+    pub output_torque_n_m: f64,
+    /// Internal time step (s).
+    pub time_step_s: f64,
+    /// The same in one sentence.
+    pub summary: String,
+}
+
+/// The system statement of `g`.
+pub fn system_statement(g: &Gearbox) -> SystemStatement {
+    use crate::config::{ContactModel, Drive, MeshModel, TorsionBoundary};
+    let c = &g.config;
+    let boundary = match c.boundary.torsion {
+        TorsionBoundary::OutputHeld => ("output_held", "output end held in torsion, input torque applied at the input (the paper's model)"),
+        TorsionBoundary::InputHeld => ("input_held", "input end held at the prescribed speed (an ideal speed source, as a motor-driven rig), load torque at the output"),
+        TorsionBoundary::BothHeld => ("both_held", "both ends held in torsion"),
+        TorsionBoundary::Free => ("free", "no torsional support, input and load torques applied"),
+        TorsionBoundary::Inertias => ("inertias", "motor and load inertias at the ends, input and load torques applied"),
+    };
+    let drive = match c.simulation.drive {
+        Drive::Speed => (
+            "speed",
+            format!("speed drive at {} rpm", c.load.input_speed_rpm),
+        ),
+        Drive::Torque => ("torque", "torque drive (rotation integrated)".to_string()),
+    };
+    let contact_of = |st: &crate::config::StageConfig| match st.contact {
+        ContactModel::Linear => {
+            "linear (the spring also pulls; negative forces are reported as contact loss)"
+                .to_string()
+        }
+        ContactModel::SingleFlank => "single_flank (the teeth separate, no back flank)".to_string(),
+        ContactModel::Backlash => format!(
+            "backlash {:.1} um (drive flank, free flight, back flank)",
+            st.backlash_m * 1e6
+        ),
+    };
+    let contact = [
+        c.mesh.stage1.contact.name().to_string(),
+        c.mesh.stage2.contact.name().to_string(),
+    ];
+    let contact_text = if c.mesh.stage1.contact != c.mesh.stage2.contact {
+        format!(
+            "tooth contact stage 1 {}, stage 2 {}",
+            contact_of(&c.mesh.stage1),
+            contact_of(&c.mesh.stage2)
+        )
+    } else if c.mesh.stage1.contact == ContactModel::Backlash {
+        format!(
+            "tooth contact backlash {:.1} / {:.1} um (drive flank, free flight, back flank)",
+            c.mesh.stage1.backlash_m * 1e6,
+            c.mesh.stage2.backlash_m * 1e6
+        )
+    } else if c.mesh.stage1.contact == c.mesh.stage2.contact {
+        format!("tooth contact {}", contact_of(&c.mesh.stage1))
+    } else {
+        format!(
+            "tooth contact stage 1 {}, stage 2 {}",
+            contact_of(&c.mesh.stage1),
+            contact_of(&c.mesh.stage2)
+        )
+    };
+    let model = |m: MeshModel| {
+        match m {
+            MeshModel::Constant => "constant",
+            MeshModel::Rectangular => "rectangular",
+            MeshModel::Iso6336 => "iso6336",
+            MeshModel::PotentialEnergy => "potential_energy",
+            MeshModel::Table => "table",
+        }
+        .to_string()
+    };
+    let mesh_models = [model(c.mesh.stage1.model), model(c.mesh.stage2.model)];
+    let summary = format!(
+        "{}; {}; {}; mesh stiffness {} / {}; {} shaft element, {} DOF; output torque {} N m",
+        drive.1,
+        boundary.1,
+        contact_text,
+        mesh_models[0],
+        mesh_models[1],
+        c.shaft.formulation.name(),
+        g.assembly.n(),
+        c.load.output_torque_n_m
+    );
+    SystemStatement {
+        boundary: boundary.0.into(),
+        drive: drive.0.into(),
+        contact,
+        mesh_models,
+        shaft_element: c.shaft.formulation.name().to_string(),
+        dof: g.assembly.n(),
+        input_speed_rpm: c.load.input_speed_rpm,
+        output_torque_n_m: c.load.output_torque_n_m,
+        time_step_s: c.simulation.time_step_s,
+        summary,
+    }
+}
+
+/// The dynamic run as tables; the first line says which system it is.
 pub fn simulation_table(g: &Gearbox, r: &crate::dynamics::RunResult) -> String {
-    let mut s = header(g);
+    let mut s = format!("# system: {}\n", system_statement(g).summary);
+    s.push_str(&header(g));
     let c = &g.config;
     let fm = g.mesh_frequencies_hz(c.load.input_speed_rpm);
     let _ = writeln!(
@@ -435,14 +553,34 @@ pub fn simulation_table(g: &Gearbox, r: &crate::dynamics::RunResult) -> String {
     s
 }
 
-/// Plots of a run (SVG and PNG): mesh force histories with the static force, and their
-/// spectra (linear and in dB) with the largest lines named.
+/// Plots of a run at the configured input speed (SVG and PNG): mesh force histories with
+/// the static force, and their spectra (linear and in dB) with the largest lines named.
 pub fn simulation_plots(g: &Gearbox, r: &crate::dynamics::RunResult, dir: &Path) -> Result<()> {
+    let rpm = g.config.load.input_speed_rpm;
+    simulation_plots_over(g, r, dir, [rpm, rpm])
+}
+
+/// The plots of [`simulation_plots`] for a run whose prescribed input speed spans
+/// `rpm_range` (rpm): a run whose speed varies names no spectral lines of one speed and
+/// says its speed range in the titles.
+pub fn simulation_plots_over(
+    g: &Gearbox,
+    r: &crate::dynamics::RunResult,
+    dir: &Path,
+    rpm_range: [f64; 2],
+) -> Result<()> {
     use crate::plot::{Chart, Legend};
     use crate::solve::spectrum;
     let h = &r.histories;
-    let rpm = g.config.load.input_speed_rpm;
-    let fm = g.mesh_frequencies_hz(rpm);
+    let [lo, hi] = rpm_range;
+    let varies = hi - lo > 1e-6 * hi.abs().max(1.0);
+    let rpm = hi;
+    let speed = if varies {
+        format!("input speed varies {lo:.0}-{hi:.0} rpm")
+    } else {
+        format!("{rpm:.1} rpm")
+    };
+    let fm = g.mesh_frequencies_hz(if varies { hi } else { rpm });
     let window = |t: &[f64], x: &[f64]| -> Vec<(f64, f64)> {
         // the last 5 stage-2 mesh periods
         let t_end = *t.last().unwrap_or(&0.0);
@@ -455,7 +593,7 @@ pub fn simulation_plots(g: &Gearbox, r: &crate::dynamics::RunResult, dir: &Path)
     };
     for i in 0..2 {
         let mut c = Chart::new(
-            &format!("stage {} dynamic mesh force, {rpm} rpm, last five stage-2 mesh periods", i + 1),
+            &format!("stage {} dynamic mesh force, {speed}, last five stage-2 mesh periods", i + 1),
             "time (s)",
             "mesh force (N)",
         )
@@ -477,7 +615,14 @@ pub fn simulation_plots(g: &Gearbox, r: &crate::dynamics::RunResult, dir: &Path)
         let lines = crate::studies::spectra::named_lines(g, rpm, fmax);
         let peaks = spectrum::peaks(&sp, &lines, 10, 1.5 * sp.resolution_hz);
         let chart = Chart::new(
-            &format!("stage {} mesh force spectrum, {rpm} rpm", i + 1),
+            &if varies {
+                format!(
+                    "stage {} mesh force spectrum, {speed}: frequency spectrum, no lines named",
+                    i + 1
+                )
+            } else {
+                format!("stage {} mesh force spectrum, {speed}", i + 1)
+            },
             "frequency (Hz)",
             "amplitude (N)",
         )
@@ -490,11 +635,13 @@ pub fn simulation_plots(g: &Gearbox, r: &crate::dynamics::RunResult, dir: &Path)
                 .collect(),
         );
         let mut chart = chart;
-        chart.markers = crate::studies::spectra::peak_markers(&peaks);
+        if !varies {
+            chart.markers = crate::studies::spectra::peak_markers(&peaks);
+        }
         chart.legend = Legend::MiddleRight;
         chart.write(&dir.join(format!("stage{}_mesh_force_spectrum.svg", i + 1)))?;
         let mut db = chart.in_db(1.0, "N", 80.0);
-        db.title = format!("stage {} mesh force spectrum in dB, {rpm} rpm", i + 1);
+        db.title = format!("stage {} mesh force spectrum in dB, {speed}", i + 1);
         db.write(&dir.join(format!("stage{}_mesh_force_spectrum_db.svg", i + 1)))?;
     }
     Ok(())

@@ -765,16 +765,24 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
     const TINY: f64 = 1e-300;
     let cases = [
         Numerical {
-            name: "Newmark beta = 0.05 (conditionally stable) with a 1 ms time step",
-            reals: &[("solver.newmarkBeta", 0.05), ("solver.timeStep", 1e-3)],
+            name: "a 1 ms time step: 3.3 steps per stage-1 mesh period",
+            reals: &[("solver.timeStep", 1e-3)],
+            strings: &[],
+            h: 1e-3,
+            fails_at_init: true,
+            needles: &[
+                "fmi2ExitInitializationMode",
+                "solver.timeStep = 0.001",
+                "at least 20 steps per period",
+            ],
+        },
+        Numerical {
+            name: "Newmark beta = 0.05 (conditionally stable) with a 0.15 ms time step",
+            reals: &[("solver.newmarkBeta", 0.05), ("solver.timeStep", 1.5e-4)],
             strings: &[],
             h: 1e-3,
             fails_at_init: false,
-            needles: &[
-                "fmi2DoStep",
-                "integration diverged",
-                "mesh deflection of stage",
-            ],
+            needles: &["fmi2DoStep", "unbounded response", "grew without bound"],
         },
         Numerical {
             name: "Newmark beta = 0.1 with a 0.1 ms time step",
@@ -782,7 +790,7 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
             strings: &[],
             h: 1e-3,
             fails_at_init: false,
-            needles: &["fmi2DoStep", "integration diverged", "newmark_beta"],
+            needles: &["fmi2DoStep", "unbounded response", "grew without bound"],
         },
         Numerical {
             name: "no mass: shaft density and gear masses and inertias 1e-300",
@@ -813,7 +821,7 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
             strings: &[("drive", "torque"), ("boundary.torsion", "free")],
             h: 1e-3,
             fails_at_init: false,
-            needles: &["fmi2DoStep", "absurd", "diverged"],
+            needles: &["fmi2DoStep", "unbounded response", "grew without bound"],
         },
         Numerical {
             name: "load torque 1e300 N m: the static start is absurd",

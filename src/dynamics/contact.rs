@@ -62,7 +62,11 @@ impl ContactModel {
             .into_iter()
             .find(|m| m.name() == value)
             .ok_or_else(|| {
-                Error::invalid(key, value, "must be one of \"linear\", \"single_flank\", \"backlash\"")
+                Error::invalid(
+                    key,
+                    value,
+                    "must be one of \"linear\", \"single_flank\", \"backlash\"",
+                )
             })
     }
 }
@@ -410,9 +414,14 @@ mod tests {
         let e = ContactLaw::new(ContactModel::Backlash, -1e-6, "mesh.stage1.backlash_m")
             .unwrap_err()
             .to_string();
-        assert!(e.contains("mesh.stage1.backlash_m") && e.contains(">= 0"), "{e}");
+        assert!(
+            e.contains("mesh.stage1.backlash_m") && e.contains(">= 0"),
+            "{e}"
+        );
         assert!(ContactLaw::new(ContactModel::Backlash, f64::NAN, "x").is_err());
-        let e = ContactModel::parse("stage1.mesh.contact", "double").unwrap_err().to_string();
+        let e = ContactModel::parse("stage1.mesh.contact", "double")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("double") && e.contains("single_flank"), "{e}");
         for m in ContactModel::ALL {
             assert_eq!(ContactModel::parse("k", m.name()).unwrap(), m);
@@ -433,7 +442,11 @@ mod tests {
         }
         impl ContactStepper for Ball {
             fn take_step(&mut self, st: &[ContactState]) -> Result<()> {
-                let k = if st[0] == ContactState::Drive { 1e4 } else { 0.0 };
+                let k = if st[0] == ContactState::Drive {
+                    1e4
+                } else {
+                    0.0
+                };
                 self.prev = (self.x, self.v, self.a);
                 let (h, x, v, a) = (self.h, self.x, self.v, self.a);
                 // x1 = x + h v + h^2/4 (a + a1), a1 = -1 - k x1 (downward gravity, gap = -x)
@@ -480,8 +493,14 @@ mod tests {
         assert_eq!(stats.separations, 1, "{stats:?}");
         assert!((2..=6).contains(&extra), "re-solves {extra}");
         let release = 2f64.sqrt() + std::f64::consts::PI / 100.0;
-        assert!((stats.first_separation_s - release).abs() < 2e-3, "{stats:?}");
-        assert!((stats.max_impact_speed_m_s - 2f64.sqrt()).abs() < 0.01, "{stats:?}");
+        assert!(
+            (stats.first_separation_s - release).abs() < 2e-3,
+            "{stats:?}"
+        );
+        assert!(
+            (stats.max_impact_speed_m_s - 2f64.sqrt()).abs() < 0.01,
+            "{stats:?}"
+        );
         assert_eq!(stats.unresolved_steps, 0);
     }
 

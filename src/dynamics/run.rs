@@ -2,6 +2,7 @@
 //! dynamic load factors and the contact-loss report.
 
 use super::simulation::{Outputs, Simulation};
+use super::stats::RunAccumulator;
 use crate::error::Result;
 use crate::gearbox::Gearbox;
 use serde::Serialize;
@@ -321,6 +322,48 @@ pub fn run(gb: &Gearbox, opt: &RunOptions, progress: Option<&dyn Fn(f64)>) -> Re
     summarise(gb, &sim, h, opt.duration_s, opt.discard_s)
 }
 
+/// Runs `gb` for `opt.duration_s` without keeping histories: the statistics are
+/// accumulated in constant memory and every sample after `opt.discard_s` (every
+/// `opt.record_every`-th internal step) is handed to `on_sample`, which may write it out.
+/// The statistics are those of [`run`] with the same options, bit for bit; the result's
+/// histories are empty. `progress(fraction)` is called about a hundred times.
+pub fn run_streamed(
+    gb: &Gearbox,
+    opt: &RunOptions,
+    on_sample: &mut dyn FnMut(&Outputs) -> Result<()>,
+    progress: Option<&dyn Fn(f64)>,
+) -> Result<RunResult> {
+    let mut sim = Simulation::new(gb)?;
+    let dt = sim.time_step();
+    let total = (opt.duration_s / dt).round() as u64;
+    let skip = (opt.discard_s / dt).round() as u64;
+    let every = opt.record_every.max(1) as u64;
+    let mut acc = RunAccumulator::new(gb, &sim);
+    let tick = (total / 100).max(1);
+    for k in 1..=total {
+        sim.step()?;
+        if k == skip {
+            sim.reset_contact_statistics();
+        }
+        if k > skip && (k - skip) % every == 0 {
+            acc.push(sim.outputs());
+            on_sample(sim.outputs())?;
+        }
+        if let Some(p) = progress {
+            if k % tick == 0 {
+                p(k as f64 / total as f64);
+            }
+        }
+    }
+    acc.finish(
+        gb,
+        &sim,
+        Histories::default(),
+        opt.duration_s,
+        opt.discard_s,
+    )
+}
+
 /// Statistics of the recorded histories `h` of the run `sim` of `gb`.
 pub(super) fn summarise(
     gb: &Gearbox,
@@ -329,75 +372,7 @@ pub(super) fn summarise(
     duration_s: f64,
     discard_s: f64,
 ) -> Result<RunResult> {
-    let dt = sim.time_step();
-    let statics = gb.statics()?;
-    let stages = (0..2)
-        .map(|i| {
-            let f = &h.mesh_force_n[i];
-            let mut stats = SignalStats::of(f);
-            // extremes inside the steps (stiffness jumps) since the recorded window began
-            let [lo, hi] = sim.force_range()[i];
-            if !f.is_empty() && lo <= hi {
-                stats.max = stats.max.max(hi);
-                stats.min = stats.min.min(lo);
-            }
-            let contact = ContactReport::of(sim, i);
-            let linear = contact.model == "linear";
-            let lost = |x: f64| if linear { x < 0.0 } else { x <= 0.0 };
-            let loss_n = f.iter().filter(|x| lost(**x)).count();
-            StageResult {
-                name: gb.assembly.meshes[i].name.clone(),
-                mesh_force_n: stats,
-                static_force_n: statics.mesh_forces_n[i],
-                dynamic_load_factor: if statics.mesh_forces_n[i] == 0.0 {
-                    f64::NAN
-                } else {
-                    stats.max / statics.mesh_forces_n[i]
-                },
-                transmission_error_m: SignalStats::of(&h.transmission_error_m[i]),
-                contact_loss: ContactLoss {
-                    occurred: loss_n > 0 || contact.separation_fraction > 0.0,
-                    samples: loss_n,
-                    fraction: if contact.separation_fraction.is_finite() {
-                        contact.separation_fraction
-                    } else {
-                        loss_n as f64 / f.len().max(1) as f64
-                    },
-                    first_time_s: contact.first_separation_s,
-                    min_force_n: stats.min.min(0.0),
-                },
-                contact,
-            }
-        })
-        .collect();
-    let bearings = gb
-        .assembly
-        .bearings
-        .iter()
-        .enumerate()
-        .map(|(b, bd)| {
-            let [fv, fw] = &h.bearing_force_n[b];
-            let radial: Vec<f64> = fv.iter().zip(fw).map(|(a, c)| a.hypot(*c)).collect();
-            BearingResult {
-                name: bd.name.clone(),
-                node: bd.node + 1,
-                force_n: [SignalStats::of(fv), SignalStats::of(fw)],
-                radial_force_n: SignalStats::of(&radial),
-                acceleration_m_s2: [
-                    SignalStats::of(&h.bearing_acceleration_m_s2[b][0]),
-                    SignalStats::of(&h.bearing_acceleration_m_s2[b][1]),
-                ],
-            }
-        })
-        .collect();
-    Ok(RunResult {
-        stages,
-        bearings,
-        steps: sim.steps(),
-        factorisations: sim.factorisations(),
-        time_step_s: dt,
-        duration_s,
-        discard_s,
-        histories: h,
-    })
+    let mut acc = RunAccumulator::new(gb, sim);
+    acc.push_histories(&h);
+    acc.finish(gb, sim, h, duration_s, discard_s)
 }

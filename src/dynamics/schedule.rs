@@ -169,6 +169,16 @@ impl InputSchedule {
         })
     }
 
+    /// Smallest and largest value of `input` over the table (its unit), or None without
+    /// such a column (linear interpolation never leaves the samples' range).
+    pub fn range(&self, input: Input) -> Option<[f64; 2]> {
+        let (_, y) = self.columns.iter().find(|(i, _)| *i == input)?;
+        Some(
+            y.iter()
+                .fold([f64::MAX, f64::MIN], |[a, b], v| [a.min(*v), b.max(*v)]),
+        )
+    }
+
     /// Writes the values at t = 0 onto the configuration (`load.input_speed_rpm`,
     /// `load.output_torque_n_m`), so that the static start matches the first inputs.
     pub fn apply_initial(&self, c: &mut Config) {

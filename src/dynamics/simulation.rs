@@ -957,9 +957,8 @@ impl Simulation {
                 }
                 ContactState::Back => {
                     if let Some(b) = &m.back {
-                        self.spring_te[b.spring] = self.exc.k_back[i]
-                            * (self.exc.e_back[i] - m.law.backlash_m)
-                            * m.sigma;
+                        self.spring_te[b.spring] =
+                            self.exc.k_back[i] * (self.exc.e_back[i] - m.law.backlash_m) * m.sigma;
                         self.spring_c[b.spring] = m.dash;
                     }
                 }
@@ -1712,9 +1711,7 @@ impl Simulation {
         let vec_at = |k: usize| -> Vec<f64> { (0..n).map(|i| f(k + i)).collect() };
         // the first separation time is NaN until one happens (statistics, 2 x 2 places)
         let c0 = words - CONTACT_FLOATS;
-        let may_be_nan = |k: usize| {
-            k >= c0 && [15, 24, 33, 42].contains(&(k - c0))
-        };
+        let may_be_nan = |k: usize| k >= c0 && [15, 24, 33, 42].contains(&(k - c0));
         if let Some(k) = (1..7)
             .chain(11..words)
             .find(|&k| !f(k).is_finite() && !may_be_nan(k))
