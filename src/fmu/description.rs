@@ -269,9 +269,9 @@ fn documentation_sections() -> String {
         "<h2>Sign conventions</h2>\n<ul>\n\
          <li><b>Mesh force</b> (stage1.meshForce, stage2.meshForce, and their step statistics): along the \
          stage's line of action, <b>positive = compressive</b> contact on the loaded flank. Both stages are \
-         positive under the driving torque; a negative value is a mesh pulling, which a real mesh cannot: \
-         mesh.contactLoss is true then, and with mesh.separation = true the force is zero while the teeth \
-         are apart. The transmission error is the mesh deflection along the same direction (positive = \
+         positive under the driving torque. With the default tooth contact (stageN.mesh.contact = backlash) the \
+         force is zero while the teeth fly free inside the backlash and negative on the back flank; with \
+         linear contact a negative value is a mesh pulling; mesh.contactLoss reports either. The transmission error is the mesh deflection along the same direction (positive = \
          compression).</li>\n\
          <li><b>Rotation senses</b>: external gears reverse the sense, so the input and output shafts turn \
          in one sense and the intermediate shaft in the other. Every shaft.*.speed and shaft.*.angle output \
