@@ -100,7 +100,10 @@ impl MeshStiffness {
             };
             let (c, r) = (0.5 * (lo + hi), 0.5 * (hi - lo));
             if r > 0.0 {
-                sum += r * GAUSS.iter().map(|g| self.stiffness_at(c + g * r)).sum::<f64>();
+                sum += r * GAUSS
+                    .iter()
+                    .map(|g| self.stiffness_at(c + g * r))
+                    .sum::<f64>();
             }
             if hi >= b {
                 break;
@@ -146,8 +149,8 @@ mod tests {
 
     #[test]
     fn table_window_mean_integrates_the_linear_pieces() {
-        let t = TableStiffness::from_points(&[(0.0, 1e8), (0.5, 3e8), (0.5, 1e8), (1.0, 1e8)])
-            .unwrap();
+        let t =
+            TableStiffness::from_points(&[(0.0, 1e8), (0.5, 3e8), (0.5, 1e8), (1.0, 1e8)]).unwrap();
         let k = MeshStiffness::Table(t);
         let (j, n) = k.jumps();
         assert_eq!(n, 1);
