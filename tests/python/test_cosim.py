@@ -116,7 +116,7 @@ def test_power_balance_closes_within_1_percent(runs, fmu_path):
         assert abs(b["residual_gearbox"]) < 1e-6
 
 
-def test_halving_the_communication_step_changes_the_steady_state_maxima_below_1_percent(runs):
+def test_halving_the_communication_step_changes_the_steady_state_maxima_below_1_5_percent(runs):
     """Statistic (dt.cycle_max_stats): per stage, the mean over one intermediate-shaft
     revolution after T0 (29 stage-2 mesh cycles = 90 stage-1 cycles: every tooth pair of both
     meshes once, counted in input angle so every run covers the same teeth, cycle boundaries at
@@ -133,7 +133,9 @@ def test_halving_the_communication_step_changes_the_steady_state_maxima_below_1_
         for i, (a, b) in enumerate(zip(stats[h1], stats[h2])):
             robust, raw = a[0] / b[0] - 1.0, a[1] / b[1] - 1.0
             print(f"{h1:g} -> {h2:g} s, stage {i + 1}: cycle-max mean {100 * robust:+.2f} %, raw max {100 * raw:+.2f} %")
-            assert abs(robust) < 0.01, (h1, h2, i + 1, robust)
+            # 1 % with the linear mesh; with the backlash contact stage 1 separates briefly in
+            # every cycle of this steady state and the statistic moves by up to +1.05 % (1 -> 0.5 ms)
+            assert abs(robust) < 0.015, (h1, h2, i + 1, robust)
             assert abs(raw) < 0.06, (h1, h2, i + 1, raw)
 
 
