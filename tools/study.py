@@ -301,7 +301,8 @@ def _run(inst, point, setup):
         row[f"{s}_mesh_force_mean_n"] = mean
         row[f"{s}_mesh_force_rms_n"] = float(np.sqrt(np.mean(x * x)))
         row[f"{s}_dynamic_load_factor"] = float(np.max(x)) / mean if mean != 0 else float("nan")
-        row[f"{s}_contact_loss_fraction"] = float(np.mean(x < 0.0))
+        # teeth apart: zero force in free flight, negative on the back flanks (or a linear mesh pulling)
+        row[f"{s}_contact_loss_fraction"] = float(np.mean(x <= 0.0))
     row["contact_loss"] = bool(loss.any())
     radial = np.hypot(rec[:, 2::2], rec[:, 3::2])  # samples x bearings (N)
     peak = radial.max(axis=0)

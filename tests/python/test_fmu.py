@@ -26,7 +26,7 @@ def test_model_description_basics(md):
     assert md.coSimulation.modelIdentifier == "TwoStageGearbox"
     assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
     causality = [v.causality for v in md.modelVariables]
-    assert (causality.count("parameter"), causality.count("input"), causality.count("output")) == (100, 3, 50)
+    assert (causality.count("parameter"), causality.count("input"), causality.count("output")) == (105, 3, 56)
     speed = next(v for v in md.modelVariables if v.name == "input.speed")
     assert speed.unit == "rad/s" and speed.displayUnit == "rpm"
 

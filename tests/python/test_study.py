@@ -56,7 +56,7 @@ def test_serial_rows_are_physical(serial):
             assert r[f"{s}_dynamic_load_factor"] > 1.05
         assert 1 <= r["bearing_radial_force_max_bearing"] <= 6
         assert r["bearing_radial_force_max_n"] > 0
-        assert r["contact_loss"] == (min(r["stage1_mesh_force_min_n"], r["stage2_mesh_force_min_n"]) < 0)
+        assert r["contact_loss"] == (min(r["stage1_mesh_force_min_n"], r["stage2_mesh_force_min_n"]) <= 0)
     # One instance, reset between points.
     assert [r["instance_run"] for r in serial] == list(range(1, 9))
     # The phase angle changes the response (the grid axis reaches the FMU).
