@@ -1062,7 +1062,13 @@ impl Driver {
                 let mut p: fmi2FMUstate = ptr::null_mut();
                 let st =
                     unsafe { fmi2DeSerializeFMUstate(c, buf.as_ptr().cast(), buf.len(), &mut p) };
-                self.expect("fmi2DeSerializeFMUstate", st, ok_if(!damaged), n3)?;
+                // a state recorded in state Error is refused, as fmi2SetFMUstate refuses it
+                self.expect(
+                    "fmi2DeSerializeFMUstate",
+                    st,
+                    ok_if(!damaged && sst != St::Error),
+                    n3,
+                )?;
                 if st == Status::OK {
                     self.free_slot(*to)?;
                     self.slots[*to] = Some(Slot {
