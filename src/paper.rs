@@ -124,7 +124,9 @@ pub fn table6_reason(diff_pct: f64, rigid_factor: f64) -> String {
     if diff_pct.abs() <= AGREEMENT_PCT {
         "agrees within 5%".into()
     } else {
-        format!("the paper does not say how much stiffer its rigid shafts are (here x{rigid_factor})")
+        format!(
+            "the paper does not say how much stiffer its rigid shafts are (here x{rigid_factor})"
+        )
     }
 }
 

@@ -593,7 +593,10 @@ pub fn simulation_plots_over(
     };
     for i in 0..2 {
         let mut c = Chart::new(
-            &format!("stage {} dynamic mesh force, {speed}, last five stage-2 mesh periods", i + 1),
+            &format!(
+                "stage {} dynamic mesh force, {speed}, last five stage-2 mesh periods",
+                i + 1
+            ),
             "time (s)",
             "mesh force (N)",
         )

@@ -15,7 +15,9 @@ pub fn normalised_shape(g: &Gearbox, mode: &Mode) -> Vec<(String, Vec<(f64, [f64
     let at = |node: usize, k: DofKind| d.full(node, k).map_or(0.0, |i| mode.shape_full[i]);
     let (mut t_max, mut r_max) = (0.0f64, 0.0f64);
     for node in 0..d.nodes() {
-        t_max = t_max.max(at(node, DofKind::V).abs()).max(at(node, DofKind::W).abs());
+        t_max = t_max
+            .max(at(node, DofKind::V).abs())
+            .max(at(node, DofKind::W).abs());
         r_max = r_max.max(at(node, DofKind::Theta).abs());
     }
     let scale = |x: f64, m: f64| if m > 0.0 { x / m } else { 0.0 };
@@ -63,7 +65,10 @@ pub fn write(g: &Gearbox, r: &ModalResult, dir: &Path) -> Result<Vec<PathBuf>> {
             .map(|c| {
                 let mut ch = Chart::new(names[c], "axial position along the shaft (m)", labels[c]);
                 for (shaft, pts) in &shape {
-                    ch = ch.with(&format!("{shaft} shaft"), pts.iter().map(|p| (p.0, p.1[c])).collect());
+                    ch = ch.with(
+                        &format!("{shaft} shaft"),
+                        pts.iter().map(|p| (p.0, p.1[c])).collect(),
+                    );
                 }
                 ch.y_range = Some((-1.15, 1.3));
                 ch.legend = Legend::LowerRight;

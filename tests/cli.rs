@@ -399,7 +399,10 @@ fn zero_load_torque_runs_with_a_zero_static_solution() {
         s1["mesh_force_n"]["min"].as_f64().unwrap(),
     );
     assert!(max.abs() < 100.0 && min.abs() < 100.0, "{s1}");
-    assert!(s1["contact"]["separation_fraction"].as_f64().unwrap() > 0.0, "{s1}");
+    assert!(
+        s1["contact"]["separation_fraction"].as_f64().unwrap() > 0.0,
+        "{s1}"
+    );
     // both ends held: no torque can act at all, still refused with the reason
     let (code, _, err) = gearbox(&["static", "--set", "boundary.torsion=both_held"]);
     assert_eq!(code, 2, "{err}");

@@ -57,14 +57,32 @@ fn parametric_instability_is_an_error_in_linear_and_bounded_with_backlash() {
     let e = run(&g, &RunOptions::from_config(&g), None).unwrap_err();
     assert!(matches!(e, Error::Unbounded(_)), "{e}");
     let m = e.to_string();
-    assert!(m.contains("5090.0 rpm") && m.contains("stage") && m.contains("parametrically unstable"), "{m}");
+    assert!(
+        m.contains("5090.0 rpm") && m.contains("stage") && m.contains("parametrically unstable"),
+        "{m}"
+    );
     let g = Gearbox::new(&c).unwrap();
     let r = run(&g, &RunOptions::from_config(&g), None).unwrap();
     for s in &r.stages {
-        eprintln!("{}: max {:.1} N, static {:.1} N, {:?}", s.name, s.mesh_force_n.max, s.static_force_n, s.contact);
-        assert!(s.mesh_force_n.max < 5.0 * s.static_force_n, "{}: {}", s.name, s.mesh_force_n.max);
-        assert!(s.mesh_force_n.min >= 0.0, "no tension, no back flank at 100 N m");
-        assert!(s.contact.separations > 100 && s.contact.separation_fraction > 0.02, "{:?}", s.contact);
+        eprintln!(
+            "{}: max {:.1} N, static {:.1} N, {:?}",
+            s.name, s.mesh_force_n.max, s.static_force_n, s.contact
+        );
+        assert!(
+            s.mesh_force_n.max < 5.0 * s.static_force_n,
+            "{}: {}",
+            s.name,
+            s.mesh_force_n.max
+        );
+        assert!(
+            s.mesh_force_n.min >= 0.0,
+            "no tension, no back flank at 100 N m"
+        );
+        assert!(
+            s.contact.separations > 100 && s.contact.separation_fraction > 0.02,
+            "{:?}",
+            s.contact
+        );
         assert!(s.contact.first_separation_s.is_some());
         assert!(s.contact.max_impact_speed_m_s > 0.0 && s.contact.max_impact_speed_m_s < 5.0);
     }
@@ -132,17 +150,24 @@ fn bad_contact_parameters_name_the_key_value_and_rule() {
     ] {
         let mut c = Config::default();
         c.mesh.stage1.backlash_m = set;
-        let e = Gearbox::new(&c).err().map(|e| e.to_string()).unwrap_or_else(|| {
-            c.validate().unwrap_err().to_string()
-        });
+        let e = Gearbox::new(&c)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_else(|| c.validate().unwrap_err().to_string());
         assert!(e.contains(key) && e.contains(">= 0"), "{e}");
     }
     let mut c = Config::default();
     c.mesh.stage2.back_flank_stiffness_ratio = 0.0;
     let e = c.validate().unwrap_err().to_string();
-    assert!(e.contains("mesh.stage2.back_flank_stiffness_ratio") && e.contains("> 0"), "{e}");
+    assert!(
+        e.contains("mesh.stage2.back_flank_stiffness_ratio") && e.contains("> 0"),
+        "{e}"
+    );
     let e = Config::from_toml_str("[mesh.stage1]\ncontact = \"double\"\n", "test.toml")
         .unwrap_err()
         .to_string();
-    assert!(e.contains("contact") && e.contains("double") && e.contains("backlash"), "{e}");
+    assert!(
+        e.contains("contact") && e.contains("double") && e.contains("backlash"),
+        "{e}"
+    );
 }

@@ -40,7 +40,10 @@ fn read(p: &Path) -> String {
 #[test]
 fn readme_is_at_most_250_lines() {
     let n = read(&root().join("README.md")).lines().count();
-    assert!(n <= 250, "README.md has {n} lines; the limit is 250 (move detail into docs/)");
+    assert!(
+        n <= 250,
+        "README.md has {n} lines; the limit is 250 (move detail into docs/)"
+    );
 }
 
 #[test]
@@ -49,10 +52,19 @@ fn readme_links_into_docs_resolve() {
     let targets = link_targets(&text);
     let docs: Vec<&String> = targets.iter().filter(|t| t.starts_with("docs/")).collect();
     // the README links every document and shows one figure
-    assert!(docs.len() >= 9, "README links only {} docs/ files", docs.len());
-    assert!(docs.iter().any(|t| t.starts_with("docs/img/") && t.ends_with(".png")));
+    assert!(
+        docs.len() >= 9,
+        "README links only {} docs/ files",
+        docs.len()
+    );
+    assert!(docs
+        .iter()
+        .any(|t| t.starts_with("docs/img/") && t.ends_with(".png")));
     for t in &targets {
-        assert!(root().join(t).is_file(), "README.md links {t}, which does not exist");
+        assert!(
+            root().join(t).is_file(),
+            "README.md links {t}, which does not exist"
+        );
     }
 }
 
@@ -63,7 +75,11 @@ fn links_between_docs_resolve() {
     for f in &files {
         for t in link_targets(&read(f)) {
             let p = f.parent().unwrap().join(&t);
-            assert!(p.exists(), "{} links {t}, which does not exist", f.display());
+            assert!(
+                p.exists(),
+                "{} links {t}, which does not exist",
+                f.display()
+            );
         }
     }
 }
@@ -74,7 +90,13 @@ fn user_text_names_no_path_outside_the_repository() {
     files.push(root().join("README.md"));
     for f in files {
         let text = read(&f);
-        for bad in ["../shared", "/work/", "shared/docs", "shared/seeds", "MODEL.md"] {
+        for bad in [
+            "../shared",
+            "/work/",
+            "shared/docs",
+            "shared/seeds",
+            "MODEL.md",
+        ] {
             assert!(!text.contains(bad), "{} names '{bad}'", f.display());
         }
     }

@@ -177,7 +177,10 @@ fn documentation_is_well_formed_with_the_schematic_and_the_conventions() {
             Ok(Event::Empty(_)) => elements += 1,
             Ok(Event::Eof) => break,
             Ok(_) => {}
-            Err(e) => panic!("documentation/index.html not well-formed at byte {}: {e}", r.buffer_position()),
+            Err(e) => panic!(
+                "documentation/index.html not well-formed at byte {}: {e}",
+                r.buffer_position()
+            ),
         }
     }
     assert_eq!(depth, 0, "every element closed");
@@ -185,14 +188,29 @@ fn documentation_is_well_formed_with_the_schematic_and_the_conventions() {
     assert_eq!(svg, 1, "one SVG schematic");
     let svg_text = &html[html.find("<svg").unwrap()..html.find("</svg>").unwrap()];
     for part in [
-        "pinion 1", "gear 1", "pinion 2", "gear 2", "stage 1 mesh", "stage 2 mesh", "input shaft",
-        "intermediate shaft", "output shaft", "input.speed", "input.torque", "drive.inputTorque",
-        "output.loadTorque", "boundary.motorInertia", "boundary.loadInertia",
+        "pinion 1",
+        "gear 1",
+        "pinion 2",
+        "gear 2",
+        "stage 1 mesh",
+        "stage 2 mesh",
+        "input shaft",
+        "intermediate shaft",
+        "output shaft",
+        "input.speed",
+        "input.torque",
+        "drive.inputTorque",
+        "output.loadTorque",
+        "boundary.motorInertia",
+        "boundary.loadInertia",
     ] {
         assert!(svg_text.contains(part), "schematic lacks {part:?}");
     }
     for i in 1..=6 {
-        assert!(svg_text.contains(&format!("bearing[{i}]")), "schematic lacks bearing {i}");
+        assert!(
+            svg_text.contains(&format!("bearing[{i}]")),
+            "schematic lacks bearing {i}"
+        );
     }
     // 13 + 9 + 10 nodes of the default shafts
     assert_eq!(svg_text.matches("<circle ").count(), 32);
@@ -207,5 +225,8 @@ fn documentation_is_well_formed_with_the_schematic_and_the_conventions() {
     assert!(html.contains("positive = compressive"));
     assert!(html.contains("stage1.meshForceStepMax") && html.contains("stage2.meshForceStepMean"));
     // mesh frequencies at the default 500 rpm: 36 teeth x 500/60 and 29 x 200/60
-    assert!(html.contains("300.0 Hz") && html.contains("96.7 Hz"), "mesh frequencies");
+    assert!(
+        html.contains("300.0 Hz") && html.contains("96.7 Hz"),
+        "mesh frequencies"
+    );
 }

@@ -21,7 +21,12 @@ fn tmp(name: &str) -> PathBuf {
 /// This profile's gearbox cdylib (built with the tests).
 fn host_lib() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
-    let so = exe.parent().unwrap().parent().unwrap().join("libgearbox.so");
+    let so = exe
+        .parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .join("libgearbox.so");
     assert!(so.exists(), "{} missing", so.display());
     so
 }
@@ -74,9 +79,17 @@ fn unknown_platform_missing_library_and_a_library_without_the_functions_are_one_
     let (code, e) = pack(&["--lib", lib_s, "--binary", &m, "--out", out_s]);
     assert_eq!(code, 1);
     let e = one_line(&e);
-    assert!(e.contains(&missing.display().to_string()) && e.contains("No such file"), "{e}");
+    assert!(
+        e.contains(&missing.display().to_string()) && e.contains("No such file"),
+        "{e}"
+    );
 
-    let (code, e) = pack(&["--lib", dir.join("none.so").to_str().unwrap(), "--out", out_s]);
+    let (code, e) = pack(&[
+        "--lib",
+        dir.join("none.so").to_str().unwrap(),
+        "--out",
+        out_s,
+    ]);
     assert_eq!(code, 1);
     assert!(one_line(&e).contains("build it first"), "{e}");
 
@@ -195,7 +208,11 @@ fn libraries_of_other_platforms_are_merged_into_one_archive() {
         .unwrap()
         .read_to_end(&mut packed)
         .unwrap();
-    assert_eq!(packed, std::fs::read(&dll).unwrap(), "the DLL packed as given");
+    assert_eq!(
+        packed,
+        std::fs::read(&dll).unwrap(),
+        "the DLL packed as given"
+    );
 
     // a DLL with one of the functions missing
     let cw2 = dir.join("stub_win_33.c");
@@ -203,7 +220,14 @@ fn libraries_of_other_platforms_are_merged_into_one_archive() {
     let dll33 = dir.join("M33.dll");
     zig_cc(&zig, "x86_64-windows-gnu", &cw2, &dll33);
     let b = format!("win64={}", dll33.display());
-    let (code, e) = pack(&["--lib", lib.to_str().unwrap(), "--binary", &b, "--out", out.to_str().unwrap()]);
+    let (code, e) = pack(&[
+        "--lib",
+        lib.to_str().unwrap(),
+        "--binary",
+        &b,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(code, 1);
     assert!(
         one_line(&e).ends_with("M33.dll for win64: 1 of the 34 FMI 2.0 functions not exported (must export all): fmi2GetStringStatus"),
@@ -211,7 +235,17 @@ fn libraries_of_other_platforms_are_merged_into_one_archive() {
     );
     // a Windows DLL offered as the macOS library
     let d = format!("darwin64={}", dll.display());
-    let (code, e) = pack(&["--lib", lib.to_str().unwrap(), "--binary", &d, "--out", out.to_str().unwrap()]);
+    let (code, e) = pack(&[
+        "--lib",
+        lib.to_str().unwrap(),
+        "--binary",
+        &d,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(code, 1);
-    assert!(one_line(&e).ends_with("must be a Mach-O x86-64 or arm64 dynamic library"), "{e}");
+    assert!(
+        one_line(&e).ends_with("must be a Mach-O x86-64 or arm64 dynamic library"),
+        "{e}"
+    );
 }

@@ -33,7 +33,11 @@ fn library() -> PathBuf {
         return path;
     }
     let exe = std::env::current_exe().unwrap();
-    exe.parent().unwrap().parent().unwrap().join("libgearbox.so")
+    exe.parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .join("libgearbox.so")
 }
 
 /// Threads of this process now.
@@ -71,7 +75,12 @@ fn the_fmu_runs_on_the_calling_thread_only() {
     // functions with their C signatures, called in the order the standard allows.
     unsafe {
         let h = libc::dlopen(c_path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL);
-        assert!(!h.is_null(), "dlopen {}: {:?}", path.display(), CStr::from_ptr(libc::dlerror()));
+        assert!(
+            !h.is_null(),
+            "dlopen {}: {:?}",
+            path.display(),
+            CStr::from_ptr(libc::dlerror())
+        );
         let sym = |n: &CStr| {
             let p = libc::dlsym(h, n.as_ptr());
             assert!(!p.is_null(), "dlsym {n:?}");
@@ -94,7 +103,15 @@ fn the_fmu_runs_on_the_calling_thread_only() {
         };
         let before = threads();
         let guid = CString::new(GUID).unwrap();
-        let c = inst(c"t".as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        let c = inst(
+            c"t".as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(!c.is_null());
         let instantiated = threads();
         assert_eq!(setup(c, 0, 0.0, 0.0, 0, 0.0), Status::OK);

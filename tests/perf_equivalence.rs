@@ -3,7 +3,7 @@
 //! part) on the gearbox, for both shaft elements and with every excitation source on; and the
 //! modal reduction keeps the mesh forces within 1% of the full model at 500 rpm.
 
-use gearbox::config::{ContactModel, Config, Drive, TorsionBoundary};
+use gearbox::config::{Config, ContactModel, Drive, TorsionBoundary};
 use gearbox::dynamics::{Integrator, Simulation};
 use gearbox::gearbox::Gearbox;
 use gearbox::model::Formulation;
@@ -112,10 +112,7 @@ fn banded_path_equals_dense_path_with_back_flank_impacts() {
     let worst = max_rel_difference(&g, 3000);
     // impacts amplify the round-off difference of the two factorisations (a contact that
     // closes one step apart): the paths agree to 1e-6 of the force scale (6e-7 measured)
-    assert!(
-        worst < 5e-6,
-        "backlash: max relative difference {worst:e}"
-    );
+    assert!(worst < 5e-6, "backlash: max relative difference {worst:e}");
 }
 
 /// Max mesh force per stage over [discard, end] for an integrator.

@@ -2,7 +2,7 @@
 //! ball-pass lines only with bearing fluctuation, mesh-force spectra at mesh harmonics, the
 //! phase-angle and mounting-position studies, and the table-driven peak attribution.
 
-use gearbox::config::{Config, MeshModel, ContactModel};
+use gearbox::config::{Config, ContactModel, MeshModel};
 use gearbox::dynamics::{run, RunOptions};
 use gearbox::gearbox::Gearbox;
 use gearbox::studies::sweep::{attribute, find_peaks, ModeLine, SweepOptions};

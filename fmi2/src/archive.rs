@@ -146,8 +146,7 @@ pub fn check_binary(platform: &Platform, name: &str, bytes: &[u8]) -> Result<(),
             platform.folder, platform.kind
         )
     })?;
-    if file.format() != platform.format || !platform.architectures.contains(&file.architecture())
-    {
+    if file.format() != platform.format || !platform.architectures.contains(&file.architecture()) {
         return Err(format!(
             "{name} for {}: is {} file: must be {}",
             platform.folder,
@@ -303,7 +302,9 @@ impl Package<'_> {
                 "--binary" => {
                     let v = value(&mut it)?;
                     let (folder, path) = v.split_once('=').ok_or_else(|| {
-                        format!("--binary {v:?}: must be PLATFORM=PATH, e.g. win64=TwoStageGearbox.dll")
+                        format!(
+                            "--binary {v:?}: must be PLATFORM=PATH, e.g. win64=TwoStageGearbox.dll"
+                        )
                     })?;
                     let p = platform(folder).map_err(|e| format!("--binary {v:?}: {e}"))?;
                     others.push((p, PathBuf::from(path)));
@@ -315,7 +316,9 @@ impl Package<'_> {
         let mut libs = Vec::new();
         match (lib, has_linux64) {
             (Some(_), true) => {
-                return Err("--lib and --binary linux64=... both given: one library per platform".into())
+                return Err(
+                    "--lib and --binary linux64=... both given: one library per platform".into(),
+                )
             }
             (Some(l), false) => libs.push((platform("linux64")?, l)),
             (None, false) => libs.push((platform("linux64")?, exe_dir.join(self.default_lib))),
@@ -379,14 +382,29 @@ mod tests {
         let p = pkg();
         let dir = Path::new("/x/release");
         let (libs, out) = p.parse_args(dir, &[]).unwrap();
-        assert_eq!(libs, [(platform("linux64").unwrap(), dir.join("libm_model.so"))]);
+        assert_eq!(
+            libs,
+            [(platform("linux64").unwrap(), dir.join("libm_model.so"))]
+        );
         assert_eq!(out, Path::new("/x/fmu/M.fmu"));
         let (libs, _) = p
-            .parse_args(dir, &args(&["--lib", "a.so", "--binary", "win64=b.dll", "--binary", "darwin64=c.dylib"]))
+            .parse_args(
+                dir,
+                &args(&[
+                    "--lib",
+                    "a.so",
+                    "--binary",
+                    "win64=b.dll",
+                    "--binary",
+                    "darwin64=c.dylib",
+                ]),
+            )
             .unwrap();
         let folders: Vec<&str> = libs.iter().map(|(p, _)| p.folder).collect();
         assert_eq!(folders, ["linux64", "win64", "darwin64"]);
-        let (libs, _) = p.parse_args(dir, &args(&["--binary", "linux64=a.so"])).unwrap();
+        let (libs, _) = p
+            .parse_args(dir, &args(&["--binary", "linux64=a.so"]))
+            .unwrap();
         assert_eq!(libs.len(), 1);
     }
 
@@ -394,19 +412,26 @@ mod tests {
     fn bad_options_are_one_line_errors_naming_the_value() {
         let p = pkg();
         let dir = Path::new("/x/release");
-        let e = p.parse_args(dir, &args(&["--binary", "win32=a.dll"])).unwrap_err();
+        let e = p
+            .parse_args(dir, &args(&["--binary", "win32=a.dll"]))
+            .unwrap_err();
         assert_eq!(
             e,
             "--binary \"win32=a.dll\": platform \"win32\" unknown: must be one of linux64, win64, darwin64, aarch64-linux"
         );
-        let e = p.parse_args(dir, &args(&["--binary", "a.dll"])).unwrap_err();
+        let e = p
+            .parse_args(dir, &args(&["--binary", "a.dll"]))
+            .unwrap_err();
         assert!(e.contains("must be PLATFORM=PATH"), "{e}");
-        let e = p.parse_args(dir, &args(&["--lib", "a.so", "--binary", "linux64=b.so"])).unwrap_err();
+        let e = p
+            .parse_args(dir, &args(&["--lib", "a.so", "--binary", "linux64=b.so"]))
+            .unwrap_err();
         assert!(e.contains("one library per platform"), "{e}");
         let e = p.parse_args(dir, &args(&["--lib"])).unwrap_err();
         assert_eq!(e, "--lib needs a value");
         for e in [
-            p.parse_args(dir, &args(&["--binary", "win32=a.dll"])).unwrap_err(),
+            p.parse_args(dir, &args(&["--binary", "win32=a.dll"]))
+                .unwrap_err(),
             p.parse_args(dir, &args(&["--frob"])).unwrap_err(),
         ] {
             assert!(!e.contains('\n'), "{e}");
@@ -417,7 +442,10 @@ mod tests {
     fn a_file_that_is_no_library_is_refused() {
         let win = platform("win64").unwrap();
         let e = check_binary(&win, "M.dll", b"MZ not really").unwrap_err();
-        assert!(e.starts_with("M.dll for win64: not a shared library"), "{e}");
+        assert!(
+            e.starts_with("M.dll for win64: not a shared library"),
+            "{e}"
+        );
         assert!(e.ends_with("must be a PE x86-64 DLL"), "{e}");
         assert!(!e.contains('\n'));
     }
@@ -435,7 +463,10 @@ mod tests {
                 "{e}"
             );
             let e = check_binary(&platform("win64").unwrap(), "t", &bytes).unwrap_err();
-            assert_eq!(e, "t for win64: is an ELF x86-64 file: must be a PE x86-64 DLL");
+            assert_eq!(
+                e,
+                "t for win64: is an ELF x86-64 file: must be a PE x86-64 DLL"
+            );
             let e = check_binary(&platform("aarch64-linux").unwrap(), "t", &bytes).unwrap_err();
             assert!(e.ends_with("must be an ELF AArch64 shared library"), "{e}");
         }

@@ -178,10 +178,7 @@ mod tests {
             );
         }
         assert_eq!(resource_path("file:///D:/", w).unwrap(), r"D:\");
-        assert_eq!(
-            resource_path("file:///C:/%C3%A9", w).unwrap(),
-            "C:\\é"
-        );
+        assert_eq!(resource_path("file:///C:/%C3%A9", w).unwrap(), "C:\\é");
     }
 
     #[test]

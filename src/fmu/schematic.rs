@@ -106,7 +106,11 @@ pub fn svg() -> String {
 
     // shafts, nodes, bearings
     let mut bearing_no = 0;
-    for (sh, x0, y) in [(&input, x_in, y_in), (&inter, x_im, y_im), (&output, x_out, y_out)] {
+    for (sh, x0, y) in [
+        (&input, x_in, y_in),
+        (&inter, x_im, y_im),
+        (&output, x_out, y_out),
+    ] {
         let (xa, xb, yy) = (px(x0), px(x0 + sh.length_m), py(y));
         s.push_str(&format!(
             "<line x1=\"{xa:.1}\" y1=\"{yy:.1}\" x2=\"{xb:.1}\" y2=\"{yy:.1}\" stroke=\"#333\" stroke-width=\"5\"/>\n"
@@ -180,10 +184,42 @@ pub fn svg() -> String {
             dia * 1e3
         ));
     };
-    gear(&mut s, x_in + input.at(np1), y_in, dp1, "pinion 1", input.first_global + np1 - 1, false);
-    gear(&mut s, x_im + inter.at(ng1), y_im, dg1, "gear 1", inter.first_global + ng1 - 1, false);
-    gear(&mut s, x_im + inter.at(np2), y_im, dp2, "pinion 2", inter.first_global + np2 - 1, true);
-    gear(&mut s, x_out + output.at(ng2), y_out, dg2, "gear 2", output.first_global + ng2 - 1, true);
+    gear(
+        &mut s,
+        x_in + input.at(np1),
+        y_in,
+        dp1,
+        "pinion 1",
+        input.first_global + np1 - 1,
+        false,
+    );
+    gear(
+        &mut s,
+        x_im + inter.at(ng1),
+        y_im,
+        dg1,
+        "gear 1",
+        inter.first_global + ng1 - 1,
+        false,
+    );
+    gear(
+        &mut s,
+        x_im + inter.at(np2),
+        y_im,
+        dp2,
+        "pinion 2",
+        inter.first_global + np2 - 1,
+        true,
+    );
+    gear(
+        &mut s,
+        x_out + output.at(ng2),
+        y_out,
+        dg2,
+        "gear 2",
+        output.first_global + ng2 - 1,
+        true,
+    );
 
     // meshes: a spring along the line of action at the pitch point
     let mesh = |s: &mut String, x: f64, y: f64, stage: i32, right: bool| {
@@ -237,7 +273,10 @@ pub fn svg() -> String {
         yo + 58.0
     ));
     for (k, t) in [
-        format!("output end (node {}):", output.first_global + output.elements),
+        format!(
+            "output end (node {}):",
+            output.first_global + output.elements
+        ),
         "output.loadTorque resists the".to_string(),
         "rotation; boundary.loadInertia".to_string(),
     ]

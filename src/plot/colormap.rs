@@ -45,7 +45,11 @@ pub fn colour(t: f64) -> RGBColor {
         (0.75, [94.0, 201.0, 98.0]),
         (1.0, [253.0, 231.0, 37.0]),
     ];
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let i = STOPS.iter().rposition(|s| s.0 <= t).unwrap_or(0).min(3);
     let (a, b) = (STOPS[i], STOPS[i + 1]);
     let u = (t - a.0) / (b.0 - a.0);
@@ -160,15 +164,19 @@ impl ColourMap {
                 length: h as f64,
             });
         }
-        for (m, (s, lane)) in self
-            .h_markers
-            .iter()
-            .zip(slots.iter().zip(super::labels::assign_lanes(&slots, 2, 1.0)))
-        {
+        for (m, (s, lane)) in self.h_markers.iter().zip(
+            slots
+                .iter()
+                .zip(super::labels::assign_lanes(&slots, 2, 1.0)),
+        ) {
             let Some(lane) = lane else { continue };
             let x = px.end - base.0 - col_w as i32 * (lane as i32 + 1) + 4;
-            main.draw(&Text::new(m.label.clone(), (x, s.start as i32), font.clone()))
-                .map_err(e)?;
+            main.draw(&Text::new(
+                m.label.clone(),
+                (x, s.start as i32),
+                font.clone(),
+            ))
+            .map_err(e)?;
         }
         // colour bar
         let mut cb = ChartBuilder::on(&bar)
@@ -182,10 +190,7 @@ impl ColourMap {
         cb.draw_series((0..n).map(|k| {
             let (a, b) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
             Rectangle::new(
-                [
-                    (0.0, self.z_min + a * span),
-                    (1.0, self.z_min + b * span),
-                ],
+                [(0.0, self.z_min + a * span), (1.0, self.z_min + b * span)],
                 colour(0.5 * (a + b)).filled(),
             )
         }))

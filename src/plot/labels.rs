@@ -20,11 +20,8 @@ pub fn assign_lanes(slots: &[Slot], lanes: usize, gap: f64) -> Vec<Option<usize>
         .iter()
         .map(|s| {
             let (a, b) = (s.start, s.start + s.length);
-            let lane = (0..lanes).find(|&l| {
-                taken[l]
-                    .iter()
-                    .all(|&(c, d)| b + gap <= c || a >= d + gap)
-            })?;
+            let lane = (0..lanes)
+                .find(|&l| taken[l].iter().all(|&(c, d)| b + gap <= c || a >= d + gap))?;
             taken[lane].push((a, b));
             Some(lane)
         })

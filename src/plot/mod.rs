@@ -307,8 +307,11 @@ impl Chart {
                             .series
                             .iter()
                             .map(|s| {
-                                area.estimate_text_size(&s.name, &("sans-serif", 12).into_text_style(area))
-                                    .map_or(0, |x| x.0)
+                                area.estimate_text_size(
+                                    &s.name,
+                                    &("sans-serif", 12).into_text_style(area),
+                                )
+                                .map_or(0, |x| x.0)
                             })
                             .max()
                             .unwrap_or(0) as i32;
@@ -465,8 +468,13 @@ pub fn svg_to_png(svg: &str) -> std::result::Result<Vec<u8>, String> {
     opt.font_family = "DejaVu Sans".into();
     let tree = usvg::Tree::from_str(svg, &opt).map_err(|e| e.to_string())?;
     let size = tree.size().to_int_size();
-    let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height())
-        .ok_or_else(|| format!("cannot make a {} x {} px image", size.width(), size.height()))?;
+    let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height()).ok_or_else(|| {
+        format!(
+            "cannot make a {} x {} px image",
+            size.width(),
+            size.height()
+        )
+    })?;
     pixmap.fill(tiny_skia::Color::WHITE);
     resvg::render(&tree, tiny_skia::Transform::default(), &mut pixmap.as_mut());
     pixmap.encode_png().map_err(|e| e.to_string())
@@ -488,14 +496,19 @@ mod tests {
             .with_reference("static force", 1.5);
         let svg = c.to_svg().unwrap();
         assert!(svg.contains("static force"));
-        let plain = (1..=9).filter(|k| svg.contains(&format!("\n{k}000\n"))).count();
+        let plain = (1..=9)
+            .filter(|k| svg.contains(&format!("\n{k}000\n")))
+            .count();
         assert!(plain >= 3, "plain thousands as tick labels: {plain}");
         assert!(!svg.contains("e2\n") && !svg.contains("e3\n") && !svg.contains("e4\n"));
     }
 
     #[test]
     fn png_is_the_rasterised_svg() {
-        let svg = Chart::new("t", "x (s)", "y (N)").with("a", vec![(0.0, 0.0), (1.0, 1.0)]).to_svg().unwrap();
+        let svg = Chart::new("t", "x (s)", "y (N)")
+            .with("a", vec![(0.0, 0.0), (1.0, 1.0)])
+            .to_svg()
+            .unwrap();
         let png = svg_to_png(&svg).unwrap();
         assert_eq!(&png[1..4], b"PNG");
         // width and height in the IHDR chunk: the chart's size

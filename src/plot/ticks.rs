@@ -15,7 +15,10 @@ pub fn format_tick(v: f64, lo: f64, hi: f64) -> String {
     let step = if span > 0.0 { span / 8.0 } else { mag.max(1.0) };
     let decimals = (-step.log10().floor()).clamp(0.0, 6.0) as usize;
     let s = format!("{v:.decimals$}");
-    if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+    if s.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
         "0".into()
     } else {
         s

@@ -223,7 +223,12 @@ pub fn plots(s: &MountingStudy, dir: &Path) -> Result<()> {
             );
         }
         // headroom above the highest curve for the legend
-        let top = c.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).filter(|y| y.is_finite()).fold(0.0, f64::max);
+        let top = c
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1))
+            .filter(|y| y.is_finite())
+            .fold(0.0, f64::max);
         c.y_range = Some((0.0, 1.8 * top));
         c.write(&dir.join(format!("mounting_type{}_frequencies.svg", t.kind)))?;
     }

@@ -160,7 +160,14 @@ pub fn report(
     // ---- Section 6.1: modes
     let modes = gb.modes()?;
     let _ = writeln!(md, "## 6.1 Natural frequencies (Table 4)\n");
-    md += &head(&["order", "model (Hz)", "kind", "paper (Hz)", "diff (%)", "reason if different"]);
+    md += &head(&[
+        "order",
+        "model (Hz)",
+        "kind",
+        "paper (Hz)",
+        "diff (%)",
+        "reason if different",
+    ]);
     for (i, m) in modes.modes.iter().take(20).enumerate() {
         let d = diff_pct(m.frequency_hz, p::TABLE4_FREQUENCIES_HZ[i]);
         md += &row(&[
@@ -301,11 +308,20 @@ pub fn report(
     lin.mesh.stage1.contact = crate::config::ContactModel::Linear;
     lin.mesh.stage2.contact = crate::config::ContactModel::Linear;
     let swl = sweep::sweep(&lin, &o.sweep, Some(&prog))?;
-    let _ = writeln!(md, "### Tooth contact against the paper's linear mesh
-");
+    let _ = writeln!(
+        md,
+        "### Tooth contact against the paper's linear mesh
+"
+    );
     let _ = writeln!(md, "The sweep above uses each stage's contact model ({} / {}); the paper's mesh is a linear spring that also pulls. Same sweep, linear mesh: resonance peaks and the largest maximum mesh force near each (within 3 steps).\n",
         base.mesh.stage1.contact.name(), base.mesh.stage2.contact.name());
-    md += &head(&["model peak (rpm)", "linear peak (rpm)", "F1 max contact / linear (N)", "F2 max contact / linear (N)", "contact (sep. stage 1 / 2 %)"]);
+    md += &head(&[
+        "model peak (rpm)",
+        "linear peak (rpm)",
+        "F1 max contact / linear (N)",
+        "F2 max contact / linear (N)",
+        "contact (sep. stage 1 / 2 %)",
+    ]);
     let resl = swl.resonance_speeds();
     let near_max = |r: &SweepResult, rpm: f64, i: usize| {
         let step = o.sweep.step_rpm * 3.0;
@@ -319,20 +335,59 @@ pub fn report(
         let rpm = q.peak.rpm;
         let l = resl
             .iter()
-            .min_by(|a, b| (a.peak.rpm - rpm).abs().total_cmp(&(b.peak.rpm - rpm).abs()))
+            .min_by(|a, b| {
+                (a.peak.rpm - rpm)
+                    .abs()
+                    .total_cmp(&(b.peak.rpm - rpm).abs())
+            })
             .filter(|a| (a.peak.rpm - rpm).abs() <= 3.0 * o.sweep.step_rpm);
-        let pt = sw.points.iter().min_by(|a, b| (a.rpm - rpm).abs().total_cmp(&(b.rpm - rpm).abs()));
-        let fmt = |x: f64| if x.is_finite() { format!("{x:.1}") } else { "unstable".into() };
+        let pt = sw
+            .points
+            .iter()
+            .min_by(|a, b| (a.rpm - rpm).abs().total_cmp(&(b.rpm - rpm).abs()));
+        let fmt = |x: f64| {
+            if x.is_finite() {
+                format!("{x:.1}")
+            } else {
+                "unstable".into()
+            }
+        };
         md += &row(&[
             format!("{rpm:.0}"),
-            l.map(|a| format!("{:.0}", a.peak.rpm)).unwrap_or("-".into()),
-            format!("{} / {}", fmt(near_max(&sw, rpm, 0)), fmt(near_max(&swl, rpm, 0))),
-            format!("{} / {}", fmt(near_max(&sw, rpm, 1)), fmt(near_max(&swl, rpm, 1))),
-            pt.map(|p| format!("{:.1} / {:.1}", 100.0 * p.contact[0].separation_fraction, 100.0 * p.contact[1].separation_fraction)).unwrap_or_default(),
+            l.map(|a| format!("{:.0}", a.peak.rpm))
+                .unwrap_or("-".into()),
+            format!(
+                "{} / {}",
+                fmt(near_max(&sw, rpm, 0)),
+                fmt(near_max(&swl, rpm, 0))
+            ),
+            format!(
+                "{} / {}",
+                fmt(near_max(&sw, rpm, 1)),
+                fmt(near_max(&swl, rpm, 1))
+            ),
+            pt.map(|p| {
+                format!(
+                    "{:.1} / {:.1}",
+                    100.0 * p.contact[0].separation_fraction,
+                    100.0 * p.contact[1].separation_fraction
+                )
+            })
+            .unwrap_or_default(),
         ]);
     }
-    let unstable: Vec<String> = swl.points.iter().filter(|p| p.unstable).map(|p| format!("{:.0}", p.rpm)).collect();
-    let lost: Vec<String> = sw.points.iter().filter(|p| p.contact_loss).map(|p| format!("{:.0}", p.rpm)).collect();
+    let unstable: Vec<String> = swl
+        .points
+        .iter()
+        .filter(|p| p.unstable)
+        .map(|p| format!("{:.0}", p.rpm))
+        .collect();
+    let lost: Vec<String> = sw
+        .points
+        .iter()
+        .filter(|p| p.contact_loss)
+        .map(|p| format!("{:.0}", p.rpm))
+        .collect();
     let _ = writeln!(md, "\nLinear mesh unstable (response grows without bound, parametric instability) at: {} rpm. With contact, the teeth separate at {} of {} speeds ({} rpm) and every speed stays bounded.\n",
         if unstable.is_empty() { "no speed".to_string() } else { unstable.join(", ") },
         lost.len(), sw.points.len(), if lost.len() > 12 { format!("{} ... {}", lost[..6].join(", "), lost[lost.len()-6..].join(", ")) } else { lost.join(", ") });

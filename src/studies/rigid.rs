@@ -99,7 +99,14 @@ pub fn table(s: &RigidStudy) -> String {
     let _ = writeln!(
         o,
         "{:<6} {:>10} {:<4} {:>11} {:>13} {:<4} {:>11}  {}",
-        "order", "rigid (Hz)", "kind", "paper (Hz)", "flexible (Hz)", "kind", "paper (Hz)", "why the paper's rigid value differs"
+        "order",
+        "rigid (Hz)",
+        "kind",
+        "paper (Hz)",
+        "flexible (Hz)",
+        "kind",
+        "paper (Hz)",
+        "why the paper's rigid value differs"
     );
     for i in 0..10 {
         let rigid = s.models[1].frequencies_hz[i];

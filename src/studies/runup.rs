@@ -158,10 +158,29 @@ pub fn order_amplitude(x: &[f64], angle: &[f64], w: &[f64], order: f64) -> f64 {
 }
 
 /// Runs the ramp on `base` (speed drive) and analyses both mesh forces.
-pub fn runup(base: &Config, o: &RunupOptions, progress: Option<&dyn Fn(f64)>) -> Result<RunupResult> {
-    check("--from", o.from_rpm, o.from_rpm > 0.0, "input speed (rpm): must be finite and > 0")?;
-    check("--to", o.to_rpm, o.to_rpm > 0.0, "input speed (rpm): must be finite and > 0")?;
-    check("--duration", o.duration_s, o.duration_s > 0.0 && o.duration_s <= 60.0, "ramp duration (s): must be finite, > 0 and <= 60")?;
+pub fn runup(
+    base: &Config,
+    o: &RunupOptions,
+    progress: Option<&dyn Fn(f64)>,
+) -> Result<RunupResult> {
+    check(
+        "--from",
+        o.from_rpm,
+        o.from_rpm > 0.0,
+        "input speed (rpm): must be finite and > 0",
+    )?;
+    check(
+        "--to",
+        o.to_rpm,
+        o.to_rpm > 0.0,
+        "input speed (rpm): must be finite and > 0",
+    )?;
+    check(
+        "--duration",
+        o.duration_s,
+        o.duration_s > 0.0 && o.duration_s <= 60.0,
+        "ramp duration (s): must be finite, > 0 and <= 60",
+    )?;
     if base.simulation.drive != Drive::Speed {
         return Err(Error::invalid(
             "simulation.drive",
@@ -252,9 +271,7 @@ pub fn runup(base: &Config, o: &RunupOptions, progress: Option<&dyn Fn(f64)>) ->
             for k in 1..=o.orders {
                 let amp: Vec<f64> = starts
                     .iter()
-                    .map(|&s| {
-                        order_amplitude(&x[s..s + len], &angle[s..s + len], &w, k as f64 * c)
-                    })
+                    .map(|&s| order_amplitude(&x[s..s + len], &angle[s..s + len], &w, k as f64 * c))
                     .collect();
                 let (i_pk, a_pk) = amp
                     .iter()
@@ -276,7 +293,9 @@ pub fn runup(base: &Config, o: &RunupOptions, progress: Option<&dyn Fn(f64)>) ->
         }
     }
     // waterfall: short-time amplitude spectra, each row the largest bin inside it
-    let rows: Vec<f64> = (0..ROWS).map(|j| (j as f64 + 0.5) * f_max / ROWS as f64).collect();
+    let rows: Vec<f64> = (0..ROWS)
+        .map(|j| (j as f64 + 0.5) * f_max / ROWS as f64)
+        .collect();
     let mut waterfall: [Vec<Vec<f64>>; 2] = [Vec::new(), Vec::new()];
     let mut resolution = 0.0;
     for (sig, x) in force.iter().enumerate() {
@@ -297,7 +316,11 @@ pub fn runup(base: &Config, o: &RunupOptions, progress: Option<&dyn Fn(f64)>) ->
                 }
             }
             if col[0] == f64::MIN {
-                col[0] = col.iter().copied().find(|v| *v > f64::MIN).unwrap_or(-240.0);
+                col[0] = col
+                    .iter()
+                    .copied()
+                    .find(|v| *v > f64::MIN)
+                    .unwrap_or(-240.0);
             }
             waterfall[sig].push(col);
         }
@@ -362,7 +385,12 @@ pub fn table(r: &RunupResult) -> String {
     let _ = writeln!(
         s,
         "{:<18} {:<9} {:>15} {:>14} {:>16} {:>22}",
-        "signal", "line", "peak ampl. (N)", "at speed (rpm)", "frequency (Hz)", "nearest natural (Hz)"
+        "signal",
+        "line",
+        "peak ampl. (N)",
+        "at speed (rpm)",
+        "frequency (Hz)",
+        "nearest natural (Hz)"
     );
     for t in &r.tracks {
         let _ = writeln!(
@@ -433,14 +461,21 @@ pub fn plots(r: &RunupResult, dir: &Path) -> Result<()> {
         }
         .write(&dir.join(format!("runup_waterfall_stage{}.svg", sig + 1)))?;
         let mut c = Chart::new(
-            &format!("stage {} mesh force: mesh harmonics against speed (order tracking)", sig + 1),
+            &format!(
+                "stage {} mesh force: mesh harmonics against speed (order tracking)",
+                sig + 1
+            ),
             "input speed (rpm)",
             "amplitude (N)",
         );
         for t in r.tracks.iter().filter(|t| t.signal_stage == sig + 1) {
             c = c.with(
                 &t.name(),
-                r.frame_rpm.iter().copied().zip(t.amplitude_n.iter().copied()).collect(),
+                r.frame_rpm
+                    .iter()
+                    .copied()
+                    .zip(t.amplitude_n.iter().copied())
+                    .collect(),
             );
         }
         c.legend = Legend::UpperLeft;

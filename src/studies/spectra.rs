@@ -183,7 +183,10 @@ pub fn mesh_markers(
             }
         }
     }
-    for (j, name) in ["f_b(input)", "f_b(intermediate)", "f_b(output)"].iter().enumerate() {
+    for (j, name) in ["f_b(input)", "f_b(intermediate)", "f_b(output)"]
+        .iter()
+        .enumerate()
+    {
         if ballpass_hz[j] <= fb_below_hz.min(f_max) {
             m.push(Marker {
                 label: name.to_string(),

@@ -156,7 +156,13 @@ pub struct PointContact {
 impl PointContact {
     /// From a stage's contact report over a window of `duration_s` s.
     pub fn of(c: &crate::dynamics::run::ContactReport, duration_s: f64) -> PointContact {
-        let per_s = |n: u64| if duration_s > 0.0 { n as f64 / duration_s } else { 0.0 };
+        let per_s = |n: u64| {
+            if duration_s > 0.0 {
+                n as f64 / duration_s
+            } else {
+                0.0
+            }
+        };
         PointContact {
             separation_fraction: c.separation_fraction,
             separations_per_s: per_s(c.separations),
@@ -502,7 +508,11 @@ pub fn sweep(
         Direction::Up | Direction::Down | Direction::Both => {
             let up: Vec<f64> = speeds.clone();
             let down: Vec<f64> = speeds.iter().rev().copied().collect();
-            let first_run = if opt.direction == Direction::Down { &down } else { &up };
+            let first_run = if opt.direction == Direction::Down {
+                &down
+            } else {
+                &up
+            };
             let (mut a, sa) = continuation(base, &gb0, first, first_run, opt, &tick)?;
             steps += sa;
             a.sort_by(|x, y| x.rpm.total_cmp(&y.rpm));
@@ -626,7 +636,11 @@ fn jumps(speeds: &[f64], a: &[SweepPoint], b: &[SweepPoint], dir: Direction) -> 
         for stage in 0..2 {
             let mut best: Option<(f64, Jump)> = None;
             for w in pts.windows(2) {
-                let (p, q) = if name == "up" { (&w[0], &w[1]) } else { (&w[1], &w[0]) };
+                let (p, q) = if name == "up" {
+                    (&w[0], &w[1])
+                } else {
+                    (&w[1], &w[0])
+                };
                 let (x, y) = (p.mesh_dynamic_rms_n[stage], q.mesh_dynamic_rms_n[stage]);
                 if !(x.is_finite() && y.is_finite()) || x.min(y) <= 0.0 {
                     continue;
@@ -675,7 +689,9 @@ fn independent_point(
         None,
     );
     let r = match r {
-        Err(Error::Unbounded(_)) => return Ok((unstable_point(rpm, w, gb.assembly.bearings.len()), 0)),
+        Err(Error::Unbounded(_)) => {
+            return Ok((unstable_point(rpm, w, gb.assembly.bearings.len()), 0))
+        }
         r => r?,
     };
     let st = |i: usize| &r.stages[i].mesh_force_n;
@@ -902,7 +918,10 @@ pub fn table(r: &SweepResult) -> String {
         Direction::Down => vec![("down", &r.points)],
         Direction::Both => vec![("up", &r.points), ("down", &r.down_points)],
     };
-    let _ = writeln!(s, "\ncontact (fraction of time without drive-flank contact):");
+    let _ = writeln!(
+        s,
+        "\ncontact (fraction of time without drive-flank contact):"
+    );
     for (name, pts) in &branches {
         for stage in 0..2 {
             let lost: Vec<&SweepPoint> = pts
@@ -919,7 +938,9 @@ pub fn table(r: &SweepResult) -> String {
                 .filter(|p| p.contact[stage].back_impacts_per_s > 0.0)
                 .collect();
             let span = |v: &[&SweepPoint]| match (v.first(), v.last()) {
-                (Some(a), Some(b)) => format!("{} speed(s) in {:.0}..{:.0} rpm", v.len(), a.rpm, b.rpm),
+                (Some(a), Some(b)) => {
+                    format!("{} speed(s) in {:.0}..{:.0} rpm", v.len(), a.rpm, b.rpm)
+                }
                 _ => "none".into(),
             };
             let _ = writeln!(
@@ -931,7 +952,10 @@ pub fn table(r: &SweepResult) -> String {
                 if unstable.is_empty() {
                     String::new()
                 } else {
-                    format!("; unstable (linear model, parametric instability) at {} rpm", unstable.join(", "))
+                    format!(
+                        "; unstable (linear model, parametric instability) at {} rpm",
+                        unstable.join(", ")
+                    )
                 }
             );
         }
@@ -951,7 +975,16 @@ pub fn table(r: &SweepResult) -> String {
         let _ = writeln!(
             s,
             "\n{name}:\n{:>8} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10} {:>9} {:>9}  {}",
-            "rpm", "F1 max (N)", "F2 max (N)", "F1 rms' (N)", "F2 rms' (N)", "acc (m/s2)", "dt (us)", "sep1 (%)", "sep2 (%)", "regime (stage 1 / stage 2)"
+            "rpm",
+            "F1 max (N)",
+            "F2 max (N)",
+            "F1 rms' (N)",
+            "F2 rms' (N)",
+            "acc (m/s2)",
+            "dt (us)",
+            "sep1 (%)",
+            "sep2 (%)",
+            "regime (stage 1 / stage 2)"
         );
         for (i, p) in pts.iter().enumerate() {
             if p.unstable {
@@ -1015,8 +1048,22 @@ pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
     );
     let both = r.direction == Direction::Both;
     for (name, label) in [
-        ("stage 1 max", if both { "stage 1 max (up)" } else { "stage 1 max" }),
-        ("stage 2 max", if both { "stage 2 max (up)" } else { "stage 2 max" }),
+        (
+            "stage 1 max",
+            if both {
+                "stage 1 max (up)"
+            } else {
+                "stage 1 max"
+            },
+        ),
+        (
+            "stage 2 max",
+            if both {
+                "stage 2 max (up)"
+            } else {
+                "stage 2 max"
+            },
+        ),
         ("stage 1 max (down)", "stage 1 max (down)"),
         ("stage 2 max (down)", "stage 2 max (down)"),
         ("stage 1 dynamic RMS", "stage 1 dynamic RMS"),

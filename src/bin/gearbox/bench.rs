@@ -514,7 +514,10 @@ pub fn table(r: &Report) -> String {
         );
     }
     s += "tooth contact (after 0.05 s)            steps/s   us/step  ratio to linear 500 rpm\n";
-    let lin = r.contact_rates.first().map_or(f64::NAN, |x| x.steps_per_s_median);
+    let lin = r
+        .contact_rates
+        .first()
+        .map_or(f64::NAN, |x| x.steps_per_s_median);
     for x in &r.contact_rates {
         s += &format!(
             "{:<38} {:>9.0} {:>9.3} {:>8.3}\n",
