@@ -133,7 +133,7 @@ pub struct Simulation {
     /// the end points the state iteration evaluated for the step just taken (cleared by
     /// every step taken or undone) and the mesh deflections of the current time (m): the
     /// statistics and the outputs of a step read them instead of evaluating again
-    end_cache: [Option<MeshEnd>; 2],
+    end_cache: [Option<(MeshEnd, f64)>; 2],
     end_deflection: [f64; 2],
     force_range: [[f64; 2]; 2],
     /// dashpot per spring of the last load (energy accounting, N s/m)

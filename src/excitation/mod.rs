@@ -44,4 +44,5 @@ pub use potential_energy::{
     ToothCompliance,
 };
 pub use revolution_table::RevolutionTable;
+pub use stiffness_jumps::first_jump_in;
 pub use transmission_error::TransmissionError;

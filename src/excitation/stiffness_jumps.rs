@@ -72,26 +72,20 @@ impl MeshStiffness {
     /// not reduced), or None.
     pub fn jump_in(&self, a: f64, b: f64) -> Option<f64> {
         let (j, n) = self.jumps();
-        let mut best: Option<f64> = None;
-        for &x in &j[..n] {
-            // smallest x + m > a
-            let m = (a - x).floor() + 1.0;
-            let mut p = x + m;
-            if p <= a {
-                // a - x rounded just below a whole number
-                p += 1.0;
-            }
-            if p <= b && best.is_none_or(|q| p < q) {
-                best = Some(p);
-            }
-        }
-        best
+        first_jump_in(&j[..n], a, b)
     }
 
     /// Mean of k (N/m) over the mesh positions [a, b] (any order; equal ends give k(a)),
     /// split at the jumps and integrated by two-point Gauss on each smooth piece (exact for
     /// piecewise-linear curves). Allocation-free.
     pub fn window_mean(&self, a: f64, b: f64) -> f64 {
+        let (j, n) = self.jumps();
+        self.window_mean_among(&j[..n], a, b)
+    }
+
+    /// [`Self::window_mean`] with the jump positions of [`Self::jumps`] given (a caller that
+    /// evaluates the mean every time step keeps them instead of finding them again).
+    pub fn window_mean_among(&self, jumps: &[f64], a: f64, b: f64) -> f64 {
         if let MeshStiffness::Ltca(t) = self {
             return t.window_mean(a, b);
         }
@@ -103,7 +97,7 @@ impl MeshStiffness {
         let mut sum = 0.0;
         let mut lo = a;
         loop {
-            let hi = match self.jump_in(lo, b) {
+            let hi = match first_jump_in(jumps, lo, b) {
                 Some(x) if x < b && x > lo => x,
                 _ => b,
             };
@@ -125,9 +119,34 @@ impl MeshStiffness {
     /// Mean of k over the dual cell of a step end point at mesh position `s`: half the mesh
     /// advance `ds` of the step on either side (N/m).
     pub fn cell_mean(&self, s: f64, ds: f64) -> f64 {
-        let h = 0.5 * ds.abs();
-        self.window_mean(s - h, s + h)
+        let (j, n) = self.jumps();
+        self.cell_mean_among(&j[..n], s, ds)
     }
+
+    /// [`Self::cell_mean`] with the jump positions given.
+    pub fn cell_mean_among(&self, jumps: &[f64], s: f64, ds: f64) -> f64 {
+        let h = 0.5 * ds.abs();
+        self.window_mean_among(jumps, s - h, s + h)
+    }
+}
+
+/// The first of the periodic jump positions `jumps` (in [0, 1), repeated every mesh cycle)
+/// in the half-open interval (a, b] of mesh positions (a <= b, not reduced), or None.
+pub fn first_jump_in(jumps: &[f64], a: f64, b: f64) -> Option<f64> {
+    let mut best: Option<f64> = None;
+    for &x in jumps {
+        // smallest x + m > a
+        let m = (a - x).floor() + 1.0;
+        let mut p = x + m;
+        if p <= a {
+            // a - x rounded just below a whole number
+            p += 1.0;
+        }
+        if p <= b && best.is_none_or(|q| p < q) {
+            best = Some(p);
+        }
+    }
+    best
 }
 
 #[cfg(test)]

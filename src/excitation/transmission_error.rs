@@ -84,12 +84,15 @@ impl TransmissionError {
             return t.te_at(s);
         }
         let w = std::f64::consts::TAU * s;
-        self.amplitudes
-            .iter()
-            .zip(&self.phases)
-            .enumerate()
-            .map(|(i, (&a, &p))| a * ((i + 1) as f64 * w + p).sin())
-            .sum()
+        // a harmonic of zero amplitude adds exactly zero: its sine is not evaluated (the
+        // FMU carries three harmonics per stage, usually with only the first one set)
+        let mut e = -0.0;
+        for (i, (&a, &p)) in self.amplitudes.iter().zip(&self.phases).enumerate() {
+            if a != 0.0 {
+                e += a * ((i + 1) as f64 * w + p).sin();
+            }
+        }
+        e
     }
 
     /// de/ds (m per mesh cycle) at `s`; the time derivative is de/ds * ds/dt with

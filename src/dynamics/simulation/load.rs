@@ -99,7 +99,7 @@ impl Simulation {
             let s = self.position(m, angles);
             let ds = self.last_ds[i];
             x.s[i] = s;
-            x.k[i] = m.stiffness.cell_mean(s, ds);
+            x.k[i] = m.cell_mean(s, ds);
             x.e[i] = m.te.value_at(s);
             if let Some(b) = &m.back {
                 let sb = b.origin_cycles - s;

@@ -15,6 +15,9 @@ use std::f64::consts::PI;
 #[derive(Debug, Clone)]
 pub(super) struct MeshRuntime {
     pub(super) stiffness: MeshStiffness,
+    /// where the stiffness jumps in a mesh cycle ([`MeshStiffness::jumps`], found once):
+    /// positions in [0, 1) and their count
+    pub(super) jumps: ([f64; 4], usize),
     pub(super) te: TransmissionError,
     pub(super) k_mean: f64,
     pub(super) sigma: f64,
@@ -32,6 +35,27 @@ pub(super) struct MeshRuntime {
     pub(super) phase_cycles: f64,
     /// shaft of the pinion (its angle drives the position in torque drive)
     pub(super) pinion_shaft: usize,
+}
+
+impl MeshRuntime {
+    /// The jump positions of the stiffness in a mesh cycle (-).
+    #[inline]
+    pub(super) fn jump_positions(&self) -> &[f64] {
+        &self.jumps.0[..self.jumps.1]
+    }
+
+    /// The first stiffness jump in (a, b] (mesh positions, a <= b), or None.
+    #[inline]
+    pub(super) fn jump_in(&self, a: f64, b: f64) -> Option<f64> {
+        crate::excitation::first_jump_in(self.jump_positions(), a, b)
+    }
+
+    /// Mean stiffness over the dual cell of an end point at mesh position `s` with mesh
+    /// advance `ds` per step (N/m).
+    #[inline]
+    pub(super) fn cell_mean(&self, s: f64, ds: f64) -> f64 {
+        self.stiffness.cell_mean_among(self.jump_positions(), s, ds)
+    }
 }
 
 /// The back flanks of a stage: their spring (line of action mirrored about the line of
@@ -91,6 +115,7 @@ pub(super) fn build_meshes(
         )?;
         meshes.push(MeshRuntime {
             stiffness: gb.mesh_stiffness[i].clone(),
+            jumps: gb.mesh_stiffness[i].jumps(),
             te: gb.transmission_error[i].clone(),
             k_mean: md.k_mean,
             sigma: md.sigma,

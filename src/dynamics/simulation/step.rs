@@ -40,7 +40,10 @@ impl Simulation {
         let now = self.angles_after(0.0);
         let angles = self.angles_after(h);
         let mut s_old = [0.0; 2];
+        // the deflection and rate at the step's start, kept only for a mesh whose stiffness
+        // jumps inside the step (the in-step extremes interpolate them)
         let mut dq_old = [(0.0, 0.0); 2];
+        let mut jump = [None; 2];
         for i in 0..nm {
             let m = &self.meshes[i];
             s_old[i] = if self.exc.valid && self.exc.angles == now {
@@ -48,13 +51,17 @@ impl Simulation {
             } else {
                 self.position(m, now)
             };
-            let ds = self.position(m, angles) - s_old[i];
+            let s_new = self.position(m, angles);
+            let ds = s_new - s_old[i];
             if ds != self.last_ds[i] {
                 self.last_ds[i] = ds;
                 self.exc.valid = false;
             }
-            let (uq, uv) = self.stepper.spring_q_v(i);
-            dq_old[i] = (m.sigma * uq, m.sigma * uv);
+            jump[i] = m.jump_in(s_old[i], s_new);
+            if jump[i].is_some() {
+                let (uq, uv) = self.stepper.spring_q_v(i);
+                dq_old[i] = (m.sigma * uq, m.sigma * uv);
+            }
         }
         self.pending = (angles, h);
         let from = self.stat_state;
@@ -96,8 +103,9 @@ impl Simulation {
             let (f0, f1) = (f_old[i], self.forces[i]);
             let mut ext = [f0.min(f1), f0.max(f1)];
             if from[i] == ContactState::Drive && self.contact[i] == ContactState::Drive {
+                // the step's end position is the one the jump was looked for with
                 let s_new = self.exc.s[i];
-                if let Some(sj) = self.meshes[i].stiffness.jump_in(s_old[i], s_new) {
+                if let Some(sj) = jump[i] {
                     let m = &self.meshes[i];
                     let (uq, uv) = self.stepper.spring_q_v(i);
                     let th = (sj - s_old[i]) / (s_new - s_old[i]);
@@ -234,11 +242,11 @@ impl Simulation {
     /// point (the state iteration's last evaluation when it has one).
     pub(super) fn note_end_point(&mut self) {
         for i in 0..self.meshes.len().min(2) {
-            let e = match self.end_cache[i].take() {
-                Some(e) => e,
-                None => self.mesh_end_now(i),
+            let (e, deflection) = match self.end_cache[i].take() {
+                Some(c) => c,
+                None => self.mesh_end_with_deflection(i),
             };
-            self.end_deflection[i] = self.meshes[i].sigma * self.stepper.spring_q(i);
+            self.end_deflection[i] = deflection;
             self.gaps[i] = [e.gap_m, e.back_gap_m];
             self.forces[i] = force_in(self.contact[i], &e);
             self.stat_state[i] = match self.meshes[i].law.model {
@@ -281,12 +289,19 @@ impl Simulation {
     /// act (its gap closed, or the flank in contact); elsewhere it is reported as 0.
     #[inline]
     pub(super) fn mesh_end_now(&mut self, i: usize) -> MeshEnd {
+        self.mesh_end_with_deflection(i).0
+    }
+
+    /// [`Self::mesh_end_now`] and the drive-flank mesh deflection sigma u^T q (m).
+    #[inline]
+    pub(super) fn mesh_end_with_deflection(&mut self, i: usize) -> (MeshEnd, f64) {
         let m = &self.meshes[i];
         let (sigma, dash, backlash) = (m.sigma, m.dash, m.law.backlash_m);
         let back_spring = m.back.as_ref().map(|b| b.spring);
         let x = &self.exc;
         let (uq, uv) = self.stepper.spring_q_v(i);
-        let gap = sigma * uq - x.e[i];
+        let deflection = sigma * uq;
+        let gap = deflection - x.e[i];
         let drive_force_n = x.k[i] * gap + dash * (sigma * uv);
         let (back_gap_m, back_force_n) = match back_spring {
             Some(j) => {
@@ -301,12 +316,13 @@ impl Simulation {
             }
             None => (gap, 0.0),
         };
-        MeshEnd {
+        let end = MeshEnd {
             gap_m: gap,
             back_gap_m,
             drive_force_n,
             back_force_n,
-        }
+        };
+        (end, deflection)
     }
 
     /// Back-flank stiffness of stage `i` (N/m) at the excitation last evaluated: the mean
@@ -319,11 +335,7 @@ impl Simulation {
         }
         let m = &self.meshes[i];
         let k = match &m.back {
-            Some(b) => {
-                b.ratio
-                    * m.stiffness
-                        .cell_mean(b.origin_cycles - self.exc.s[i], self.last_ds[i])
-            }
+            Some(b) => b.ratio * m.cell_mean(b.origin_cycles - self.exc.s[i], self.last_ds[i]),
             None => 0.0,
         };
         self.exc.k_back[i] = k;
@@ -376,9 +388,9 @@ impl ContactStepper for Simulation {
         self.stepper.undo_step();
     }
     fn mesh_end(&mut self, i: usize) -> MeshEnd {
-        let e = self.mesh_end_now(i);
+        let (e, deflection) = self.mesh_end_with_deflection(i);
         if let Some(c) = self.end_cache.get_mut(i) {
-            *c = Some(e);
+            *c = Some((e, deflection));
         }
         e
     }
