@@ -23,10 +23,28 @@ use super::potential_energy::PotentialEnergyStiffness;
 use super::revolution_table::RevolutionTable;
 use std::sync::Arc;
 
+/// `x.floor()` bit for bit, inline: the crate is built for baseline x86-64, where `floor`
+/// is a library call (no SSE4.1 rounding instruction); the time step takes a dozen of them.
+#[inline(always)]
+pub(crate) fn floor_fast(x: f64) -> f64 {
+    if !(x.abs() < 4.5e15) {
+        // NaN, infinities and magnitudes where every double is a whole number
+        return x.floor();
+    }
+    let t = x as i64 as f64;
+    let f = if t > x { t - 1.0 } else { t };
+    // keeps the sign of a zero result as floor does (-0.0 -> -0.0, 0.3 -> +0.0)
+    if f == 0.0 {
+        x * 0.0
+    } else {
+        f
+    }
+}
+
 /// Reduces `s` to [0, 1).
 #[inline]
 pub(crate) fn wrap_unit(s: f64) -> f64 {
-    let f = s - s.floor();
+    let f = s - floor_fast(s);
     if f >= 1.0 {
         0.0
     } else {
@@ -577,4 +595,45 @@ pub fn mesh_damping(
         / (base_radius_pinion_m.powi(2) / inertia_pinion_kg_m2
             + base_radius_gear_m.powi(2) / inertia_gear_kg_m2);
     Ok(2.0 * zeta * (k_mean_n_per_m * me).sqrt())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::floor_fast;
+
+    #[test]
+    fn floor_fast_is_floor_bit_for_bit() {
+        let mut x = -3.7e15_f64;
+        let mut cases = vec![
+            0.0,
+            -0.0,
+            0.3,
+            -0.3,
+            1.0,
+            -1.0,
+            0.999_999_999_999_999_9,
+            -1e-300,
+            2.5,
+            -2.5,
+            4.4e15,
+            -4.4e15,
+            4.6e15,
+            1e300,
+            -1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MIN_POSITIVE,
+            12345.678_9,
+            -98765.4321,
+        ];
+        for _ in 0..2000 {
+            x = x * -0.731 + 0.173;
+            cases.push(x);
+            cases.push(x.fract());
+        }
+        for &c in &cases {
+            assert_eq!(floor_fast(c).to_bits(), c.floor().to_bits(), "{c:e}");
+        }
+        assert!(floor_fast(f64::NAN).is_nan());
+    }
 }

@@ -9,7 +9,7 @@
 //! impulse where it belongs to second order. The extremes of the mesh force inside a step
 //! are evaluated at the jump itself ([`MeshStiffness::jump_in`]).
 
-use super::mesh_stiffness::{MeshStiffness, MeshStiffnessModel};
+use super::mesh_stiffness::{floor_fast, MeshStiffness, MeshStiffnessModel};
 
 /// Gauss-Legendre 2-point abscissae on [-1, 1] (exact for cubics on each smooth piece).
 const GAUSS: [f64; 2] = [-0.577_350_269_189_625_8, 0.577_350_269_189_625_8];
@@ -136,7 +136,7 @@ pub fn first_jump_in(jumps: &[f64], a: f64, b: f64) -> Option<f64> {
     let mut best: Option<f64> = None;
     for &x in jumps {
         // smallest x + m > a
-        let m = (a - x).floor() + 1.0;
+        let m = floor_fast(a - x) + 1.0;
         let mut p = x + m;
         if p <= a {
             // a - x rounded just below a whole number
