@@ -182,15 +182,9 @@ impl Inst {
         let st = self.session().get_state(&mut p);
         self.ok(st, "take state");
         self.state = p;
-        let mut n = 0usize;
         // SAFETY: `p` is a live state of this instance.
-        let st = unsafe { self.session().state_size(p, &mut n) };
-        self.ok(st, "state size");
-        let mut buf = vec![0u8; n];
-        // SAFETY: as above.
-        let st = unsafe { self.session().serialize_state(p, &mut buf, n) };
-        self.ok(st, "serialise");
-        self.bytes = buf;
+        let bytes = unsafe { self.session().serialize(p) };
+        self.bytes = bytes.unwrap_or_else(|st| panic!("serialise: {} {}", st.name(), self.last()));
     }
 
     fn init(&mut self) {

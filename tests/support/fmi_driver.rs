@@ -123,10 +123,7 @@ pub struct Driver {
 }
 
 fn real_outputs() -> Vec<u32> {
-    VARS.iter()
-        .filter(|v| v.spec.causality == Causality::Output && v.spec.var_type == VarType::Real)
-        .map(|v| v.spec.vr)
-        .collect()
+    in_process::outputs(VarType::Real)
 }
 
 fn var_type(ty: Ty) -> VarType {

@@ -8,7 +8,9 @@ use std::sync::OnceLock;
 
 use gearbox::fmi::description::Standard;
 use gearbox::fmi::host::{Api, Session};
-use gearbox::fmu::table::by_name;
+use gearbox::fmi::types::Status;
+use gearbox::fmi::{Causality, VarType};
+use gearbox::fmu::table::{by_name, VARS};
 use gearbox::fmu::GUID;
 
 /// Both standards, in the order the tests report them.
@@ -47,6 +49,67 @@ pub fn vr(name: &str) -> u32 {
         .unwrap_or_else(|| panic!("no variable {name}"))
         .spec
         .vr
+}
+
+/// The value references of the outputs of type `ty`, in table order.
+pub fn outputs(ty: VarType) -> Vec<u32> {
+    VARS.iter()
+        .filter(|v| v.spec.causality == Causality::Output && v.spec.var_type == ty)
+        .map(|v| v.spec.vr)
+        .collect()
+}
+
+/// The gearbox's variables by their XML names on a [`Session`] of either standard. Setters
+/// return the status; getters and [`ByName::init`] assert OK (the message holds the standard
+/// and the last log line).
+pub trait ByName {
+    fn set(&mut self, name: &str, x: f64) -> Status;
+    fn set_int(&mut self, name: &str, i: i32) -> Status;
+    fn set_str(&mut self, name: &str, s: &str) -> Status;
+    fn get(&mut self, name: &str) -> f64;
+    fn get_bool(&mut self, name: &str) -> bool;
+    /// The experiment from 0 s without a stop time, Initialization Mode and its exit.
+    fn init(&mut self);
+}
+
+impl ByName for Session<'_> {
+    fn set(&mut self, name: &str, x: f64) -> Status {
+        self.set_reals(&[vr(name)], &[x])
+    }
+    fn set_int(&mut self, name: &str, i: i32) -> Status {
+        self.set_integers(&[vr(name)], &[i])
+    }
+    fn set_str(&mut self, name: &str, s: &str) -> Status {
+        self.set_strings(&[vr(name)], &[s])
+    }
+    fn get(&mut self, name: &str) -> f64 {
+        let mut x = [f64::NAN];
+        let st = self.get_reals(&[vr(name)], &mut x);
+        ok(self, st, name);
+        x[0]
+    }
+    fn get_bool(&mut self, name: &str) -> bool {
+        let mut b = [false];
+        let st = self.get_booleans(&[vr(name)], &mut b);
+        ok(self, st, name);
+        b[0]
+    }
+    fn init(&mut self) {
+        let st = self.enter_initialization(0.0, None);
+        ok(self, st, "enter initialisation");
+        let st = self.exit_initialization();
+        ok(self, st, "exit initialisation");
+    }
+}
+
+fn ok(s: &Session, st: Status, what: &str) {
+    assert_eq!(
+        st,
+        Status::OK,
+        "{} {what}: {}",
+        s.standard().prefix(),
+        s.last_log()
+    );
 }
 
 /// `fmi2` / `fmi3` name of a function that both standards have under the same suffix

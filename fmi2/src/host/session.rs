@@ -421,35 +421,37 @@ impl Session<'_> {
         }
     }
 
+    /// The bytes of the FMU state object `state` (its size, then the serialisation).
+    ///
+    /// # Safety
+    /// `state` is NULL or a live state object of this instance.
+    pub unsafe fn serialize(&mut self, state: *mut std::ffi::c_void) -> Result<Vec<u8>, Status> {
+        let mut n = 0usize;
+        // SAFETY: per the contract.
+        let s = unsafe { self.state_size(state, &mut n) };
+        if s != Status::OK {
+            return Err(s);
+        }
+        let mut bytes = vec![0u8; n];
+        // SAFETY: per the contract; `bytes` holds `n` bytes.
+        match unsafe { self.serialize_state(state, &mut bytes, n) } {
+            Status::OK => Ok(bytes),
+            s => Err(s),
+        }
+    }
+
     /// The FMU state, serialised (get, size, serialise, free).
     pub fn save(&mut self) -> Result<Vec<u8>, Status> {
         let mut st: C = ptr::null_mut();
-        let mut n = 0usize;
-        // SAFETY: a live instance; the state is freed before returning.
+        let s = self.get_state(&mut st);
+        if s != Status::OK {
+            return Err(s);
+        }
+        // SAFETY: `st` is the live state just taken, freed once.
         unsafe {
-            let (get, size, free) = match self.api.fns {
-                Fns::Fmi2(f) => (f.get_state, f.state_size, f.free_state),
-                Fns::Fmi3(f) => (f.get_state, f.state_size, f.free_state),
-            };
-            let s = get(self.c, &mut st);
-            if s != Status::OK {
-                return Err(s);
-            }
-            let s = size(self.c, st, &mut n);
-            let mut bytes = vec![0u8; n];
-            let s = if s == Status::OK {
-                match self.api.fns {
-                    Fns::Fmi2(f) => (f.serialize)(self.c, st, bytes.as_mut_ptr().cast(), n),
-                    Fns::Fmi3(f) => (f.serialize)(self.c, st, bytes.as_mut_ptr(), n),
-                }
-            } else {
-                s
-            };
-            free(self.c, &mut st);
-            if s != Status::OK {
-                return Err(s);
-            }
-            Ok(bytes)
+            let bytes = self.serialize(st);
+            self.free_state(&mut st);
+            bytes
         }
     }
 
