@@ -167,8 +167,7 @@ fn unit_definitions(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()>
 
 /// The complete `modelDescription.xml` of `info` for `standard`.
 pub fn model_description(info: &ModelInfo, standard: Standard) -> String {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    let written: io::Result<()> = (|| {
+    let mut s = xml::written(|w| {
         w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
         let root = w
             .create_element("fmiModelDescription")
@@ -239,9 +238,7 @@ pub fn model_description(info: &ModelInfo, standard: Standard) -> String {
             Ok(())
         })?;
         Ok(())
-    })();
-    written.expect("writing to a Vec cannot fail");
-    let mut s = String::from_utf8(w.into_inner()).expect("UTF-8 in, UTF-8 out");
+    });
     s.push('\n');
     s
 }

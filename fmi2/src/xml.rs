@@ -17,10 +17,16 @@ fn real_text(x: f64) -> String {
     format!("{x:?}")
 }
 
+/// The text that `body` writes, indented by two spaces (every part of the description).
+pub fn written(body: impl FnOnce(&mut W) -> io::Result<()>) -> String {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    body(&mut w).expect("writing to a Vec cannot fail");
+    String::from_utf8(w.into_inner()).expect("UTF-8 in, UTF-8 out")
+}
+
 /// `<LogCategories>` with one `<Category>` per entry.
 pub fn log_categories(categories: &[LogCategory]) -> String {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    let written: io::Result<()> = (|| {
+    written(|w| {
         w.create_element("LogCategories").write_inner_content(|w| {
             for c in categories {
                 w.create_element("Category")
@@ -31,9 +37,7 @@ pub fn log_categories(categories: &[LogCategory]) -> String {
             Ok(())
         })?;
         Ok(())
-    })();
-    written.expect("writing to a Vec cannot fail");
-    String::from_utf8(w.into_inner()).expect("UTF-8 in, UTF-8 out")
+    })
 }
 
 /// The attributes of a variable that both standards write the same way, in order: `name`,
@@ -116,11 +120,33 @@ pub fn is_initial_unknown(v: &VariableSpec) -> bool {
     }
 }
 
+fn is_output(v: &VariableSpec) -> bool {
+    v.causality == Causality::Output
+}
+
+/// What `<ModelStructure>` lists in both standards (co-simulation), in order: the outputs, then
+/// the initial unknowns.
+pub const STRUCTURE: [fn(&VariableSpec) -> bool; 2] = [is_output, is_initial_unknown];
+
+/// `<ModelVariables>` holding what `variables` writes, then `<ModelStructure>` holding what
+/// `structure` writes (both standards).
+pub fn variables_and_structure(
+    variables: impl FnOnce(&mut W) -> io::Result<()>,
+    structure: impl FnOnce(&mut W) -> io::Result<()>,
+) -> String {
+    written(|w| {
+        w.create_element("ModelVariables")
+            .write_inner_content(variables)?;
+        w.create_element("ModelStructure")
+            .write_inner_content(structure)?;
+        Ok(())
+    })
+}
+
 /// `<ModelVariables>` (table order, so the 1-based `index` is the table position + 1) followed
 /// by `<ModelStructure>` with `<Outputs>` and `<InitialUnknowns>` (no dependency lists, which
 /// means "depends on everything").
 pub fn model_variables_and_structure(vars: &[VariableSpec]) -> String {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     let unknowns = |w: &mut W, tag: &str, keep: &dyn Fn(&VariableSpec) -> bool| -> io::Result<()> {
         let indices: Vec<usize> = vars
             .iter()
@@ -141,27 +167,23 @@ pub fn model_variables_and_structure(vars: &[VariableSpec]) -> String {
         })?;
         Ok(())
     };
-    let written: io::Result<()> = (|| {
-        w.create_element("ModelVariables")
-            .write_inner_content(|w| {
-                for (i, v) in vars.iter().enumerate() {
-                    w.write_event(quick_xml::events::Event::Comment(
-                        quick_xml::events::BytesText::new(&format!(" index {} ", i + 1)),
-                    ))?;
-                    scalar_variable(w, v)?;
-                }
-                Ok(())
-            })?;
-        w.create_element("ModelStructure")
-            .write_inner_content(|w| {
-                unknowns(w, "Outputs", &|v| v.causality == Causality::Output)?;
-                unknowns(w, "InitialUnknowns", &is_initial_unknown)?;
-                Ok(())
-            })?;
-        Ok(())
-    })();
-    written.expect("writing to a Vec cannot fail");
-    String::from_utf8(w.into_inner()).expect("UTF-8 in, UTF-8 out")
+    variables_and_structure(
+        |w| {
+            for (i, v) in vars.iter().enumerate() {
+                w.write_event(quick_xml::events::Event::Comment(
+                    quick_xml::events::BytesText::new(&format!(" index {} ", i + 1)),
+                ))?;
+                scalar_variable(w, v)?;
+            }
+            Ok(())
+        },
+        |w| {
+            for (tag, keep) in ["Outputs", "InitialUnknowns"].into_iter().zip(STRUCTURE) {
+                unknowns(w, tag, &keep)?;
+            }
+            Ok(())
+        },
+    )
 }
 
 #[cfg(test)]

@@ -8,8 +8,8 @@ use std::io;
 
 use quick_xml::Writer;
 
-use super::variables::{Causality, Start, VarType, VariableSpec};
-use super::xml::{attributes, is_initial_unknown};
+use super::variables::{Start, VarType, VariableSpec};
+use super::xml::{attributes, variables_and_structure, STRUCTURE};
 
 type W = Writer<Vec<u8>>;
 
@@ -53,44 +53,31 @@ fn variable(w: &mut W, v: &VariableSpec) -> io::Result<()> {
 /// `<ModelVariables>` in table order, then `<ModelStructure>` with one `<Output>` per output
 /// and one `<InitialUnknown>` per initial unknown (no dependency lists: "depends on all").
 pub fn model_variables_and_structure(vars: &[VariableSpec]) -> String {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    let written: io::Result<()> = (|| {
-        w.create_element("ModelVariables")
-            .write_inner_content(|w| {
-                w.create_element("Float64")
-                    .with_attribute(("name", "time"))
-                    .with_attribute(("valueReference", TIME_VR.to_string().as_str()))
-                    .with_attribute(("description", "Simulation time (s)"))
-                    .with_attribute(("causality", "independent"))
-                    .with_attribute(("variability", "continuous"))
-                    .write_empty()?;
-                for v in vars {
-                    variable(w, v)?;
+    variables_and_structure(
+        |w| {
+            w.create_element("Float64")
+                .with_attribute(("name", "time"))
+                .with_attribute(("valueReference", TIME_VR.to_string().as_str()))
+                .with_attribute(("description", "Simulation time (s)"))
+                .with_attribute(("causality", "independent"))
+                .with_attribute(("variability", "continuous"))
+                .write_empty()?;
+            for v in vars {
+                variable(w, v)?;
+            }
+            Ok(())
+        },
+        |w| {
+            for (tag, keep) in ["Output", "InitialUnknown"].into_iter().zip(STRUCTURE) {
+                for v in vars.iter().filter(|v| keep(v)) {
+                    w.create_element(tag)
+                        .with_attribute(("valueReference", v.vr.to_string().as_str()))
+                        .write_empty()?;
                 }
-                Ok(())
-            })?;
-        w.create_element("ModelStructure")
-            .write_inner_content(|w| {
-                for (tag, keep) in [
-                    (
-                        "Output",
-                        &(|v: &VariableSpec| v.causality == Causality::Output)
-                            as &dyn Fn(&VariableSpec) -> bool,
-                    ),
-                    ("InitialUnknown", &is_initial_unknown),
-                ] {
-                    for v in vars.iter().filter(|v| keep(v)) {
-                        w.create_element(tag)
-                            .with_attribute(("valueReference", v.vr.to_string().as_str()))
-                            .write_empty()?;
-                    }
-                }
-                Ok(())
-            })?;
-        Ok(())
-    })();
-    written.expect("writing to a Vec cannot fail");
-    String::from_utf8(w.into_inner()).expect("UTF-8 in, UTF-8 out")
+            }
+            Ok(())
+        },
+    )
 }
 
 #[cfg(test)]
