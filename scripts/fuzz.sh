@@ -3,8 +3,10 @@
 # default, = -jobs=1), for a fixed time, and prints libFuzzer's final statistics.
 #
 #   bash scripts/fuzz.sh [SECONDS_PER_TARGET=600] [TARGET...]
-#   targets: fmi_calls (FMI call sequences), fmu_state (fmi2DeSerializeFMUstate on arbitrary
-#   bytes), config_toml (TOML configuration parser, validator and model build)
+#   targets: fmi_calls (FMI call sequences), fmu_state (FMU state deserialisation on arbitrary
+#   bytes), both through FMI 2.0 or FMI 3.0 as the first byte of an input says
+#   (tests/support/fuzz_inputs.rs); config_toml (TOML configuration parser, validator and model
+#   build)
 #
 # Needs the nightly toolchain and cargo-fuzz (`cargo install cargo-fuzz`). Corpora grow in
 # fuzz/corpus/<target> (seeded from fuzz/seeds/<target>), logs go to fuzz/logs/<target>.log,
@@ -23,11 +25,11 @@ for t in "${targets[@]}"; do
     seeds=()
     [ -d "fuzz/seeds/$t" ] && seeds=("fuzz/seeds/$t")
     echo "== $t: ${secs} s ($(date -u +%H:%M:%S) UTC)"
-    # room for the seeds: serialised states of an initialised instance are 5.5 KB, the default
-    # configuration 8.9 KB
-    max_len=4096
-    [ "$t" = fmu_state ] && max_len=8192
-    [ "$t" = config_toml ] && max_len=16384
+    # room for the seeds (serialised states of an initialised instance, the default
+    # configuration): twice the largest, at least 4096 bytes
+    largest=0
+    [ ${#seeds[@]} -gt 0 ] && largest=$(find "${seeds[@]}" -type f -printf '%s\n' | sort -n | tail -1)
+    max_len=$(( 2 * largest > 4096 ? 2 * largest : 4096 ))
     start=$(date +%s)
     rc=0
     cargo +nightly fuzz run --target-dir "$tdir" "$t" "fuzz/corpus/$t" "${seeds[@]}" -- \

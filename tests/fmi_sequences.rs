@@ -15,6 +15,8 @@ use proptest::prelude::*;
 
 #[path = "support/fmi_driver.rs"]
 mod fmi_driver;
+#[path = "support/fuzz_inputs.rs"]
+mod fuzz_inputs;
 
 use fmi_driver::{decode, Driver, Op};
 
@@ -138,6 +140,82 @@ fn the_generator_covers_every_call_and_the_driver_steps() {
             "{standard:?}: both initialisations and all steps succeeded"
         );
     }
+}
+
+/// The fuzz targets' inputs through the code the targets run (`tests/support/fuzz_inputs.rs`),
+/// through both standards, no invariant broken: every seed of `fuzz/seeds/fmu_state` as
+/// written (bit 2 of the first byte clear: FMI 2.0) and with bit 2 set (FMI 3.0), each whole
+/// ("raw") seed also restored as it is by a fresh instance of that standard; and `fmi_calls`
+/// inputs with bit 0 of the first byte clear (FMI 2.0) and set (FMI 3.0).
+#[test]
+fn the_fuzz_inputs_and_seeds_run_through_both_standards() {
+    use fuzz_inputs::standard;
+    use gearbox::fmi::types::Status;
+    assert_eq!(
+        [
+            standard(0b010, 0),
+            standard(0b011, 0),
+            standard(0b011, 2),
+            standard(0b100, 2)
+        ],
+        [
+            Standard::Fmi2,
+            Standard::Fmi3,
+            Standard::Fmi2,
+            Standard::Fmi3
+        ]
+    );
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/seeds/fmu_state");
+    let mut seeds: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .map(|e| e.unwrap().path())
+        .collect();
+    seeds.sort();
+    assert_eq!(seeds.len(), 9, "{seeds:?}");
+    for path in &seeds {
+        let seed = std::fs::read(path).unwrap();
+        assert_eq!(seed[0] & 4, 0, "{}: written for FMI 2.0", path.display());
+        for flags in [seed[0], seed[0] | 4] {
+            let standard = standard(flags, 2);
+            let mut input = seed.clone();
+            input[0] = flags;
+            if let Err(e) = fuzz_inputs::state(&input) {
+                panic!("{} through {}: {e}", path.display(), standard.prefix());
+            }
+            if flags & 2 == 0 {
+                let mut s = fmi_driver::in_process::session(standard, "seed");
+                assert_eq!(
+                    s.restore(&input[1..]),
+                    Status::OK,
+                    "{} through {}: {}",
+                    path.display(),
+                    standard.prefix(),
+                    s.last_log()
+                );
+            }
+        }
+    }
+    for seed in 0u32..8 {
+        let mut bytes: Vec<u8> = (0..200u32)
+            .map(|i| {
+                (seed
+                    .wrapping_mul(2654435761)
+                    .wrapping_add(i.wrapping_mul(40503))
+                    >> 11) as u8
+            })
+            .collect();
+        for flags in [0u8, 1] {
+            bytes[0] = flags;
+            if let Err(e) = fuzz_inputs::calls(&bytes) {
+                panic!(
+                    "fmi_calls input {seed} through {}: {e}",
+                    standard(flags, 0).prefix()
+                );
+            }
+        }
+    }
+    fuzz_inputs::calls(&[]).expect("the empty input");
+    fuzz_inputs::state(&[]).expect("the empty input");
 }
 
 /// Writes the seed corpora of the fuzz targets `fmu_state` (real serialised states taken in

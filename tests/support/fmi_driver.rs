@@ -5,9 +5,10 @@
 //!
 //! Shared (by `#[path]`) between the property test `tests/fmi_sequences.rs` (proptest, both
 //! standards) and the fuzz targets `fuzz/fuzz_targets/fmi_calls.rs` / `fmu_state.rs`
-//! (libFuzzer, FMI 2): all turn arbitrary bytes into a sequence of [`Op`]s with [`decode`]
-//! (`tests/support/fmi_ops.rs`) and run them with [`Driver::run`], which returns the first
-//! broken invariant as `Err(description)`.
+//! (libFuzzer, both standards: the first byte of an input chooses one,
+//! `tests/support/fuzz_inputs.rs`): all turn arbitrary bytes into a sequence of [`Op`]s with
+//! [`decode`] (`tests/support/fmi_ops.rs`) and run them with [`Driver::run`], which returns the
+//! first broken invariant as `Err(description)`.
 //!
 //! Invariants checked after every call:
 //! - the status is the one the state table and the argument rules give for the modelled state
@@ -144,7 +145,7 @@ fn ok_if(cond: bool) -> Status {
 }
 
 impl Driver {
-    /// A driver of the FMI 2.0 functions (what the fuzz targets run).
+    /// A driver of the FMI 2.0 functions.
     pub fn new() -> Driver {
         Driver::of(Standard::Fmi2)
     }
