@@ -63,20 +63,25 @@ proptest! {
     }
 }
 
+/// `n` bytes that look random, the same for the same `seed`.
+fn pseudo_random_bytes(seed: u32, n: u32) -> Vec<u8> {
+    (0..n)
+        .map(|i| {
+            (seed
+                .wrapping_mul(2654435761)
+                .wrapping_add(i.wrapping_mul(40503))
+                >> 11) as u8
+        })
+        .collect()
+}
+
 /// The decoder reaches every kind of call, and the driver's model is not vacuous: a sequence
 /// that initialises and steps does step, and a sequence of random bytes exercises states.
 #[test]
 fn the_generator_covers_every_call_and_the_driver_steps() {
     let mut seen = std::collections::BTreeSet::new();
     for seed in 0u32..4000 {
-        let bytes: Vec<u8> = (0..64u32)
-            .map(|i| {
-                (seed
-                    .wrapping_mul(2654435761)
-                    .wrapping_add(i.wrapping_mul(40503))
-                    >> 11) as u8
-            })
-            .collect();
+        let bytes = pseudo_random_bytes(seed, 64);
         for op in decode(&bytes, 40) {
             let name = format!("{op:?}");
             seen.insert(name.split([' ', '(', '{']).next().unwrap().to_string());
@@ -187,7 +192,8 @@ fn the_fuzz_inputs_and_seeds_run_through_both_standards() {
                 assert_eq!(
                     s.restore(&input[1..]),
                     Status::OK,
-                    "{} through {}: {}",
+                    "{} through {}: {} (a stale seed? regenerate the seeds: cargo test --test \
+                     fmi_sequences write_fuzz_seeds -- --ignored)",
                     path.display(),
                     standard.prefix(),
                     s.last_log()
@@ -196,14 +202,7 @@ fn the_fuzz_inputs_and_seeds_run_through_both_standards() {
         }
     }
     for seed in 0u32..8 {
-        let mut bytes: Vec<u8> = (0..200u32)
-            .map(|i| {
-                (seed
-                    .wrapping_mul(2654435761)
-                    .wrapping_add(i.wrapping_mul(40503))
-                    >> 11) as u8
-            })
-            .collect();
+        let mut bytes = pseudo_random_bytes(seed, 200);
         for flags in [0u8, 1] {
             bytes[0] = flags;
             if let Err(e) = fuzz_inputs::calls(&bytes) {
