@@ -16,28 +16,21 @@ mod fmu_runs;
 mod in_process;
 
 use fmu_runs::{
-    deserialize, expect_error, free_state, run, serialize, set_state, take_state, through_both,
+    deserialize, expect_error, free_state, run, serialize, set_state, step_through, take_state,
+    through_both,
 };
-use in_process::{session, ByName};
+use in_process::{initialised, session, ByName};
 
 #[test]
 fn paper_operating_point_runs_in_speed_drive() {
     through_both(|standard| {
-        let mut f = session(standard, "gearbox");
-        f.init();
+        let mut f = initialised(standard, "gearbox");
         let w = f.get("input.speed");
         assert!(
             (w * 30.0 / std::f64::consts::PI - 500.0).abs() < 1e-9,
             "500 rpm start"
         );
-        for i in 0..20 {
-            assert_eq!(
-                f.do_step(i as f64 * 1e-3, 1e-3),
-                Status::OK,
-                "{}",
-                f.last_log()
-            );
-        }
+        step_through(&mut f, 0..20, 1e-3);
         let ratio = 90.0 / 36.0 * 100.0 / 29.0;
         assert!((f.get("shaft.input.speed") - w).abs() < 0.05 * w);
         assert!((f.get("shaft.output.speed") - w / ratio).abs() < 0.05 * w / ratio);
@@ -178,8 +171,7 @@ fn reset_repeats_the_first_run() {
 #[test]
 fn fmu_state_replays_bit_for_bit_in_place_and_serialised() {
     through_both(|standard| {
-        let mut a = session(standard, "a");
-        a.init();
+        let mut a = initialised(standard, "a");
         run(&mut a, 0.0, 1e-3, 3);
         let s = take_state(&mut a);
         let bytes = serialize(&mut a, s);
@@ -213,10 +205,8 @@ fn fmu_state_replays_bit_for_bit_in_place_and_serialised() {
 #[test]
 fn two_instances_and_another_thread_give_identical_results() {
     through_both(|standard| {
-        let mut a = session(standard, "a");
-        let mut b = session(standard, "b");
-        a.init();
-        b.init();
+        let mut a = initialised(standard, "a");
+        let mut b = initialised(standard, "b");
         let mut ra = Vec::new();
         let mut rb = Vec::new();
         for i in 0..6 {
@@ -226,8 +216,7 @@ fn two_instances_and_another_thread_give_identical_results() {
         }
         assert_eq!(ra, rb);
         // Instantiated here, stepped on a worker thread (as libcosim does).
-        let mut c = session(standard, "c");
-        c.init();
+        let mut c = initialised(standard, "c");
         let rc = std::thread::spawn(move || run(&mut c, 0.0, 1e-3, 6))
             .join()
             .unwrap();
@@ -238,10 +227,8 @@ fn two_instances_and_another_thread_give_identical_results() {
 #[test]
 fn communication_steps_h_and_h_over_2_agree() {
     through_both(|standard| {
-        let mut a = session(standard, "a");
-        let mut b = session(standard, "b");
-        a.init();
-        b.init();
+        let mut a = initialised(standard, "a");
+        let mut b = initialised(standard, "b");
         let h = 2e-3;
         for i in 0..5 {
             let t = i as f64 * h;
@@ -279,14 +266,7 @@ fn torque_drive_integrates_the_input_speed() {
         assert_eq!(f.set_str("drive", "torque"), Status::OK);
         f.init();
         let w0 = f.get("input.speed");
-        for i in 0..10 {
-            assert_eq!(
-                f.do_step(i as f64 * 1e-3, 1e-3),
-                Status::OK,
-                "{}",
-                f.last_log()
-            );
-        }
+        step_through(&mut f, 0..10, 1e-3);
         assert_eq!(f.get("drive.inputTorque"), 11.6, "the applied input torque");
         let w = f.get("shaft.input.speed");
         assert!(
@@ -295,14 +275,7 @@ fn torque_drive_integrates_the_input_speed() {
         );
         // More input torque accelerates the input shaft.
         assert_eq!(f.set("input.torque", 30.0), Status::OK);
-        for i in 10..30 {
-            assert_eq!(
-                f.do_step(i as f64 * 1e-3, 1e-3),
-                Status::OK,
-                "{}",
-                f.last_log()
-            );
-        }
+        step_through(&mut f, 10..30, 1e-3);
         assert!(f.get("shaft.input.speed") > w, "accelerates");
     });
 }
@@ -318,13 +291,7 @@ fn eight_instances_on_eight_threads_match_sequential_runs_bit_for_bit() {
             assert_eq!(f.set("output.loadTorque", torque(k)), Status::OK);
             run(f, 0.0, 1e-3, 12)
         };
-        let instances: Vec<Session> = (0..8)
-            .map(|_| {
-                let mut f = session(standard, "gearbox");
-                f.init();
-                f
-            })
-            .collect();
+        let instances: Vec<Session> = (0..8).map(|_| initialised(standard, "gearbox")).collect();
         let concurrent: Vec<Vec<Vec<u64>>> = std::thread::scope(|s| {
             let handles: Vec<_> = instances
                 .into_iter()
@@ -334,8 +301,7 @@ fn eight_instances_on_eight_threads_match_sequential_runs_bit_for_bit() {
             handles.into_iter().map(|h| h.join().unwrap()).collect()
         });
         for (k, got) in concurrent.iter().enumerate() {
-            let mut f = session(standard, "gearbox");
-            f.init();
+            let mut f = initialised(standard, "gearbox");
             assert_eq!(
                 *got,
                 run_one(&mut f, k),

@@ -15,7 +15,7 @@ mod in_process;
 use fmu_runs::{
     deserialize, expect_error, free_state, run, serialize, set_state, take_state, through_both,
 };
-use in_process::{session, ByName};
+use in_process::{initialised, session, ByName};
 
 /// The tunable parameters a test changes, with a new value each (all inside their rules).
 const TUNED: [(&str, f64); 7] = [
@@ -31,9 +31,7 @@ const TUNED: [(&str, f64); 7] = [
 #[test]
 fn tunable_parameters_apply_from_the_next_step_fixed_ones_stay_refused() {
     through_both(|standard| {
-        let (mut a, mut b) = (session(standard, "a"), session(standard, "b"));
-        a.init();
-        b.init();
+        let (mut a, mut b) = (initialised(standard, "a"), initialised(standard, "b"));
         assert_eq!(run(&mut a, 0.0, 1e-3, 3), run(&mut b, 0.0, 1e-3, 3));
         let before = a.get("stage1.meshForce");
         for (name, x) in TUNED {
@@ -85,9 +83,7 @@ fn tunable_parameters_apply_from_the_next_step_fixed_ones_stay_refused() {
 #[test]
 fn bad_tunable_values_are_refused_and_the_run_continues_as_without_them() {
     through_both(|standard| {
-        let (mut a, mut b) = (session(standard, "a"), session(standard, "b"));
-        a.init();
-        b.init();
+        let (mut a, mut b) = (initialised(standard, "a"), initialised(standard, "b"));
         run(&mut a, 0.0, 1e-3, 3);
         run(&mut b, 0.0, 1e-3, 3);
         expect_error(
@@ -130,8 +126,7 @@ fn bad_tunable_values_are_refused_and_the_run_continues_as_without_them() {
 #[test]
 fn fmu_state_restores_the_tunable_values_it_was_saved_with() {
     through_both(|standard| {
-        let mut a = session(standard, "a");
-        a.init();
+        let mut a = initialised(standard, "a");
         run(&mut a, 0.0, 1e-3, 2);
         for (name, x) in TUNED {
             assert_eq!(a.set(name, x), Status::OK, "{name}: {}", a.last_log());
@@ -202,8 +197,7 @@ fn a_tunable_change_equals_the_scheduled_cli_run_bit_for_bit() {
         "the change made a difference"
     );
     through_both(|standard| {
-        let mut f = session(standard, "gearbox");
-        f.init();
+        let mut f = initialised(standard, "gearbox");
         let mut fmu = vec![[f.get("stage1.meshForce"), f.get("stage2.meshForce")]];
         for k in 0..n {
             let t = k as f64 * h;

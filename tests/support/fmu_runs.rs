@@ -41,6 +41,13 @@ pub fn run(s: &mut Session, t0: f64, h: f64, n: usize) -> Vec<Vec<u64>> {
         .collect()
 }
 
+/// The steps `steps` of `h` (step i from i h), without inputs; each must succeed.
+pub fn step_through(s: &mut Session, steps: std::ops::Range<usize>, h: f64) {
+    for i in steps {
+        assert_eq!(s.do_step(i as f64 * h, h), Status::OK, "{}", s.last_log());
+    }
+}
+
 /// The call answered the standard's error with an error line holding `needle`.
 pub fn expect_error(status: Status, s: &Session, needle: &str) {
     let line = s.last_log();

@@ -43,6 +43,14 @@ pub fn session(standard: Standard, name: &str) -> Session<'static> {
         .unwrap_or_else(|| panic!("{}: instantiation refused", standard.prefix()))
 }
 
+/// A new instance of the gearbox through `standard`, initialised with the start values
+/// ([`ByName::init`]).
+pub fn initialised(standard: Standard, name: &str) -> Session<'static> {
+    let mut s = session(standard, name);
+    s.init();
+    s
+}
+
 /// The value reference of the FMU variable `name` (its XML name).
 pub fn vr(name: &str) -> u32 {
     by_name(name)
