@@ -12,10 +12,6 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-fn bless() -> bool {
-    std::env::var_os("GEARBOX_BLESS").is_some()
-}
-
 #[test]
 fn committed_model_descriptions_are_the_generated_ones() {
     gearbox::fmi::description::check_committed_descriptions(
@@ -29,26 +25,12 @@ fn committed_model_descriptions_are_the_generated_ones() {
 
 #[test]
 fn readme_variable_table_is_the_generated_one() {
-    let path = root().join("docs/fmu.md");
-    let text = std::fs::read_to_string(&path).unwrap();
-    let (begin, end) = (
-        "<!-- fmu-variables:begin -->\n",
-        "<!-- fmu-variables:end -->",
-    );
-    let i = text
-        .find(begin)
-        .expect("docs/fmu.md has the fmu-variables markers")
-        + begin.len();
-    let j = text[i..].find(end).expect("end marker") + i;
-    let generated = description::markdown_table();
-    if bless() && text[i..j] != generated {
-        std::fs::write(&path, format!("{}{}{}", &text[..i], generated, &text[j..])).unwrap();
-        return;
-    }
-    assert!(
-        text[i..j] == generated,
-        "docs/fmu.md's FMU variable table differs from src/fmu/table.rs; regenerate with \
-         GEARBOX_BLESS=1 cargo test --test fmu_description"
+    gearbox::fmi::description::check_committed_section(
+        &root().join("docs/fmu.md"),
+        "fmu-variables",
+        &description::markdown_table(),
+        "src/fmu/table.rs",
+        "GEARBOX_BLESS=1 cargo test --test fmu_description",
     );
 }
 

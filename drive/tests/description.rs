@@ -7,10 +7,6 @@ use std::path::PathBuf;
 use dc_motor_drive::description;
 use dc_motor_drive::fmu::{table_fingerprint, GUID, TABLE_FINGERPRINT};
 
-fn bless() -> bool {
-    std::env::var_os("GEARBOX_BLESS").is_some()
-}
-
 #[test]
 fn committed_model_descriptions_are_the_generated_ones() {
     let (fmi2, fmi3) = (
@@ -29,26 +25,12 @@ fn committed_model_descriptions_are_the_generated_ones() {
 
 #[test]
 fn readme_variable_table_is_the_generated_one() {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/cosimulation.md");
-    let text = std::fs::read_to_string(&path).unwrap();
-    let (begin, end) = (
-        "<!-- drive-variables:begin -->\n",
-        "<!-- drive-variables:end -->",
-    );
-    let i = text
-        .find(begin)
-        .expect("docs/cosimulation.md has the drive-variables markers")
-        + begin.len();
-    let j = text[i..].find(end).expect("end marker") + i;
-    let generated = description::markdown_table();
-    if bless() && text[i..j] != generated {
-        std::fs::write(&path, format!("{}{}{}", &text[..i], generated, &text[j..])).unwrap();
-        return;
-    }
-    assert!(
-        text[i..j] == generated,
-        "docs/cosimulation.md's drive variable table differs from drive/src/table.rs; regenerate with \
-         GEARBOX_BLESS=1 cargo test -p dc-motor-drive --test description"
+    fmi2::description::check_committed_section(
+        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/cosimulation.md"),
+        "drive-variables",
+        &description::markdown_table(),
+        "drive/src/table.rs",
+        "GEARBOX_BLESS=1 cargo test -p dc-motor-drive --test description",
     );
 }
 

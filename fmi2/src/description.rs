@@ -282,6 +282,41 @@ pub fn check_committed(path: &std::path::Path, generated: &str, source: &str, re
     );
 }
 
+/// [`check_committed`] for the generated section `name` of the committed document `path`: the
+/// text between the lines `<!-- {name}:begin -->` and `<!-- {name}:end -->`.
+pub fn check_committed_section(
+    path: &std::path::Path,
+    name: &str,
+    generated: &str,
+    source: &str,
+    regenerate: &str,
+) {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let (begin, end) = (
+        format!("<!-- {name}:begin -->\n"),
+        format!("<!-- {name}:end -->"),
+    );
+    let i = text
+        .find(&begin)
+        .unwrap_or_else(|| panic!("{} has no line {begin:?}", path.display()))
+        + begin.len();
+    let j = text[i..]
+        .find(&end)
+        .unwrap_or_else(|| panic!("{} has no {end:?} after {begin:?}", path.display()))
+        + i;
+    if std::env::var_os("GEARBOX_BLESS").is_some() && text[i..j] != *generated {
+        let blessed = format!("{}{generated}{}", &text[..i], &text[j..]);
+        std::fs::write(path, blessed).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        return;
+    }
+    assert!(
+        text[i..j] == *generated,
+        "{}: the section {name} differs from the one generated from {source}; regenerate with \
+         {regenerate}",
+        path.display()
+    );
+}
+
 /// [`check_committed`] for the two model descriptions of a package whose root is `root`:
 /// `modelDescription/modelDescription.xml` (FMI 2.0, `fmi2`) and
 /// `modelDescription/fmi3/modelDescription.xml` (FMI 3.0, `fmi3`).
