@@ -324,7 +324,7 @@ pub unsafe fn set_boolean<M: CoSimModel>(
     unsafe {
         guard::<M>(c, Function::SetBoolean, |i| {
             check_values(n_values, nvr)?;
-            i.set_booleans_u8(
+            i.set_booleans(
                 in_slice(vr, nvr, "valueReferences[]")?,
                 in_slice(value, n_values, "values[]")?,
             )

@@ -567,24 +567,17 @@ impl<M: CoSimModel> Instance<M> {
             m.set_integer(vr, i, ph)
         })
     }
-    /// Booleans as `fmi2Boolean` (non-zero is true).
-    pub fn set_booleans(&mut self, vrs: &[ValueRef], values: &[i32]) -> Result<(), Failure> {
+    /// Booleans as `fmi2Boolean` (`i32`) or FMI 3 `fmi3Boolean` bytes (`u8`): non-zero is true.
+    pub fn set_booleans<B>(&mut self, vrs: &[ValueRef], values: &[B]) -> Result<(), Failure>
+    where
+        B: Copy + Default + PartialEq + std::fmt::Display,
+    {
         self.set_each(
             VarType::Boolean,
             vrs,
             values,
             |_, _| Ok(()),
-            |m, vr, b, ph| m.set_boolean(vr, b != 0, ph),
-        )
-    }
-    /// Booleans as FMI 3 `fmi3Boolean` bytes (non-zero is true).
-    pub fn set_booleans_u8(&mut self, vrs: &[ValueRef], values: &[u8]) -> Result<(), Failure> {
-        self.set_each(
-            VarType::Boolean,
-            vrs,
-            values,
-            |_, _| Ok(()),
-            |m, vr, b, ph| m.set_boolean(vr, b != 0, ph),
+            |m, vr, b, ph| m.set_boolean(vr, b != B::default(), ph),
         )
     }
     pub fn set_strings(&mut self, vrs: &[ValueRef], values: &[&str]) -> Result<(), Failure> {
