@@ -17,32 +17,18 @@ use std::ptr;
 use gearbox::fmi::description::Standard;
 use gearbox::fmi::host::{Api, Session};
 use gearbox::fmi::types::Status;
-use gearbox::fmi::{Causality, VarType};
+use gearbox::fmi::VarType;
 use gearbox::fmu::exports::*;
-use gearbox::fmu::table::{by_name, VARS};
 use gearbox::fmu::GUID;
 
-fn apis() -> [Api; 2] {
-    let apis = [
-        gearbox::fmi::host_api!(gearbox::fmu::exports, fmi2),
-        gearbox::fmi::host_api!(gearbox::fmu::exports, fmi3),
-    ];
-    // The first instantiation silences panic output (an FMU must not print); a test's
-    // failures are printed again.
-    drop(apis[0].instantiate("hook", GUID, None));
-    std::panic::set_hook(Box::new(|info| eprintln!("{info}")));
-    apis
-}
+#[path = "support/in_process.rs"]
+mod in_process;
 
-fn vr(name: &str) -> u32 {
-    by_name(name).unwrap_or_else(|| panic!("{name}")).spec.vr
-}
+use in_process::{outputs, vr, STANDARDS};
 
-fn outputs(ty: VarType) -> Vec<u32> {
-    VARS.iter()
-        .filter(|v| v.spec.causality == Causality::Output && v.spec.var_type == ty)
-        .map(|v| v.spec.vr)
-        .collect()
+/// The in-process functions of FMI 2.0 and FMI 3.0.
+fn apis() -> [&'static Api; 2] {
+    STANDARDS.map(in_process::api)
 }
 
 /// Every output after every step of `steps` steps of `h` from the start values, as bits.
@@ -371,20 +357,24 @@ fn fmi3_functions_of_absent_interfaces_answer_fmi3_error_with_their_rule() {
     // SAFETY: valid C strings; no logger (NULL is allowed).
     unsafe {
         let token = std::ffi::CString::new(GUID).unwrap();
-        let i = fmi3InstantiateCoSimulation(
-            c"e".as_ptr(),
-            token.as_ptr(),
-            ptr::null(),
-            0,
-            0,
-            1,
-            0,
-            ptr::null(),
-            0,
-            null,
-            None,
-            ptr::null(),
-        );
+        // a co-simulation instance without logger, environment and intermediate variables
+        let co_simulation = |name: &std::ffi::CStr, event_mode_used: u8, early_return: u8| {
+            fmi3InstantiateCoSimulation(
+                name.as_ptr(),
+                token.as_ptr(),
+                ptr::null(),
+                0,
+                0,
+                event_mode_used,
+                early_return,
+                ptr::null(),
+                0,
+                null,
+                None,
+                ptr::null(),
+            )
+        };
+        let i = co_simulation(c"e", 1, 0);
         assert!(i.is_null(), "eventModeUsed = true refused");
         let i = fmi3InstantiateModelExchange(
             c"m".as_ptr(),
@@ -396,20 +386,7 @@ fn fmi3_functions_of_absent_interfaces_answer_fmi3_error_with_their_rule() {
             None,
         );
         assert!(i.is_null(), "no model exchange");
-        let i = fmi3InstantiateCoSimulation(
-            c"ok".as_ptr(),
-            token.as_ptr(),
-            ptr::null(),
-            0,
-            0,
-            0,
-            1,
-            ptr::null(),
-            0,
-            null,
-            None,
-            ptr::null(),
-        );
+        let i = co_simulation(c"ok", 0, 1);
         assert!(!i.is_null(), "no logger is allowed in FMI 3");
         fmi3FreeInstance(i);
     }
