@@ -7,71 +7,37 @@ use std::process::Command;
 
 use gearbox::fmi::description::Standard;
 use gearbox::fmi::host::Session;
-use gearbox::fmi::types::*;
-use gearbox::fmu::exports::*;
+use gearbox::fmi::types::Status;
 
 #[path = "support/in_process.rs"]
 mod in_process;
 
-use in_process::vr;
+use in_process::{session, vr, ByName, STANDARDS};
 
-/// One instance (instantiated, logged and freed through the framework's driver) and its raw
-/// pointer for the FMI 2.0 functions.
-struct Fmu {
-    s: Session<'static>,
-    c: fmi2Component,
+/// (status, category, message) of every log line of `s`.
+fn lines(s: &Session) -> Vec<(Status, String, String)> {
+    s.log()
+        .iter()
+        .map(|l| {
+            let (status, rest) = l.split_once(" [").expect("<status> [<category>] <message>");
+            let (category, message) = rest.split_once("] ").expect("<category>] <message>");
+            let status = match status {
+                "OK" => Status::OK,
+                "Warning" => Status::Warning,
+                "Discard" => Status::Discard,
+                "Error" => Status::Error,
+                "Fatal" => Status::Fatal,
+                _ => Status::Pending,
+            };
+            (status, category.to_string(), message.to_string())
+        })
+        .collect()
 }
 
-impl Fmu {
-    /// An instance with debug logging off (as FMPy's default).
-    fn new() -> Fmu {
-        let s = in_process::session(Standard::Fmi2, "gb");
-        let c = s.raw();
-        Fmu { s, c }
-    }
-    /// (status, category, message) of every log line.
-    fn lines(&self) -> Vec<(Status, String, String)> {
-        self.s
-            .log()
-            .iter()
-            .map(|l| {
-                let (status, rest) = l.split_once(" [").expect("<status> [<category>] <message>");
-                let (category, message) = rest.split_once("] ").expect("<category>] <message>");
-                let status = match status {
-                    "OK" => Status::OK,
-                    "Warning" => Status::Warning,
-                    "Discard" => Status::Discard,
-                    "Error" => Status::Error,
-                    "Fatal" => Status::Fatal,
-                    _ => Status::Pending,
-                };
-                (status, category.to_string(), message.to_string())
-            })
-            .collect()
-    }
-    fn init(&self) -> Status {
-        unsafe {
-            assert_eq!(
-                fmi2SetupExperiment(self.c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
-                Status::OK
-            );
-            assert_eq!(fmi2EnterInitializationMode(self.c), Status::OK);
-            fmi2ExitInitializationMode(self.c)
-        }
-    }
-    fn set(&self, name: &str, x: f64) {
-        let r = vr(name);
-        assert_eq!(unsafe { fmi2SetReal(self.c, &r, 1, &x) }, Status::OK);
-    }
-    fn get(&self, names: &[u32], out: &mut [f64]) {
-        assert_eq!(
-            unsafe { fmi2GetReal(self.c, names.as_ptr(), names.len(), out.as_mut_ptr()) },
-            Status::OK
-        );
-    }
-    fn step(&self, t: f64, h: f64) -> Status {
-        unsafe { fmi2DoStep(self.c, t, h, fmi2True) }
-    }
+/// Initialisation with the start values (and what was set); the status of its exit.
+fn init(s: &mut Session) -> Status {
+    assert_eq!(s.enter_initialization(0.0, None), Status::OK);
+    s.exit_initialization()
 }
 
 /// max, min, mean, rms accumulated in sample order (as the CLI's statistics).
@@ -120,9 +86,11 @@ fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
     assert_eq!(dt, fmu_dt, "CLI automatic step and FMU solver.timeStep");
     assert_eq!(dt, 5e-6);
 
-    // The FMU at its start values, one internal step per communication step.
-    let fmu = Fmu::new();
-    assert_eq!(fmu.init(), Status::OK);
+    // The FMU at its start values, one internal step per communication step (a check of the
+    // model, not of the ABI: through FMI 2.0 only; tests/fmi_both_standards.rs finds the
+    // operating point the same bits through both).
+    let mut fmu = session(Standard::Fmi2, "gb");
+    assert_eq!(init(&mut fmu), Status::OK);
     let names = [
         vr("stage1.meshForce"),
         vr("stage2.meshForce"),
@@ -136,9 +104,9 @@ fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
     let mut series = vec![Vec::with_capacity(total - skip); names.len()];
     let mut y = [0.0; 6];
     for i in 0..total {
-        assert_eq!(fmu.step(i as f64 * dt, dt), Status::OK);
+        assert_eq!(fmu.do_step(i as f64 * dt, dt), Status::OK);
         if i + 1 > skip {
-            fmu.get(&names, &mut y);
+            assert_eq!(fmu.get_reals(&names, &mut y), Status::OK);
             for (s, x) in series.iter_mut().zip(y) {
                 s.push(x);
             }
@@ -211,61 +179,57 @@ fn a_communication_step_that_aliases_the_mesh_is_warned_once() {
     // 500 rpm, internal step 1e-5 s (set: the rule is checked at a step where its numbers are
     // known): it resolves mesh harmonic 51 of stage 2 (4.93 kHz, 20 steps per period), whose
     // half period is 0.101 ms
-    let warnings = |h: f64, steps: usize| {
-        let fmu = Fmu::new();
-        fmu.set("solver.timeStep", 1e-5);
-        assert_eq!(fmu.init(), Status::OK);
-        for i in 0..steps {
-            assert_eq!(fmu.step(i as f64 * h, h), Status::OK);
+    for standard in STANDARDS {
+        let warnings = |h: f64, steps: usize| {
+            let mut fmu = session(standard, "gb");
+            assert_eq!(fmu.set("solver.timeStep", 1e-5), Status::OK);
+            assert_eq!(init(&mut fmu), Status::OK);
+            for i in 0..steps {
+                assert_eq!(fmu.do_step(i as f64 * h, h), Status::OK);
+            }
+            lines(&fmu)
+                .into_iter()
+                .filter(|(s, _, _)| *s == Status::Warning)
+                .collect::<Vec<_>>()
+        };
+        for h in [2e-3, 1e-3] {
+            let w = warnings(h, 5);
+            assert_eq!(w.len(), 1, "{standard:?} h = {h}: {w:?}");
+            let (_, category, message) = &w[0];
+            assert_eq!(category, "logStatusWarning");
+            assert!(
+                message.contains("stage1.meshForceStepMean")
+                    && message.contains("stage1.meshForceStepMax")
+                    && message.contains("mesh harmonic 51 of stage 2"),
+                "{message}"
+            );
         }
-        fmu.lines()
-            .into_iter()
-            .filter(|(s, _, _)| *s == Status::Warning)
-            .collect::<Vec<_>>()
-    };
-    for h in [2e-3, 1e-3] {
-        let w = warnings(h, 5);
-        assert_eq!(w.len(), 1, "h = {h}: {w:?}");
-        let (_, category, message) = &w[0];
-        assert_eq!(category, "logStatusWarning");
-        assert!(
-            message.contains("stage1.meshForceStepMean")
-                && message.contains("stage1.meshForceStepMax")
-                && message.contains("mesh harmonic 51 of stage 2"),
-            "{message}"
-        );
+        // 0.1 ms resolves it: no warning
+        assert!(warnings(1e-4, 5).is_empty(), "{standard:?}");
     }
-    // 0.1 ms resolves it: no warning
-    assert!(warnings(1e-4, 5).is_empty());
 }
 
 #[test]
 fn an_internal_step_that_does_not_resolve_the_mesh_is_refused_at_initialisation() {
-    let fmu = Fmu::new();
-    fmu.set("solver.timeStep", 1e-3);
-    assert_eq!(fmu.init(), Status::Error);
-    let (_, _, m) = fmu.lines().last().cloned().unwrap();
-    assert!(
-        m.contains("solver.timeStep = 0.001") && m.contains("20 steps per period"),
-        "{m}"
-    );
+    for standard in STANDARDS {
+        let mut fmu = session(standard, "gb");
+        assert_eq!(fmu.set("solver.timeStep", 1e-3), Status::OK);
+        assert_eq!(init(&mut fmu), Status::Error);
+        let (_, _, m) = lines(&fmu).last().cloned().unwrap();
+        assert!(
+            m.contains("solver.timeStep = 0.001") && m.contains("20 steps per period"),
+            "{standard:?}: {m}"
+        );
+    }
 }
 
 #[test]
 fn the_documented_name_mapping_is_the_generated_one() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/simulate.md");
-    let text = std::fs::read_to_string(&path).unwrap();
-    let (begin, end) = ("<!-- names:begin -->\n", "<!-- names:end -->");
-    let i = text.find(begin).expect("begin marker") + begin.len();
-    let j = text[i..].find(end).expect("end marker") + i;
-    let generated = gearbox::config::names::mapping_markdown();
-    if std::env::var_os("GEARBOX_BLESS").is_some() && text[i..j] != generated {
-        std::fs::write(&path, format!("{}{}{}", &text[..i], generated, &text[j..])).unwrap();
-        return;
-    }
-    assert!(
-        text[i..j] == generated,
-        "docs/simulate.md's name table differs from src/fmu/table.rs; regenerate with \
-         GEARBOX_BLESS=1 cargo test --test cli_fmu_agreement"
+    gearbox::fmi::description::check_committed_section(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/simulate.md"),
+        "names",
+        &gearbox::config::names::mapping_markdown(),
+        "src/fmu/table.rs",
+        "GEARBOX_BLESS=1 cargo test --test cli_fmu_agreement",
     );
 }
