@@ -51,18 +51,12 @@ fn stats(x: &[f64]) -> [f64; 4] {
     ]
 }
 
-#[test]
-fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
-    let (duration, discard) = (0.3, 0.1);
+/// The JSON of `gearbox simulate` with `extra` for 0.3 s, the first 0.1 s discarded.
+fn simulate_json(extra: &[&str]) -> serde_json::Value {
     let out = Command::new(env!("CARGO_BIN_EXE_gearbox"))
-        .args([
-            "simulate",
-            "--duration",
-            "0.3",
-            "--discard",
-            "0.1",
-            "--json",
-        ])
+        .arg("simulate")
+        .args(extra)
+        .args(["--duration", "0.3", "--discard", "0.1", "--json"])
         .output()
         .unwrap();
     assert!(
@@ -70,7 +64,13 @@ fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
+    let (duration, discard) = (0.3, 0.1);
+    let v = simulate_json(&[]);
     assert_eq!(v["system"]["boundary"], "input_held");
     assert_eq!(v["system"]["drive"], "speed");
     // one internal step: the CLI's automatic step at the default speed is the FMU's default
@@ -153,19 +153,7 @@ fn cli_and_fmu_defaults_are_one_system_with_one_operating_point() {
         assert!(cli(stage, "mesh_force_n", "min") <= f[1] + 1e-9 * f[1].abs());
     }
     // and the CLI's paper system is a different one, said so
-    let out = Command::new(env!("CARGO_BIN_EXE_gearbox"))
-        .args([
-            "simulate",
-            "--paper",
-            "--duration",
-            "0.3",
-            "--discard",
-            "0.1",
-            "--json",
-        ])
-        .output()
-        .unwrap();
-    let p: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let p = simulate_json(&["--paper"]);
     assert_eq!(p["system"]["boundary"], "output_held");
     let (a, b) = (
         p["stages"][0]["mesh_force_n"]["max"].as_f64().unwrap(),
