@@ -1,6 +1,7 @@
 //! Bad flank data for the loaded tooth contact analysis, where a user meets it: on the command
 //! line (`gearbox lte --set ...`, the same keys as a configuration file) and at the
-//! initialisation of the gearbox FMU through its exported C functions. Each of the four cases
+//! initialisation of the gearbox FMU through its exported C functions of both standards (the
+//! framework's driver, in process). Each of the four cases
 //! of the specification must give one line naming the key (the FMU variable in the FMU), the
 //! value and the rule:
 //!
@@ -10,14 +11,13 @@
 //! - a single pitch deviation list whose length is not the tooth count (the FMU has no list
 //!   parameter: it offers the grade and a seed, so this case is the CLI's only).
 
-use std::ffi::{c_void, CStr, CString};
-use std::ptr;
-use std::sync::Mutex;
+use gearbox::fmi::description::Standard;
+use gearbox::fmi::types::Status;
 
-use gearbox::fmi::types::*;
-use gearbox::fmu::exports::*;
-use gearbox::fmu::table::by_name;
-use gearbox::fmu::GUID;
+#[path = "support/in_process.rs"]
+mod in_process;
+
+use in_process::{session, ByName, STANDARDS};
 
 fn gearbox(args: &[&str]) -> (i32, String) {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_gearbox"))
@@ -107,28 +107,6 @@ fn cli_refuses_bad_flank_data_in_one_line() {
 
 // ----- the FMU in process -------------------------------------------------------------------
 
-#[derive(Default)]
-struct Log(Mutex<Vec<String>>);
-
-/// Logger without the C-variadic tail (the FMU passes no variadic arguments).
-unsafe extern "C" fn record(
-    env: *mut c_void,
-    _name: fmi2String,
-    _status: Status,
-    _category: fmi2String,
-    message: fmi2String,
-) {
-    let log = unsafe { &*env.cast::<Log>() };
-    let text = unsafe { CStr::from_ptr(message) }
-        .to_string_lossy()
-        .into_owned();
-    log.0.lock().unwrap().push(text);
-}
-
-type VariadicLogger =
-    unsafe extern "C" fn(*mut c_void, fmi2String, Status, fmi2String, fmi2String, ...);
-type FixedLogger = unsafe extern "C" fn(*mut c_void, fmi2String, Status, fmi2String, fmi2String);
-
 /// A parameter value for the FMU.
 #[derive(Clone, Copy, Debug)]
 enum P {
@@ -136,57 +114,30 @@ enum P {
     I(i32),
 }
 
-/// Instantiates the FMU, sets `values`, initialises; returns the status of the first call that
-/// is not fmi2OK (or of the initialisation) and the last log line. Frees the instance.
-fn initialise_with(values: &[(&str, P)]) -> (Status, String) {
-    let log = Box::new(Log::default());
-    let fixed: FixedLogger = record;
-    // SAFETY: see `record`.
-    let logger = unsafe { std::mem::transmute::<FixedLogger, VariadicLogger>(fixed) };
-    let cb = fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: (&*log as *const Log).cast_mut().cast(),
-    };
-    let guid = CString::new(GUID).unwrap();
-    let c = unsafe {
-        fmi2Instantiate(
-            c"flanks".as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            ptr::null(),
-            &cb,
-            fmi2False,
-            fmi2False,
-        )
-    };
-    drop(std::panic::take_hook());
-    assert!(!c.is_null(), "fmi2Instantiate failed");
+/// Instantiates the FMU through `standard` (the framework's driver), sets `values`,
+/// initialises; returns the status of the first call that is not OK (or of the
+/// initialisation) and the message of the last log line. Frees the instance.
+fn initialise_with(standard: Standard, values: &[(&str, P)]) -> (Status, String) {
+    let mut s = session(standard, "flanks");
     let mut st = Status::OK;
     for (name, v) in values {
-        let r = by_name(name)
-            .unwrap_or_else(|| panic!("no FMU variable {name}"))
-            .spec
-            .vr;
-        st = match v {
-            P::R(x) => unsafe { fmi2SetReal(c, &r, 1, x) },
-            P::I(i) => unsafe { fmi2SetInteger(c, &r, 1, i) },
+        st = match *v {
+            P::R(x) => s.set(name, x),
+            P::I(i) => s.set_int(name, i),
         };
         if st != Status::OK {
             break;
         }
     }
     if st == Status::OK {
-        st = unsafe { fmi2EnterInitializationMode(c) };
+        st = s.enter_initialization(0.0, None);
         if st == Status::OK {
-            st = unsafe { fmi2ExitInitializationMode(c) };
+            st = s.exit_initialization();
         }
     }
-    let last = log.0.lock().unwrap().last().cloned().unwrap_or_default();
-    unsafe { fmi2FreeInstance(c) };
-    (st, last)
+    let last = s.last_log();
+    let message = last.split_once("] ").map_or(last.as_str(), |(_, m)| m);
+    (st, message.to_string())
 }
 
 #[test]
@@ -232,23 +183,29 @@ fn fmu_initialisation_refuses_bad_flank_data_naming_the_variable() {
             vec!["gear.pinion2.pitchError.grade", "-1"],
         ),
     ];
-    for (values, want) in cases {
-        let (st, last) = initialise_with(&values);
-        assert_eq!(st, Status::Error, "{values:?}: {} ({last})", st.name());
-        for w in &want {
-            assert!(
-                last.contains(w),
-                "{values:?}: log line {last:?} lacks {w:?}"
-            );
+    for standard in STANDARDS {
+        for (values, want) in &cases {
+            let (st, last) = initialise_with(standard, values);
+            let p = standard.prefix();
+            assert_eq!(st, Status::Error, "{p} {values:?}: {} ({last})", st.name());
+            for w in want {
+                assert!(
+                    last.contains(w),
+                    "{p} {values:?}: log line {last:?} lacks {w:?}"
+                );
+            }
+            assert!(!last.contains('\n') && !last.contains("panic"), "{last}");
+            println!("{p}: {last}");
         }
-        assert!(!last.contains('\n') && !last.contains("panic"), "{last}");
-        println!("{last}");
+        // the good neighbours of those values initialise
+        let (st, last) = initialise_with(
+            standard,
+            &[
+                ("gear.pinion1.tipRelief.amount", P::R(5e-6)),
+                ("gear.pinion1.tipRelief.startDiameter", P::R(0.0555)),
+                ("gear.gear2.pitchError.grade", P::I(12)),
+            ],
+        );
+        assert_eq!(st, Status::OK, "{last}");
     }
-    // the good neighbours of those values initialise
-    let (st, last) = initialise_with(&[
-        ("gear.pinion1.tipRelief.amount", P::R(5e-6)),
-        ("gear.pinion1.tipRelief.startDiameter", P::R(0.0555)),
-        ("gear.gear2.pitchError.grade", P::I(12)),
-    ]);
-    assert_eq!(st, Status::OK, "{last}");
 }
