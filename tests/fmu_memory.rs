@@ -18,9 +18,13 @@
 
 use gearbox::fmi::host::Session;
 use gearbox::fmi::types::Status;
-use gearbox::fmi::{Causality, VarType};
-use gearbox::fmu::table::VARS;
+use gearbox::fmi::VarType;
 use gearbox::fmu::GUID;
+
+#[path = "support/in_process.rs"]
+mod in_process;
+
+use in_process::{outputs, STANDARDS};
 
 /// Resident set size of this process, bytes.
 fn rss_bytes() -> usize {
@@ -69,11 +73,7 @@ fn init(s: &mut Session) {
 
 #[test]
 fn life_cycles_do_not_grow_resident_memory_through_either_abi() {
-    let apis = [
-        gearbox::fmi::host_api!(gearbox::fmu::exports, fmi2),
-        gearbox::fmi::host_api!(gearbox::fmu::exports, fmi3),
-    ];
-    for api in &apis {
+    for api in STANDARDS.map(in_process::api) {
         let p = api.standard().prefix();
         // 10,000 instantiate / free
         let g = growth(500, 10_000, || {
@@ -97,11 +97,7 @@ fn life_cycles_do_not_grow_resident_memory_through_either_abi() {
         drop(s);
 
         // 200 full life cycles with initialisation, steps, reset
-        let reals: Vec<u32> = VARS
-            .iter()
-            .filter(|v| v.spec.causality == Causality::Output && v.spec.var_type == VarType::Real)
-            .map(|v| v.spec.vr)
-            .collect();
+        let reals = outputs(VarType::Real);
         let mut out = vec![0.0; reals.len()];
         let g = growth(20, 200, || {
             let mut s = api.instantiate("m", GUID, None).unwrap();
