@@ -167,8 +167,7 @@ fn unit_definitions(w: &mut Writer<Vec<u8>>, info: &ModelInfo) -> io::Result<()>
 
 /// The complete `modelDescription.xml` of `info` for `standard`.
 pub fn model_description(info: &ModelInfo, standard: Standard) -> String {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    let written: io::Result<()> = (|| {
+    let mut s = xml::written(|w| {
         w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
         let root = w
             .create_element("fmiModelDescription")
@@ -239,9 +238,7 @@ pub fn model_description(info: &ModelInfo, standard: Standard) -> String {
             Ok(())
         })?;
         Ok(())
-    })();
-    written.expect("writing to a Vec cannot fail");
-    let mut s = String::from_utf8(w.into_inner()).expect("UTF-8 in, UTF-8 out");
+    });
     s.push('\n');
     s
 }
@@ -281,6 +278,41 @@ pub fn check_committed(path: &std::path::Path, generated: &str, source: &str, re
     assert!(
         committed == generated,
         "{} differs from the one generated from {source}; regenerate with {regenerate}",
+        path.display()
+    );
+}
+
+/// [`check_committed`] for the generated section `name` of the committed document `path`: the
+/// text between the lines `<!-- {name}:begin -->` and `<!-- {name}:end -->`.
+pub fn check_committed_section(
+    path: &std::path::Path,
+    name: &str,
+    generated: &str,
+    source: &str,
+    regenerate: &str,
+) {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let (begin, end) = (
+        format!("<!-- {name}:begin -->\n"),
+        format!("<!-- {name}:end -->"),
+    );
+    let i = text
+        .find(&begin)
+        .unwrap_or_else(|| panic!("{} has no line {begin:?}", path.display()))
+        + begin.len();
+    let j = text[i..]
+        .find(&end)
+        .unwrap_or_else(|| panic!("{} has no {end:?} after {begin:?}", path.display()))
+        + i;
+    if std::env::var_os("GEARBOX_BLESS").is_some() && text[i..j] != *generated {
+        let blessed = format!("{}{generated}{}", &text[..i], &text[j..]);
+        std::fs::write(path, blessed).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        return;
+    }
+    assert!(
+        text[i..j] == *generated,
+        "{}: the section {name} differs from the one generated from {source}; regenerate with \
+         {regenerate}",
         path.display()
     );
 }
