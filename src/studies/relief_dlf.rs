@@ -11,7 +11,6 @@ use super::ltca::{nominal_pinion_torque_n_m, pair_deflection_at_pitch_m, stage_l
 use super::sweep::{self, SweepOptions};
 use crate::config::build::STAGES;
 use crate::config::{Config, MeshModel};
-use crate::dynamics::{run, RunOptions};
 use crate::error::{Error, Result};
 use crate::excitation::ltca::{GearFlanks, ReliefShape};
 use crate::gearbox::Gearbox;
@@ -126,20 +125,8 @@ fn point(
     rpm: f64,
     o: &SweepOptions,
 ) -> Result<([f64; 2], [f64; 2], u64)> {
-    let w = sweep::window(gb0, first, rpm, o);
-    let mut c = c.clone();
-    c.load.input_speed_rpm = rpm;
-    c.simulation.time_step_s = w.dt_s;
-    let gb = Gearbox::new(&c)?;
-    let r = run(
-        &gb,
-        &RunOptions {
-            duration_s: w.transient_s + w.record_s,
-            discard_s: w.transient_s,
-            record_every: 1,
-        },
-        None,
-    )?;
+    let (_, _, r) = sweep::windowed_run(c, gb0, first, rpm, o)?;
+    let r = r?;
     let dlf = [
         r.stages[0].dynamic_load_factor,
         r.stages[1].dynamic_load_factor,

@@ -28,6 +28,7 @@ mod report;
 mod runs;
 
 pub use report::{campbell, plots, table};
+pub(crate) use runs::windowed_run;
 pub use runs::Jump;
 use runs::{continuation, independent_point, jumps};
 

@@ -1,8 +1,9 @@
-//! The runs of a sweep: one speed from the static solution, a continuation branch (each speed
-//! from the state of the previous one), the statistics of a settled window, the jumps of a
-//! branch.
+//! The runs of a sweep: one speed from the static solution (also used by the relief study),
+//! a continuation branch (each speed from the state of the previous one), the statistics of a
+//! settled window, the jumps of a branch.
 
 use super::*;
+use crate::dynamics::RunResult;
 
 /// A jump of a continuation branch: the largest relative change of a stage's dynamic RMS
 /// mesh force between two neighbouring speeds.
@@ -65,14 +66,17 @@ pub(super) fn jumps(a: &[SweepPoint], b: &[SweepPoint], dir: Direction) -> Vec<J
     out
 }
 
-/// One speed from the static solution (the independent sweep).
-pub(super) fn independent_point(
+/// One speed of `base` from the static solution, windowed as a sweep point: the window of
+/// [`window`] (from the modes `first` of `gb0`), `base` at `rpm` with the window's step, and
+/// the run over transient and recorded window (the transient discarded). The outer error is
+/// a gearbox that cannot be built, the inner one the run's (e.g. [`Error::Unbounded`]).
+pub(crate) fn windowed_run(
     base: &Config,
     gb0: &Gearbox,
     first: (f64, f64),
     rpm: f64,
     opt: &SweepOptions,
-) -> Result<(SweepPoint, u64)> {
+) -> Result<(Window, Gearbox, Result<RunResult>)> {
     let w = window(gb0, first, rpm, opt);
     let mut c = base.clone();
     c.load.input_speed_rpm = rpm;
@@ -87,6 +91,18 @@ pub(super) fn independent_point(
         },
         None,
     );
+    Ok((w, gb, r))
+}
+
+/// One speed from the static solution (the independent sweep).
+pub(super) fn independent_point(
+    base: &Config,
+    gb0: &Gearbox,
+    first: (f64, f64),
+    rpm: f64,
+    opt: &SweepOptions,
+) -> Result<(SweepPoint, u64)> {
+    let (w, gb, r) = windowed_run(base, gb0, first, rpm, opt)?;
     let r = match r {
         Err(Error::Unbounded(_)) => {
             return Ok((unstable_point(rpm, w, gb.assembly.bearings.len()), 0))
