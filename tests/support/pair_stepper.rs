@@ -185,6 +185,12 @@ impl ContactStepper for PairStepper {
 
 /// Cubic Hermite interpolation over a step of length h from (x0, v0) to (x1, v1) at the
 /// fraction th: value and rate.
+///
+/// Deliberately a copy, not a use, of the library's interpolation (the contact event
+/// location of the time step): the closed-form contact tests locate the switches with this
+/// one and `bisect` below as the independent reference the library is checked against. Were
+/// it the library's own function, an error in it would be on both sides of the comparison
+/// and cancel out. Keep the two separate (a duplicate finder lists them as a pair).
 pub fn hermite(x0: f64, v0: f64, x1: f64, v1: f64, h: f64, th: f64) -> (f64, f64) {
     let (t2, t3) = (th * th, th * th * th);
     let x = (2.0 * t3 - 3.0 * t2 + 1.0) * x0
