@@ -224,3 +224,53 @@ fn documentation_is_well_formed_with_the_schematic_and_the_conventions() {
         "mesh frequencies"
     );
 }
+
+/// Significant digits of a decimal number's text ("0.00010225" -> 5, "5e-6" -> 1).
+fn significant_digits(s: &str) -> usize {
+    let mantissa = s.split(['e', 'E']).next().unwrap();
+    let digits: String = mantissa.chars().filter(|c| c.is_ascii_digit()).collect();
+    let digits = digits.trim_start_matches('0').trim_end_matches('0');
+    digits.len().max(1)
+}
+
+/// The documentation shows reals readably: exact when the shortest round-trip decimal has at
+/// most six significant digits, else rounded to six; the XML keeps the round-trip text.
+#[test]
+fn documentation_shows_start_values_readably_and_the_xml_exactly() {
+    use description::doc_real;
+    use gearbox::fmi::Start;
+    assert_eq!(doc_real(0.00010224999999999998), "0.00010225");
+    assert_eq!(doc_real(5e-6), "5e-6");
+    assert_eq!(doc_real(0.1 + 0.2), "0.3");
+    assert_eq!(doc_real(2.1e11), "210000000000.0");
+    assert_eq!(doc_real(-1.0 / 3.0), "-0.333333");
+    assert_eq!(doc_real(0.0), "0.0");
+    let md = description::markdown_table();
+    let xml = description::model_description();
+    let mut rounded = 0;
+    for v in table::VARS.iter() {
+        let Some(Start::Real(x)) = v.spec.start else {
+            continue;
+        };
+        let row = md
+            .lines()
+            .find(|l| l.starts_with(&format!("| `{}` |", v.spec.name)))
+            .expect("a row per variable");
+        let cell = row.split(" | ").nth(5).unwrap();
+        let shown: f64 = cell.parse().unwrap_or_else(|_| panic!("{row}"));
+        let exact = format!("{x:?}");
+        if significant_digits(&exact) <= 6 {
+            assert_eq!(shown, x, "{row}");
+        } else {
+            rounded += 1;
+            assert!(significant_digits(cell) <= 6, "{row}");
+            assert!((shown - x).abs() <= 5e-6 * x.abs(), "{row}: {x}");
+        }
+        assert!(
+            xml.contains(&format!("start=\"{exact}\"")),
+            "{}: the XML start is not the round-trip text {exact}",
+            v.spec.name
+        );
+    }
+    assert!(rounded >= 1, "the computed backlash default needs rounding");
+}

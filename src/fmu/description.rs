@@ -4,7 +4,7 @@
 
 use super::table::VARS;
 use super::{GUID, MODEL_IDENTIFIER};
-use crate::fmi::description::{self, real_text, start_text, ModelInfo, Standard, UnitDef};
+use crate::fmi::description::{self, start_text, ModelInfo, Standard, UnitDef};
 use crate::fmi::Start;
 
 /// The default experiment: the paper's operating point window.
@@ -76,8 +76,30 @@ pub fn model_description_fmi3() -> String {
     description::model_description(&INFO, Standard::Fmi3)
 }
 
+/// A real number as the documentation tables show it: the shortest decimal that reads back
+/// to `x` when that has at most [`DOC_DIGITS`] significant digits (0.3, 5e-6, 210000000000.0),
+/// otherwise `x` rounded to [`DOC_DIGITS`] significant digits (0.00010225 for a computed
+/// 0.00010224999999999998). `modelDescription.xml` keeps the exact values.
+pub fn doc_real(x: f64) -> String {
+    match format!("{x:.*e}", DOC_DIGITS - 1).parse::<f64>() {
+        Ok(r) if x.is_finite() => format!("{r:?}"),
+        _ => format!("{x:?}"),
+    }
+}
+
+/// Significant digits of a real number in the documentation tables.
+pub const DOC_DIGITS: usize = 6;
+
+/// A start value as the documentation tables show it (reals by [`doc_real`]).
+fn doc_start(s: Option<Start>) -> String {
+    match s {
+        Some(Start::Real(x)) => doc_real(x),
+        s => start_text(s),
+    }
+}
+
 fn bound_text(x: Option<f64>) -> String {
-    x.map(real_text).unwrap_or_default()
+    x.map(doc_real).unwrap_or_default()
 }
 
 /// The variable table as Markdown rows (README).
@@ -100,7 +122,7 @@ pub fn markdown_table() -> String {
                     None => u.to_string(),
                 })
                 .unwrap_or_default(),
-            start_text(sp.start),
+            doc_start(sp.start),
             bound_text(sp.min),
             bound_text(sp.max),
             sp.description.replace('|', "/"),
@@ -306,7 +328,7 @@ pub fn documentation_html() -> String {
                 Some(d) => format!("{u} (display {d})"),
                 None => u.to_string(),
             }).unwrap_or_default()),
-            esc(&start_text(sp.start)),
+            esc(&doc_start(sp.start)),
             bound_text(sp.min),
             bound_text(sp.max),
             esc(sp.description),
