@@ -149,6 +149,17 @@ pub fn cases() -> Vec<Case> {
     ));
     v.push(param("input.speed", R(-10.0), "-10", ">= 0 rad/s", &[]));
     v.push(param("bearing.balls", I(2), "2", "must be >= 3", &[]));
+    // an Integer the configuration holds unsigned: refused with the model's rule, not the
+    // type of the configuration field
+    for (grade, shown) in [(-1, "= -1 rejected"), (13, "= 13 rejected")] {
+        v.push(param(
+            "gear.pinion1.pitchError.grade",
+            I(grade),
+            shown,
+            "ISO 1328-1 flank tolerance class 1 to 12",
+            &[],
+        ));
+    }
     v.push(param("gear.pinion1.node", I(14), "14", "outside", &[]));
     v.push(param("gear.gear2.node", I(11), "11", "outside", &[]));
     v.push(param(
