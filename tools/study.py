@@ -34,6 +34,12 @@ PHASE = "mesh.phaseAngle"  # FMU parameter of the two-stage phase angle (deg)
 # Parameters the driver sets itself or that would change what the inputs mean.
 RESERVED = {"drive": "the study prescribes the input speed (speed drive)",
             "solver.timeStep": "set by --time-step"}
+# The library's automatic internal step (simulation.time_step_s = 0), which the FMU cannot take
+# (it does not know its speeds to come) but the study can (each point has one speed): 5e-6 s,
+# halved until mesh harmonic 4 of the faster stage has 30 steps per period (docs/model.md).
+AUTO_TIME_STEP_MAX_S = 5e-6
+AUTO_STEPS_PER_PERIOD = 30.0
+AUTO_HARMONIC = 4.0
 STAGES = ("stage1", "stage2")
 BEARINGS = 6
 
@@ -128,11 +134,30 @@ def build_grid(fmu, speeds_rpm, loads_n_m, phases_deg=None, grid=None, fixed=Non
     return points, {n: params[n][1] for n in axes}
 
 
+def _teeth(params, defaults):
+    return {g: float(params.get(f"gear.{g}.teeth", defaults[f"gear.{g}.teeth"][2]))
+            for g in ("pinion1", "gear1", "pinion2")}
+
+
 def stage2_mesh_frequency_hz(speed_rpm, params, defaults):
     """f_m2 = n / 60 * z_p1 / z_g1 * z_p2 (Hz) with the point's teeth numbers."""
-    z = {g: float(params.get(f"gear.{g}.teeth", defaults[f"gear.{g}.teeth"][2]))
-         for g in ("pinion1", "gear1", "pinion2")}
+    z = _teeth(params, defaults)
     return speed_rpm / 60.0 * z["pinion1"] / z["gear1"] * z["pinion2"]
+
+
+def auto_time_step_s(speed_rpm, params, defaults):
+    """The automatic internal step (s) at the point's speed: the largest 5e-6 s / 2^k with at
+    least 30 steps per period of mesh harmonic 4 of the faster stage (f_m1 = n / 60 * z_p1,
+    f_m2 with the point's teeth numbers)."""
+    fm = max(speed_rpm / 60.0 * _teeth(params, defaults)["pinion1"],
+             stage2_mesh_frequency_hz(speed_rpm, params, defaults))
+    limit = 1.0 / (AUTO_STEPS_PER_PERIOD * AUTO_HARMONIC * fm) if fm > 0 else math.inf
+    dt = AUTO_TIME_STEP_MAX_S
+    for _ in range(40):
+        if dt <= limit:
+            break
+        dt *= 0.5
+    return dt
 
 
 # ----------------------------------------------------------------------------- one point
@@ -263,7 +288,8 @@ def _run(inst, point, setup):
     h = setup["step_s"]
     for name, value in point["params"].items():
         inst.set(name, value)
-    inst.set("solver.timeStep", setup["time_step_s"])
+    dt = setup["time_step_s"] or auto_time_step_s(point["input_speed_rpm"], point["params"], inst.defaults)
+    inst.set("solver.timeStep", dt)
     speed = point["input_speed_rpm"] * math.pi / 30.0
     f.setupExperiment(startTime=0.0)
     f.setReal([vr["input.speed"], vr["output.loadTorque"]], [speed, point["load_torque_n_m"]])
@@ -293,6 +319,7 @@ def _run(inst, point, setup):
     row["window_start_s"] = n_tr * h
     row["window_s"] = n_rec * h
     row["samples"] = n_rec
+    row["time_step_s"] = dt
     for i, s in enumerate(STAGES):
         x = rec[:, i]
         mean = float(np.mean(x))
@@ -313,12 +340,13 @@ def _run(inst, point, setup):
 
 # ----------------------------------------------------------------------------- the study
 
-def _setup(units, transient_s, cycles, step_s, time_step_s):
+def _setup(units, transient_s, cycles, step_s, time_step_s=0.0):
+    """The run settings; `time_step_s` 0 (the default) is the automatic step of each point."""
     for name, x, ok, rule in [("--transient", transient_s, transient_s >= 0, ">= 0 (s)"),
                               ("--cycles", cycles, cycles > 0, "> 0 (stage-2 mesh cycles)"),
                               ("--step", step_s, step_s > 0, "> 0 (s)"),
-                              ("--time-step", time_step_s, 0 < time_step_s <= step_s,
-                               "> 0 and <= --step (s)")]:
+                              ("--time-step", time_step_s, time_step_s == 0 or 0 < time_step_s <= step_s,
+                               "0 (automatic) or > 0 and <= --step (s)")]:
         if not (math.isfinite(x) and ok):
             raise StudyError(f"{name} = {x}: must be {rule}")
     return {"units": units, "transient_s": transient_s, "cycles": cycles, "step_s": step_s,
@@ -482,7 +510,11 @@ def main(argv=None):
     p.add_argument("--cycles", type=float, default=20.0, help="window length (stage-2 mesh cycles)")
     p.add_argument("--step", type=float, default=1e-4,
                    help="communication step (s): outputs sampled for the statistics at this interval")
-    p.add_argument("--time-step", type=float, default=1e-5, help="FMU internal Newmark step solver.timeStep (s)")
+    p.add_argument("--time-step", type=float, default=0.0,
+                   help="FMU internal Newmark step solver.timeStep (s); default 0: the automatic step at "
+                        "each point's speed, 5e-6 s halved until mesh harmonic 4 of the faster stage has "
+                        "30 steps per period (5e-6 s up to 2777 rpm in the default gearbox, 2.5e-6 s up "
+                        "to 5555 rpm); give a step to fix it for every point")
     p.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes")
     p.add_argument("--scheduler", help="address of a running Dask scheduler, e.g. tcp://host:8786")
     p.add_argument("--serial", action="store_true", help="run in this process, without Dask")

@@ -57,6 +57,7 @@ def test_serial_rows_are_physical(serial):
         assert 1 <= r["bearing_radial_force_max_bearing"] <= 6
         assert r["bearing_radial_force_max_n"] > 0
         assert r["contact_loss"] == (min(r["stage1_mesh_force_min_n"], r["stage2_mesh_force_min_n"]) <= 0)
+        assert r["time_step_s"] == 1e-5  # the explicit step, kept
     # One instance, reset between points.
     assert [r["instance_run"] for r in serial] == list(range(1, 9))
     # The phase angle changes the response (the grid axis reaches the FMU).
@@ -104,3 +105,26 @@ def test_bad_parameter_value_names_the_fmus_rule(fmu_path):
     points, units = study.build_grid(fmu_path, [500.0], [100.0], fixed={"stage1.mesh.stiffness": "-1"})
     with pytest.raises(RuntimeError, match=r"stage1\.mesh\.stiffness.*-1 is below min = 0"):
         study.run_serial(fmu_path, points, study._setup(units, **SHORT), progress=False)
+
+
+def test_default_time_step_is_the_automatic_step_of_each_point(fmu_path, capsys):
+    # The library's rule: 5e-6 s, halved until mesh harmonic 4 of stage 1 (36 teeth: 2.4 Hz per
+    # rpm) has 30 steps per period, i.e. 5e-6 s up to 2777 rpm.
+    defaults = study.parameters(fmu_path)
+    at = lambda rpm, params={}: study.auto_time_step_s(rpm, params, defaults)  # noqa: E731
+    assert [at(n) for n in (0.0, 500.0, 2700.0, 2800.0, 5500.0, 5600.0, 10000.0)] == [
+        5e-6, 5e-6, 5e-6, 2.5e-6, 2.5e-6, 1.25e-6, 1.25e-6]
+    # the faster stage with the point's teeth: 60 pinion teeth move the limit to 1666 rpm
+    assert at(1700.0, {"gear.pinion1.teeth": 60}) == 2.5e-6
+    with pytest.raises(SystemExit):
+        study.main(["--help"])
+    assert "default 0: the automatic step" in " ".join(capsys.readouterr().out.split())
+    # a point above 2777 rpm runs at 2.5e-6 s without --time-step
+    points, units = study.build_grid(fmu_path, [3000.0], [100.0])
+    setup = study._setup(units, transient_s=0.002, cycles=2.0, step_s=1e-4)
+    assert setup["time_step_s"] == 0.0
+    (row,) = study.run_serial(fmu_path, points, setup, progress=False)
+    assert row["time_step_s"] == 2.5e-6
+    assert row["stage1_mesh_force_mean_n"] > 0
+    with pytest.raises(study.StudyError, match=r"--time-step = -1e-05: must be 0 \(automatic\) or > 0"):
+        study._setup(units, 0.02, 5.0, 1e-4, -1e-5)
