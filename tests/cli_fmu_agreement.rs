@@ -269,3 +269,53 @@ fn the_documented_name_mapping_is_the_generated_one() {
          GEARBOX_BLESS=1 cargo test --test cli_fmu_agreement"
     );
 }
+
+#[test]
+fn an_input_speed_above_what_the_internal_step_resolves_is_warned_once_per_crossing() {
+    // The default solver.timeStep 5e-6 s gives 30 steps per period of mesh harmonic 4 of
+    // stage 1 (36 pinion teeth, 2.4 Hz per rpm) up to 2777.8 rpm, the automatic step's rule.
+    let rad_s = |rpm: f64| rpm * std::f64::consts::PI / 30.0;
+    for standard in in_process::STANDARDS {
+        let mut s = in_process::session(standard, "gb");
+        let speed = vr("input.speed");
+        assert_eq!(s.set_reals(&[speed], &[rad_s(2700.0)]), Status::OK);
+        assert_eq!(s.enter_initialization(0.0, None), Status::OK);
+        assert_eq!(s.exit_initialization(), Status::OK, "{}", s.last_log());
+        let h = 1e-4;
+        let mut k = 0;
+        let mut run = |s: &mut Session<'static>, rpm: f64, steps: usize| {
+            assert_eq!(s.set_reals(&[speed], &[rad_s(rpm)]), Status::OK);
+            for _ in 0..steps {
+                assert_eq!(s.do_step(k as f64 * h, h), Status::OK, "{}", s.last_log());
+                k += 1;
+            }
+        };
+        let speed_warnings = |s: &Session<'static>| {
+            s.log()
+                .into_iter()
+                .filter(|l| l.contains("is above") && l.contains("the highest speed"))
+                .collect::<Vec<_>>()
+        };
+        run(&mut s, 2700.0, 3);
+        assert!(speed_warnings(&s).is_empty(), "{:?}", s.log());
+        run(&mut s, 2900.0, 3);
+        let w = speed_warnings(&s);
+        assert_eq!(w.len(), 1, "{}: {w:?}", standard.prefix());
+        assert!(
+            w[0].starts_with("Warning [logStatusWarning] ")
+                && w[0].contains("DoStep: input speed 2900.0 rpm (303.69 rad/s) at t = 0.0003 s")
+                && w[0].contains("above 2777.8 rpm")
+                && w[0].contains("solver.timeStep = 5e-6 s")
+                && w[0].contains("solver.timeStep = 2.5e-6 s resolves it"),
+            "{}: {}",
+            standard.prefix(),
+            w[0]
+        );
+        // still above: nothing new; back below and above again: a second warning
+        run(&mut s, 3000.0, 2);
+        assert_eq!(speed_warnings(&s).len(), 1);
+        run(&mut s, 2700.0, 2);
+        run(&mut s, 2900.0, 2);
+        assert_eq!(speed_warnings(&s).len(), 2, "{:?}", speed_warnings(&s));
+    }
+}

@@ -147,6 +147,10 @@ fn documentation_lists_every_variable() {
         );
     }
     assert!(html.contains("stop 1.2 s"));
+    assert!(
+        html.contains("mesh harmonic 4 of the faster stage: 2777.8 rpm at the default 5e-6 s)"),
+        "the speed the default internal step resolves"
+    );
 }
 
 /// The documentation is well-formed (XHTML-compatible: an XML parser reads it, every element

@@ -88,3 +88,39 @@ fn stepping_after_a_tunable_change_allocates_nothing() {
         assert_eq!(count, 0, "{integrator:?} {drive:?}: {count} allocations");
     }
 }
+
+/// The FMU's communication step (the model's `do_step`, below the speed the internal step
+/// resolves, and above it once warned) allocates nothing: the speed check costs a comparison.
+#[test]
+fn fmu_do_step_allocates_nothing_below_and_after_the_speed_warning() {
+    use gearbox::fmi::{CoSimModel, Phase};
+    use gearbox::fmu::{table::by_name, GearboxFmu};
+    let speed = by_name("input.speed").unwrap().spec.vr;
+    let mut m = GearboxFmu::new(None).unwrap();
+    m.exit_initialization().unwrap();
+    // 5e-5 s: no sampling warning at 500 rpm (half the period of the highest resolved harmonic)
+    let h = 5e-5;
+    m.do_step(0.0, h).unwrap(); // warm
+    let mut t = h;
+    let count = allocations_in(|| {
+        for _ in 0..20 {
+            m.do_step(t, h).unwrap();
+            t += h;
+        }
+    });
+    assert_eq!(count, 0, "below the limit: {count} allocations");
+    assert!(m.take_warnings().is_empty());
+    // 2900 rpm: above the 2777.8 rpm 5e-6 s resolves; one warning (that step may allocate)
+    m.set_real(speed, 2900.0 * std::f64::consts::PI / 30.0, Phase::Step)
+        .unwrap();
+    m.do_step(t, h).unwrap();
+    t += h;
+    assert_eq!(m.take_warnings().len(), 1);
+    let count = allocations_in(|| {
+        for _ in 0..20 {
+            m.do_step(t, h).unwrap();
+            t += h;
+        }
+    });
+    assert_eq!(count, 0, "above the limit, warned: {count} allocations");
+}

@@ -78,11 +78,14 @@ pub(super) fn string_of(v: &Value) -> &str {
 
 /// Current value of an input.
 pub(super) fn input_value(values: &[Value], which: Input) -> f64 {
-    let i = VARS
-        .iter()
+    real_of(&values[input_index(which)])
+}
+
+/// Table position (= value reference) of an input.
+pub(super) fn input_index(which: Input) -> usize {
+    VARS.iter()
         .position(|v| v.bind == Bind::Input(which))
-        .expect("every input is in the table");
-    real_of(&values[i])
+        .expect("every input is in the table")
 }
 
 /// True when the configuration refused an Integer variable's value by the type of its field

@@ -286,6 +286,13 @@ fn documentation_sections() -> String {
     s
 }
 
+/// The highest input speed the default `solver.timeStep` resolves with the default teeth (rpm).
+fn default_step_limit_rpm() -> f64 {
+    let z = |g: &str| start_f64(&format!("gear.{g}.teeth"));
+    let cycles = [z("pinion1"), z("pinion2") * z("pinion1") / z("gear1")];
+    super::step_resolution::StepResolution::new(start_f64("solver.timeStep"), cycles).limit_rpm()
+}
+
 /// `documentation/index.html`: XHTML-compatible (every element closed, so an XML parser reads
 /// it), with the schematic, the conventions, the drive modes, the sampling advice and the
 /// variable table.
@@ -305,8 +312,14 @@ pub fn documentation_html() -> String {
          configuration and the model is built in fmi2ExitInitializationMode), {i} inputs (held over each \
          communication step), {o} outputs. Each fmi2DoStep integrates exactly to t + h with internal Newmark \
          steps of solver.timeStep, the last one shortened, on the calling thread (the FMU starts no threads). \
+         solver.timeStep is fixed, as the FMU does not know its input speeds to come: when the input speed \
+         rises above the speed it resolves (30 steps per period of mesh harmonic 4 of the faster stage: \
+         {:.1} rpm at the default {} s), one warning is logged (category logStatusWarning) naming the step \
+         that resolves it, again at each later crossing. \
          FMU states can be got, set and serialised.</p>\n",
-        env!("CARGO_PKG_VERSION")
+        env!("CARGO_PKG_VERSION"),
+        default_step_limit_rpm(),
+        doc_real(start_f64("solver.timeStep")),
     ));
     s.push_str(&documentation_sections());
     s.push_str(&format!(

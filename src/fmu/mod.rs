@@ -8,6 +8,7 @@
 //! state_bytes.rs  the bytes of an FMU state's model part (writer and reader)
 //! description.rs  modelDescription.xml, documentation/index.html, README table (from the table)
 //! schematic.rs    the SVG schematic of the documentation (default configuration, to scale)
+//! step_resolution.rs  the warning when the input speed rises above what solver.timeStep resolves
 //! exports.rs      export_fmi2!/export_fmi3!(GearboxFmu): the C symbols of both standards
 //! ```
 //!
@@ -33,10 +34,12 @@ pub mod table;
 
 mod configure;
 mod state_bytes;
+mod step_resolution;
 
 pub use configure::{build_config, var_for_key};
-use configure::{input_value, model_error, string_of};
+use configure::{input_index, input_value, model_error, string_of};
 use state_bytes::{put_value, Bytes};
+use step_resolution::StepResolution;
 
 use std::path::{Path, PathBuf};
 
@@ -44,7 +47,7 @@ use crate::config::{Config, Drive};
 use crate::dynamics::contact::ContactState;
 use crate::dynamics::sampling::MeshHarmonics;
 pub use crate::dynamics::{Outputs, Simulation, Tunables};
-use crate::fmi::table::{entry, get_boolean, get_real, settable, start_values};
+use crate::fmi::table::{entry, get_boolean, get_real, real_of, settable, start_values};
 use crate::fmi::variables::Value;
 use crate::fmi::{CoSimModel, ModelError, Phase, ValueRef, VarType, VariableSpec};
 use crate::gearbox::Gearbox;
@@ -106,6 +109,10 @@ struct Run {
     harmonics: MeshHarmonics,
     /// The communication-step sampling warning was given (once per run).
     warned_sampling: bool,
+    /// The highest input speed `solver.timeStep` resolves (a warning at each crossing).
+    resolution: StepResolution,
+    /// Table position of `input.speed` (read at every step).
+    speed_index: usize,
 }
 
 /// The gearbox FMU model.
@@ -164,6 +171,10 @@ impl GearboxFmu {
             sim.disable_energy_accounting();
         }
         let last_good = *sim.outputs();
+        let resolution = StepResolution::new(
+            config.simulation.time_step_s,
+            config.mesh_cycles_per_input_rev(),
+        );
         let mut run = Run {
             init,
             init_tunables: tunable_indices().map(|i| values[i].clone()).collect(),
@@ -173,6 +184,8 @@ impl GearboxFmu {
             failed: None,
             harmonics,
             warned_sampling: false,
+            resolution,
+            speed_index: input_index(Input::Speed),
         };
         run.apply_inputs(&self.values);
         run.sim.check_state().map_err(|e| {
@@ -371,7 +384,7 @@ impl CoSimModel for GearboxFmu {
         Ok(())
     }
 
-    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
         if self.tunables_pending {
             let (t, harmonics) = self.pending_tunables(false)?;
             let run = self
@@ -389,11 +402,14 @@ impl CoSimModel for GearboxFmu {
             .as_mut()
             .ok_or_else(|| ModelError::new("no simulation (not initialised)"))?;
         run.apply_inputs(&self.values);
+        let speed = match run.config.simulation.drive {
+            Drive::Speed => real_of(&self.values[run.speed_index]),
+            Drive::Torque => run.sim.outputs().shaft_speed_rad_s[0],
+        };
+        if let Some(w) = run.resolution.check(speed, t) {
+            self.warnings.push(w);
+        }
         if !run.warned_sampling {
-            let speed = match run.config.simulation.drive {
-                Drive::Speed => input_value(&self.values, Input::Speed),
-                Drive::Torque => run.sim.outputs().shaft_speed_rad_s[0],
-            };
             if let Some(w) = run.harmonics.aliasing_warning(
                 speed * 30.0 / std::f64::consts::PI,
                 run.config.simulation.time_step_s,
