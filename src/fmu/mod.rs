@@ -386,13 +386,13 @@ impl CoSimModel for GearboxFmu {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
         if self.tunables_pending {
-            let (t, harmonics) = self.pending_tunables(false)?;
+            let (tunables, harmonics) = self.pending_tunables(false)?;
             let run = self
                 .run
                 .as_mut()
                 .ok_or_else(|| ModelError::new("no simulation (not initialised)"))?;
             run.sim
-                .set_tunables(&t)
+                .set_tunables(&tunables)
                 .map_err(|e| model_error(e, "tunable parameters not applied", &self.values))?;
             run.harmonics = harmonics;
             self.tunables_pending = false;
