@@ -4,7 +4,7 @@
 
 use super::table::VARS;
 use super::{GUID, MODEL_IDENTIFIER};
-use crate::fmi::description::{self, real_text, start_text, ModelInfo, Standard, UnitDef};
+use crate::fmi::description::{self, start_text, ModelInfo, Standard, UnitDef};
 use crate::fmi::Start;
 
 /// The default experiment: the paper's operating point window.
@@ -76,8 +76,30 @@ pub fn model_description_fmi3() -> String {
     description::model_description(&INFO, Standard::Fmi3)
 }
 
+/// A real number as the documentation tables show it: the shortest decimal that reads back
+/// to `x` when that has at most [`DOC_DIGITS`] significant digits (0.3, 5e-6, 210000000000.0),
+/// otherwise `x` rounded to [`DOC_DIGITS`] significant digits (0.00010225 for a computed
+/// 0.00010224999999999998). `modelDescription.xml` keeps the exact values.
+pub fn doc_real(x: f64) -> String {
+    match format!("{x:.*e}", DOC_DIGITS - 1).parse::<f64>() {
+        Ok(r) if x.is_finite() => format!("{r:?}"),
+        _ => format!("{x:?}"),
+    }
+}
+
+/// Significant digits of a real number in the documentation tables.
+pub const DOC_DIGITS: usize = 6;
+
+/// A start value as the documentation tables show it (reals by [`doc_real`]).
+fn doc_start(s: Option<Start>) -> String {
+    match s {
+        Some(Start::Real(x)) => doc_real(x),
+        s => start_text(s),
+    }
+}
+
 fn bound_text(x: Option<f64>) -> String {
-    x.map(real_text).unwrap_or_default()
+    x.map(doc_real).unwrap_or_default()
 }
 
 /// The variable table as Markdown rows (README).
@@ -100,7 +122,7 @@ pub fn markdown_table() -> String {
                     None => u.to_string(),
                 })
                 .unwrap_or_default(),
-            start_text(sp.start),
+            doc_start(sp.start),
             bound_text(sp.min),
             bound_text(sp.max),
             sp.description.replace('|', "/"),
@@ -264,6 +286,13 @@ fn documentation_sections() -> String {
     s
 }
 
+/// The highest input speed the default `solver.timeStep` resolves with the default teeth (rpm).
+fn default_step_limit_rpm() -> f64 {
+    let z = |g: &str| start_f64(&format!("gear.{g}.teeth"));
+    let cycles = [z("pinion1"), z("pinion2") * z("pinion1") / z("gear1")];
+    super::step_resolution::StepResolution::new(start_f64("solver.timeStep"), cycles).limit_rpm()
+}
+
 /// `documentation/index.html`: XHTML-compatible (every element closed, so an XML parser reads
 /// it), with the schematic, the conventions, the drive modes, the sampling advice and the
 /// variable table.
@@ -283,8 +312,14 @@ pub fn documentation_html() -> String {
          configuration and the model is built in fmi2ExitInitializationMode), {i} inputs (held over each \
          communication step), {o} outputs. Each fmi2DoStep integrates exactly to t + h with internal Newmark \
          steps of solver.timeStep, the last one shortened, on the calling thread (the FMU starts no threads). \
+         solver.timeStep is fixed, as the FMU does not know its input speeds to come: when the input speed \
+         rises above the speed it resolves (30 steps per period of mesh harmonic 4 of the faster stage: \
+         {:.1} rpm at the default {} s), one warning is logged (category logStatusWarning) naming the step \
+         that resolves it, again at each later crossing. \
          FMU states can be got, set and serialised.</p>\n",
-        env!("CARGO_PKG_VERSION")
+        env!("CARGO_PKG_VERSION"),
+        default_step_limit_rpm(),
+        doc_real(start_f64("solver.timeStep")),
     ));
     s.push_str(&documentation_sections());
     s.push_str(&format!(
@@ -306,7 +341,7 @@ pub fn documentation_html() -> String {
                 Some(d) => format!("{u} (display {d})"),
                 None => u.to_string(),
             }).unwrap_or_default()),
-            esc(&start_text(sp.start)),
+            esc(&doc_start(sp.start)),
             bound_text(sp.min),
             bound_text(sp.max),
             esc(sp.description),
