@@ -477,7 +477,7 @@ impl<M: CoSimModel> Instance<M> {
         // All table rules first, so that a refused call changes nothing.
         for (&vr, &v) in vrs.iter().zip(values) {
             let spec = self.index.lookup(ty, vr).map_err(Failure::Refused)?;
-            spec.check_settable(phase)
+            spec.check_settable(phase, self.standard)
                 .map_err(|rule| Failure::Refused(format!("cannot set {}: {rule}", spec.label())))?;
             check(spec, v).map_err(|rule| {
                 Failure::Refused(format!("cannot set {} to {v}: {rule}", spec.label()))

@@ -5,6 +5,9 @@
 use std::collections::HashMap;
 use std::fmt;
 
+use crate::description::Standard;
+use crate::machine::Function;
+
 /// Where in the FMI life cycle a set call happens; the layer has already checked that the
 /// variable may be set in it ([`VariableSpec::check_settable`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -458,11 +461,12 @@ impl VariableSpec {
     }
 
     /// Whether fmi2Set* may change this variable in `phase` (FMI 2.0.5 section 2.2.7,
-    /// "fmi2SetXXX can be called on ..."). `Err` states the rule.
+    /// "fmi2SetXXX can be called on ..."). `Err` states the rule, naming the functions in the
+    /// words of `standard` (`fmi3ExitInitializationMode` through FMI 3).
     ///
     /// Inputs are also accepted before initialisation (as FMI 3 states explicitly and most
     /// importers assume).
-    pub fn check_settable(&self, phase: Phase) -> Result<(), String> {
+    pub fn check_settable(&self, phase: Phase, standard: Standard) -> Result<(), String> {
         if self.variability == Variability::Constant {
             return Err("a constant cannot be set".into());
         }
@@ -500,10 +504,10 @@ impl VariableSpec {
                 {
                     Ok(())
                 } else if self.causality == Causality::Parameter {
-                    Err(
-                        "a fixed parameter can only be set before fmi2ExitInitializationMode"
-                            .into(),
-                    )
+                    Err(format!(
+                        "a fixed parameter can only be set before {}",
+                        Function::ExitInitializationMode.name_in(standard)
+                    ))
                 } else {
                     Err(format!(
                         "only inputs and tunable parameters can be set after initialization (this is a {} {})",

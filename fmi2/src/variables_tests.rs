@@ -63,20 +63,28 @@ fn settable_by_phase() {
     let tunable = fixed.tunable();
     let input = VariableSpec::real(1, "u", "").input().start_real(0.0);
     let output = VariableSpec::real(2, "y", "").output();
-    for ph in [Phase::Instantiated, Phase::Initialization] {
-        assert!(fixed.check_settable(ph).is_ok());
-        assert!(output.check_settable(ph).is_err());
+    for std in [Standard::Fmi2, Standard::Fmi3] {
+        for ph in [Phase::Instantiated, Phase::Initialization] {
+            assert!(fixed.check_settable(ph, std).is_ok());
+            assert!(output.check_settable(ph, std).is_err());
+        }
+        assert!(tunable.check_settable(Phase::Step, std).is_ok());
+        assert!(
+            input.check_settable(Phase::Step, std).is_ok()
+                && input.check_settable(Phase::Instantiated, std).is_ok()
+        );
+        assert!(output.check_settable(Phase::Step, std).is_err());
     }
-    assert!(fixed
-        .check_settable(Phase::Step)
-        .unwrap_err()
-        .contains("fixed parameter"));
-    assert!(tunable.check_settable(Phase::Step).is_ok());
-    assert!(
-        input.check_settable(Phase::Step).is_ok()
-            && input.check_settable(Phase::Instantiated).is_ok()
-    );
-    assert!(output.check_settable(Phase::Step).is_err());
+    // the rule names the exit of initialisation in the words of the standard in use
+    for (std, exit) in [
+        (Standard::Fmi2, "fmi2ExitInitializationMode"),
+        (Standard::Fmi3, "fmi3ExitInitializationMode"),
+    ] {
+        assert_eq!(
+            fixed.check_settable(Phase::Step, std).unwrap_err(),
+            format!("a fixed parameter can only be set before {exit}")
+        );
+    }
 }
 
 #[test]

@@ -348,7 +348,11 @@ pub fn cases(standard: Standard) -> Vec<Case> {
         &format!("{set_real} on a fixed parameter after initialisation (gear.pinion1.mass)"),
         Running,
         |s| s.set_reals(&[vr("gear.pinion1.mass")], &[1.0]),
-        &["gear.pinion1.mass", "fixed parameter"],
+        &[
+            "gear.pinion1.mass",
+            "fixed parameter can only be set before",
+            name(Function::ExitInitializationMode),
+        ],
     ));
 
     // --- NaN and infinite inputs ---------------------------------------------------------------
