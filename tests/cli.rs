@@ -471,6 +471,20 @@ fn negative_numbers_reach_the_parameter_rules() {
 }
 
 #[test]
+fn negative_counts_and_classes_name_key_value_and_rule() {
+    let err = refused(&["simulate", "--set", "gear.pinion1.errors.accuracy_grade=-1"]);
+    assert!(
+        err.contains("gear.pinion1.errors.accuracy_grade = -1: must be an ISO 1328-1 flank tolerance class 1 to 12"),
+        "{err}"
+    );
+    let err = refused(&["simulate", "--set", "shaft.input.elements=-3"]);
+    assert!(
+        err.contains("shaft.input.elements = -3: must be an integer >= 0"),
+        "{err}"
+    );
+}
+
+#[test]
 fn fmu_names_are_keys_and_misspelt_keys_get_the_nearest() {
     let (code, out, err) = gearbox(&["config", "--set", "stage1.mesh.stiffness=3e8"]);
     assert_eq!(code, 0, "{err}");

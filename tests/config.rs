@@ -109,6 +109,55 @@ fn unknown_keys_and_wrong_types_are_named() {
     assert!(e.contains("beam"), "{e}");
 }
 
+/// The value of dotted `key` in the configuration tree `v`.
+fn value_at<'a>(v: &'a toml::Value, key: &str) -> &'a toml::Value {
+    key.split('.').fold(v, |v, part| &v[part])
+}
+
+#[test]
+fn negative_integers_name_key_value_and_rule() {
+    let tree = toml::Value::try_from(Config::default()).unwrap();
+    let mut integer_keys = 0;
+    for key in leaf_keys(&tree) {
+        let (set, shown, rule) = match value_at(&tree, &key) {
+            toml::Value::Integer(_) => (
+                format!("{key}=-1"),
+                format!("{key} = -1: "),
+                if key.ends_with(".errors.accuracy_grade") {
+                    "must be an ISO 1328-1 flank tolerance class 1 to 12"
+                } else {
+                    "must be an integer >= 0"
+                },
+            ),
+            toml::Value::Array(a) if !a.is_empty() && a.iter().all(|x| x.is_integer()) => (
+                format!("{key}=[-1, 3]"),
+                format!("{key} = [-1, 3]: "),
+                "every element must be an integer >= 0",
+            ),
+            _ => continue,
+        };
+        integer_keys += 1;
+        let e = Config::default()
+            .with_overrides(&[set.as_str()])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(&shown) && e.contains(rule), "{set}: {e}");
+        assert!(!e.contains("expected u"), "{set}: {e}");
+        // a file names the line as well
+        let (section, leaf) = key.rsplit_once('.').unwrap();
+        let value = set.split_once('=').unwrap().1;
+        let e = Config::from_toml_str(&format!("[{section}]\n{leaf} = {value}\n"), "n.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("n.toml: line 2: ") && e.contains(&shown) && e.contains(rule),
+            "{key}: {e}"
+        );
+    }
+    // the counts, nodes, classes and seeds of the four gears, the shafts and the bearings
+    assert!(integer_keys >= 15, "{integer_keys} integer keys");
+}
+
 #[test]
 fn validation_names_key_value_and_rule() {
     let cases: &[(&[&str], &[&str])] = &[

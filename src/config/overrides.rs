@@ -6,6 +6,8 @@
 
 use super::Config;
 use crate::error::{Error, Result};
+use crate::excitation::ltca::ManufacturingErrors;
+use crate::excitation::ExcitationError;
 use toml::Value;
 
 fn type_name(v: &Value) -> &'static str {
@@ -43,6 +45,37 @@ pub fn line_of(text: &str, key: &str) -> Option<usize> {
         }
     }
     None
+}
+
+/// The rule a negative value breaks at an integer key of the configuration (every integer of
+/// the configuration is a count, an index, a class or a seed, none negative): the model's own
+/// rule where it has one for the whole range (the ISO 1328-1 class of the pitch deviations,
+/// taken from the check of the class), else that it is an integer >= 0.
+pub fn unsigned_rule(key: &str) -> String {
+    let own = if key.ends_with(".errors.accuracy_grade") {
+        let beyond = ManufacturingErrors {
+            accuracy_grade: u32::MAX,
+            ..Default::default()
+        };
+        match beyond.validate(u32::MAX) {
+            Err(ExcitationError::Invalid { rule, .. }) => Some(rule),
+            _ => None,
+        }
+    } else {
+        None
+    };
+    own.unwrap_or_else(|| "must be an integer >= 0".to_string())
+}
+
+/// Whether `new` puts a negative integer where `old` holds integers (a value or an array).
+fn negative_integer(old: &Value, new: &Value) -> bool {
+    match (old, new) {
+        (Value::Integer(_), Value::Integer(n)) => *n < 0,
+        (Value::Array(a), Value::Array(b)) if a.iter().all(Value::is_integer) => {
+            b.iter().any(|v| v.as_integer().is_some_and(|n| n < 0))
+        }
+        _ => false,
+    }
 }
 
 fn exists(base: &Value, key: &str) -> bool {
@@ -148,6 +181,18 @@ fn assign(base: &mut Value, key: &str, new: Value, line: Option<usize>) -> Resul
         (Value::Float(_), Value::Integer(i)) => Value::Float(i as f64),
         (_, v) => v,
     };
+    if negative_integer(slot, &new) {
+        // named here with the model's rule rather than by the type of the field later
+        let rule = match new {
+            Value::Array(_) => format!("every element {}", unsigned_rule(key)),
+            _ => unsigned_rule(key),
+        };
+        let e = Error::invalid(key, &new, rule);
+        return Err(match line {
+            Some(l) => Error::Config(format!("line {l}: {e}")),
+            None => e,
+        });
+    }
     let same_kind = std::mem::discriminant(&*slot) == std::mem::discriminant(&new);
     if !same_kind {
         return Err(at(format!(
@@ -246,8 +291,11 @@ impl Config {
                 .ok()
                 .and_then(|mut t| t.remove("v"))
                 .unwrap_or_else(|| Value::String(raw.to_string()));
-            assign(&mut tree, key, value, None)
-                .map_err(|e| Error::Config(format!("--set: {}", strip(e))))?;
+            assign(&mut tree, key, value, None).map_err(|e| match e {
+                // key = value: rule, complete as it is
+                e @ Error::InvalidParameter { .. } => e,
+                e => Error::Config(format!("--set: {}", strip(e))),
+            })?;
         }
         finish(tree)
     }

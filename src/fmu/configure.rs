@@ -6,10 +6,8 @@ use super::table::{Bind, Input, Var, VARS};
 use super::InitialInputs;
 use crate::config::Config;
 use crate::error::Error;
-use crate::excitation::error::ExcitationError;
-use crate::excitation::ltca::ManufacturingErrors;
 use crate::fmi::table::{real_of, start_value};
-use crate::fmi::variables::{Value, VarType};
+use crate::fmi::variables::Value;
 use crate::fmi::ModelError;
 use std::path::Path;
 
@@ -86,38 +84,6 @@ pub(super) fn input_index(which: Input) -> usize {
     VARS.iter()
         .position(|v| v.bind == Bind::Input(which))
         .expect("every input is in the table")
-}
-
-/// True when the configuration refused an Integer variable's value by the type of its field
-/// (serde's "invalid value: integer `-1`, expected u32": a negative value for an unsigned
-/// field), a message that names no rule of the model.
-fn refused_as_unsigned(var: &Var, message: &str) -> bool {
-    var.spec.var_type == VarType::Integer
-        && message.contains("invalid value: integer")
-        && message.contains(", expected u")
-}
-
-/// The rule of an Integer variable whose configuration field is unsigned: the model's own
-/// rule for its range where it has one (the ISO 1328-1 class of the pitch errors, taken from
-/// the check of the class rather than copied), else that it is an integer >= 0.
-fn unsigned_rule(var: &Var) -> String {
-    let key = match var.bind {
-        Bind::Config(k) | Bind::ConfigArray(k, _) => k,
-        _ => "",
-    };
-    let own = if key.ends_with(".errors.accuracy_grade") {
-        let beyond = ManufacturingErrors {
-            accuracy_grade: u32::MAX,
-            ..Default::default()
-        };
-        match beyond.validate(u32::MAX) {
-            Err(ExcitationError::Invalid { rule, .. }) => Some(rule),
-            _ => None,
-        }
-    } else {
-        None
-    };
-    own.unwrap_or_else(|| "must be an integer >= 0".to_string())
 }
 
 /// The configuration that the parameter values `values` (table order) and the initial inputs
@@ -284,7 +250,8 @@ pub fn build_config(
         for (set, var, shown) in &sets {
             if let Err(single) = base.with_overrides(&[set.as_str()]) {
                 let rule = match single {
-                    Error::Config(m) if refused_as_unsigned(var, &m) => unsigned_rule(var),
+                    // a negative value of an unsigned key: its rule, without the key
+                    Error::InvalidParameter { rule, .. } => rule,
                     Error::Config(m) => m,
                     other => other.to_string(),
                 };
