@@ -523,7 +523,9 @@ pub const AUTO_HARMONIC: f64 = 4.0;
 /// The automatic internal step (`simulation.time_step_s = 0`) for a run whose fastest mesh
 /// runs at `mesh_hz` (Hz): the largest 5e-6 s / 2^k (k = 0, 1, ...) that is at most
 /// [`AUTO_TIME_STEP_MAX_S`] and at most 1 / ([`AUTO_STEPS_PER_PERIOD`] [`AUTO_HARMONIC`]
-/// `mesh_hz`). 5e-6 s up to 2500 rpm in the paper's gearbox, 2.5e-6 s up to 5000 rpm.
+/// `mesh_hz`). In the paper's gearbox the faster stage is stage 1 (36 pinion teeth, so
+/// mesh harmonic 4 is at 2.4 Hz per rpm): 5e-6 s up to 2777.8 rpm, 2.5e-6 s up to
+/// 5555.6 rpm, 1.25e-6 s up to 11111 rpm (1 / (30 * 2.4 Hz/rpm * step)).
 pub fn auto_time_step(mesh_hz: f64) -> f64 {
     let limit = if mesh_hz > 0.0 && mesh_hz.is_finite() {
         1.0 / (AUTO_STEPS_PER_PERIOD * AUTO_HARMONIC * mesh_hz)
@@ -590,6 +592,13 @@ mod time_step_tests {
         assert_eq!(at(&c, 2800.0), 2.5e-6);
         assert_eq!(at(&c, 5090.0), 2.5e-6);
         assert_eq!(at(&c, 10000.0), 1.25e-6);
+        // the limits the documentation of auto_time_step gives
+        assert_eq!(at(&c, 2777.7), 5e-6);
+        assert_eq!(at(&c, 2777.9), 2.5e-6);
+        assert_eq!(at(&c, 5555.5), 2.5e-6);
+        assert_eq!(at(&c, 5555.7), 1.25e-6);
+        assert_eq!(at(&c, 11111.0), 1.25e-6);
+        assert_eq!(at(&c, 11112.0), 6.25e-7);
         for rpm in [100.0, 1000.0, 3000.0, 6000.0, 9000.0] {
             let dt = at(&c, rpm);
             let f4 = 4.0 * 36.0 * rpm / 60.0;
