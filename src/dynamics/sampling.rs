@@ -71,9 +71,6 @@ impl MeshHarmonics {
         }
     }
 
-    /// Refuses an internal step `dt` (s) that gives fewer than
-    /// [`MIN_STEPS_PER_MESH_PERIOD`] steps per period of the highest mesh harmonic at the
-    /// run's highest input speed `max_rpm`; the error names `simulation.time_step_s`.
     /// The same gearbox with other transmission-error harmonics (a change between steps).
     pub fn with_transmission_error(
         &self,
@@ -91,6 +88,9 @@ impl MeshHarmonics {
         }
     }
 
+    /// Refuses an internal step `dt` (s) that gives fewer than
+    /// [`MIN_STEPS_PER_MESH_PERIOD`] steps per period of the highest mesh harmonic at the
+    /// run's highest input speed `max_rpm`; the error names `simulation.time_step_s`.
     pub fn check_time_step(&self, dt: f64, max_rpm: f64) -> Result<()> {
         let (f, stage, order) = self.highest(max_rpm);
         if f <= 0.0 {
