@@ -2,7 +2,7 @@
 //! written onto its configuration key, array elements gathered, the torsional boundary chosen
 //! for the drive; errors name the FMU variable, its value and the rule ([`model_error`]).
 
-use super::table::{Bind, Input, Var, VARS};
+use super::table::{input_index, Bind, Input, Var, VARS};
 use super::InitialInputs;
 use crate::config::Config;
 use crate::error::Error;
@@ -74,16 +74,9 @@ pub(super) fn string_of(v: &Value) -> &str {
     }
 }
 
-/// Current value of an input.
+/// Current value of an input (its table position is known when the crate is compiled).
 pub(super) fn input_value(values: &[Value], which: Input) -> f64 {
     real_of(&values[input_index(which)])
-}
-
-/// Table position (= value reference) of an input.
-pub(super) fn input_index(which: Input) -> usize {
-    VARS.iter()
-        .position(|v| v.bind == Bind::Input(which))
-        .expect("every input is in the table")
 }
 
 /// The configuration that the parameter values `values` (table order) and the initial inputs
@@ -215,14 +208,8 @@ pub fn build_config(
         var_boundary,
         format!("{boundary:?}"),
     ));
-    let speed_var = VARS
-        .iter()
-        .find(|v| v.bind == Bind::Input(Input::Speed))
-        .expect("in the table");
-    let load_var = VARS
-        .iter()
-        .find(|v| v.bind == Bind::Input(Input::LoadTorque))
-        .expect("in the table");
+    let speed_var = &VARS[input_index(Input::Speed)];
+    let load_var = &VARS[input_index(Input::LoadTorque)];
     if !(init.speed.is_finite() && init.speed >= 0.0) {
         return Err(ModelError::invalid_value(
             speed_var.spec.name,

@@ -37,7 +37,7 @@ mod state_bytes;
 mod step_resolution;
 
 pub use configure::{build_config, var_for_key};
-use configure::{input_index, input_value, model_error, string_of};
+use configure::{input_value, model_error, string_of};
 use state_bytes::{put_value, Bytes};
 use step_resolution::StepResolution;
 
@@ -51,7 +51,7 @@ use crate::fmi::table::{entry, get_boolean, get_real, real_of, settable, start_v
 use crate::fmi::variables::Value;
 use crate::fmi::{CoSimModel, ModelError, Phase, ValueRef, VarType, VariableSpec};
 use crate::gearbox::Gearbox;
-use table::{Bind, EnergyOutput, Input, Output, Var, VARS};
+use table::{input_index, Bind, EnergyOutput, Input, Output, Var, VARS};
 
 /// `modelIdentifier`: the shared library is `binaries/linux64/TwoStageGearbox.so`.
 pub const MODEL_IDENTIFIER: &str = "TwoStageGearbox";

@@ -224,6 +224,32 @@ pub const N: usize = 224;
 /// The table. Value reference of `VARS[i]` = `i`.
 pub static VARS: [Var; N] = ALL;
 
+/// Table position (= value reference) of input `which`, found when the crate is compiled
+/// (a table without the input does not compile), so that reading an input in the time loop
+/// is one index.
+pub const fn input_index(which: Input) -> usize {
+    const fn position(table: &[Var], which: Input) -> usize {
+        let mut i = 0;
+        while i < table.len() {
+            if let Bind::Input(w) = table[i].bind {
+                if w as usize == which as usize {
+                    return i;
+                }
+            }
+            i += 1;
+        }
+        panic!("every input is in the table")
+    }
+    const SPEED: usize = position(&ALL, Input::Speed);
+    const TORQUE: usize = position(&ALL, Input::Torque);
+    const LOAD_TORQUE: usize = position(&ALL, Input::LoadTorque);
+    match which {
+        Input::Speed => SPEED,
+        Input::Torque => TORQUE,
+        Input::LoadTorque => LOAD_TORQUE,
+    }
+}
+
 /// The specs alone, in table order (what [`crate::fmi::CoSimModel::variables`] returns).
 pub static SPECS: [VariableSpec; N] = specs(ALL);
 
@@ -269,5 +295,22 @@ mod tests {
             .filter(|v| v.spec.variability == crate::fmi::Variability::Tunable)
             .count();
         assert_eq!(tunable, 23);
+    }
+
+    #[test]
+    fn input_positions_are_the_rows_of_the_inputs() {
+        for which in [Input::Speed, Input::Torque, Input::LoadTorque] {
+            let row = VARS
+                .iter()
+                .position(|v| v.bind == Bind::Input(which))
+                .unwrap();
+            assert_eq!(input_index(which), row, "{which:?}");
+        }
+        // three different rows, all of them inputs
+        let rows = [Input::Speed, Input::Torque, Input::LoadTorque].map(input_index);
+        assert!(rows[0] != rows[1] && rows[1] != rows[2] && rows[0] != rows[2]);
+        for r in rows {
+            assert_eq!(VARS[r].spec.causality, Causality::Input);
+        }
     }
 }
