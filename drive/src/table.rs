@@ -170,21 +170,10 @@ pub fn counts() -> (usize, usize, usize) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi2::variables::validate_table;
 
     #[test]
     fn table_is_valid_and_numbered() {
-        validate_table(&SPECS).unwrap();
-        for (i, v) in VARS.iter().enumerate() {
-            assert_eq!(v.spec.vr as usize, i);
-            assert!(!v.spec.description.is_empty(), "{}", v.spec.name);
-            assert_eq!(
-                matches!(v.bind, Bind::Output(_)),
-                v.spec.causality == Causality::Output,
-                "{}",
-                v.spec.name
-            );
-        }
+        fmi2::table::check_rows(&VARS, &SPECS, |b| matches!(b, Bind::Output(_))).unwrap();
         assert_eq!(counts(), (13, 2, 13));
     }
 }

@@ -215,6 +215,42 @@ pub fn by_name<'t, B>(table: &'t [TableVar<B>], name: &str) -> Option<&'t TableV
     table.iter().find(|v| v.spec.name == name)
 }
 
+/// The rules every model's table keeps, for its unit test: the specs pass the description
+/// rules ([`crate::variables::validate_table`]), value references are the table positions,
+/// `specs` is the table's specs in order, every variable has a description, and a row is bound
+/// to a model output (`is_output`) exactly when its causality is output. The first broken
+/// rule, naming the variable.
+pub fn check_rows<B>(
+    table: &[TableVar<B>],
+    specs: &[VariableSpec],
+    is_output: impl Fn(&B) -> bool,
+) -> Result<(), String> {
+    crate::variables::validate_table(specs)?;
+    if table.len() != specs.len() {
+        return Err(format!("{} rows but {} specs", table.len(), specs.len()));
+    }
+    for (i, (v, s)) in table.iter().zip(specs).enumerate() {
+        let name = v.spec.name;
+        if v.spec.vr as usize != i {
+            return Err(format!("{name}: value reference {} at row {i}", v.spec.vr));
+        }
+        if v.spec != *s {
+            return Err(format!("{name}: row {i} differs from the spec list"));
+        }
+        if v.spec.description.is_empty() {
+            return Err(format!("{name}: no description"));
+        }
+        if is_output(&v.bind) != (v.spec.causality == Causality::Output) {
+            return Err(format!(
+                "{name}: causality {:?} but bound {} a model output",
+                v.spec.causality,
+                if is_output(&v.bind) { "to" } else { "not to" }
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Counts by causality: (parameters, inputs, outputs).
 pub fn counts<B>(table: &[TableVar<B>]) -> (usize, usize, usize) {
     let n = |c| table.iter().filter(|v| v.spec.causality == c).count();
@@ -223,4 +259,39 @@ pub fn counts<B>(table: &[TableVar<B>]) -> (usize, usize, usize) {
         n(Causality::Input),
         n(Causality::Output),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    enum Bind {
+        In,
+        Out,
+    }
+
+    fn table() -> [TableVar<Bind>; 2] {
+        numbered([
+            TableVar::real(Causality::Input, "u", "N", 0.0, "input", Bind::In),
+            TableVar::real_output("y", "m", "output", Bind::Out),
+        ])
+    }
+
+    #[test]
+    fn check_rows_names_the_broken_rule_and_variable() {
+        let is_out = |b: &Bind| *b == Bind::Out;
+        let t = table();
+        assert_eq!(check_rows(&t, &specs(t), is_out), Ok(()));
+        let mut wrong_bind = table();
+        wrong_bind[1].bind = Bind::In;
+        let e = check_rows(&wrong_bind, &specs(wrong_bind), is_out).unwrap_err();
+        assert!(e.starts_with("y: causality Output but bound not to"), "{e}");
+        let mut renumbered = table();
+        renumbered[0].spec.vr = 5;
+        let e = check_rows(&renumbered, &specs(table()), is_out).unwrap_err();
+        assert!(e.contains("u: value reference 5 at row 0"), "{e}");
+        let e = check_rows(&t, &specs(t)[..1], is_out).unwrap_err();
+        assert_eq!(e, "2 rows but 1 specs");
+    }
 }

@@ -214,7 +214,7 @@ pub fn build_config(
         return Err(ModelError::invalid_value(
             speed_var.spec.name,
             init.speed,
-            "must be finite and >= 0 rad/s at fmi2ExitInitializationMode (the static start solution runs at this nominal speed)",
+            "must be finite and >= 0 rad/s when initialisation ends (the static start solution runs at this nominal speed)",
         ));
     }
     sets.push((

@@ -271,24 +271,11 @@ pub fn counts() -> (usize, usize, usize) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::variables::validate_table;
     use crate::fmi::Causality;
 
     #[test]
     fn table_is_valid_and_numbered() {
-        validate_table(&SPECS).unwrap();
-        for (i, v) in VARS.iter().enumerate() {
-            assert_eq!(v.spec.vr as usize, i);
-            assert_eq!(v.spec, SPECS[i]);
-            assert!(!v.spec.description.is_empty(), "{}", v.spec.name);
-            let is_out = matches!(v.bind, Bind::Output(_));
-            assert_eq!(
-                is_out,
-                v.spec.causality == Causality::Output,
-                "{}",
-                v.spec.name
-            );
-        }
+        crate::fmi::table::check_rows(&VARS, &SPECS, |b| matches!(b, Bind::Output(_))).unwrap();
         assert_eq!(counts(), (165, 3, 56));
         let tunable = VARS
             .iter()
