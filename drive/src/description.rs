@@ -1,7 +1,7 @@
 //! Generated documents, all from the one variable table [`crate::table::VARS`]:
 //! `modelDescription.xml` (FMI 2.0), `documentation/index.html` and the README's variable table.
 
-use fmi2::description::{self, real_text, start_text, ModelInfo, Standard, UnitDef};
+use fmi2::description::{self, start_text, unit_text, ModelInfo, Standard, UnitDef};
 
 use crate::fmu::{GUID, MODEL_IDENTIFIER};
 use crate::table::{counts, SPECS, VARS};
@@ -54,35 +54,9 @@ pub fn model_description_fmi3() -> String {
     description::model_description(&INFO, Standard::Fmi3)
 }
 
-fn unit_text(u: Option<&str>, d: Option<&str>) -> String {
-    match (u, d) {
-        (Some(u), Some(d)) => format!("{u} ({d})"),
-        (Some(u), None) => u.to_string(),
-        _ => String::new(),
-    }
-}
-
 /// The variable table as Markdown rows (README).
 pub fn markdown_table() -> String {
-    let mut s = String::from(
-        "| name | causality | variability | type | unit | start | min | description |\n\
-         |---|---|---|---|---|---|---|---|\n",
-    );
-    for v in VARS.iter() {
-        let sp = &v.spec;
-        s.push_str(&format!(
-            "| `{}` | {} | {} | {} | {} | {} | {} | {} |\n",
-            sp.name,
-            sp.causality.name(),
-            sp.variability.name(),
-            sp.var_type.name(),
-            unit_text(sp.unit, sp.display_unit),
-            start_text(sp.start),
-            sp.min.map(real_text).unwrap_or_default(),
-            sp.description.replace('|', "/"),
-        ));
-    }
-    s
+    description::markdown_table(VARS.iter().map(|v| &v.spec))
 }
 
 fn esc(s: &str) -> String {

@@ -254,6 +254,67 @@ pub fn start_text(s: Option<Start>) -> String {
     }
 }
 
+/// A real number as the documentation tables show it: the shortest decimal that rounds back
+/// to `x` when that has at most [`DOC_DIGITS`] significant digits (0.3, 5e-6, 210000000000.0),
+/// otherwise `x` rounded to [`DOC_DIGITS`] significant digits (0.00010225 for a computed
+/// 0.00010224999999999998). The model descriptions keep the exact values.
+pub fn doc_real(x: f64) -> String {
+    match format!("{x:.*e}", DOC_DIGITS - 1).parse::<f64>() {
+        Ok(r) if x.is_finite() => format!("{r:?}"),
+        _ => format!("{x:?}"),
+    }
+}
+
+/// Significant digits of a real number in the documentation tables.
+pub const DOC_DIGITS: usize = 6;
+
+/// A start value as the documentation tables show it (reals by [`doc_real`], strings quoted,
+/// empty for none).
+pub fn doc_start(s: Option<Start>) -> String {
+    match s {
+        Some(Start::Real(x)) => doc_real(x),
+        s => start_text(s),
+    }
+}
+
+/// A bound (min or max) as the documentation tables show it, empty for none.
+pub fn doc_bound(x: Option<f64>) -> String {
+    x.map(doc_real).unwrap_or_default()
+}
+
+/// A unit with its display unit in parentheses ("rad/s (rpm)"), empty for none.
+pub fn unit_text(unit: Option<&str>, display: Option<&str>) -> String {
+    match (unit, display) {
+        (Some(u), Some(d)) => format!("{u} ({d})"),
+        (Some(u), None) => u.to_string(),
+        _ => String::new(),
+    }
+}
+
+/// A model's variables as one Markdown table: name, causality, variability, type, unit,
+/// start, min, max, description (a `|` in a description becomes `/`).
+pub fn markdown_table<'a>(specs: impl IntoIterator<Item = &'a VariableSpec>) -> String {
+    let mut s = String::from(
+        "| name | causality | variability | type | unit | start | min | max | description |\n\
+         |---|---|---|---|---|---|---|---|---|\n",
+    );
+    for sp in specs {
+        s.push_str(&format!(
+            "| `{}` | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            sp.name,
+            sp.causality.name(),
+            sp.variability.name(),
+            sp.var_type.name(),
+            unit_text(sp.unit, sp.display_unit),
+            doc_start(sp.start),
+            doc_bound(sp.min),
+            doc_bound(sp.max),
+            sp.description.replace('|', "/"),
+        ));
+    }
+    s
+}
+
 /// A model's FMI 2.0 documentation page in the words of FMI 3.0: the standard's name, the
 /// function prefix (the functions named in the pages exist in both standards) and the GUID
 /// called instantiation token.

@@ -4,7 +4,8 @@
 
 use super::table::VARS;
 use super::{GUID, MODEL_IDENTIFIER};
-use crate::fmi::description::{self, start_text, ModelInfo, Standard, UnitDef};
+pub use crate::fmi::description::doc_real;
+use crate::fmi::description::{self, doc_bound, doc_start, ModelInfo, Standard, UnitDef};
 use crate::fmi::Start;
 
 /// The default experiment: the paper's operating point window.
@@ -76,59 +77,9 @@ pub fn model_description_fmi3() -> String {
     description::model_description(&INFO, Standard::Fmi3)
 }
 
-/// A real number as the documentation tables show it: the shortest decimal that reads back
-/// to `x` when that has at most [`DOC_DIGITS`] significant digits (0.3, 5e-6, 210000000000.0),
-/// otherwise `x` rounded to [`DOC_DIGITS`] significant digits (0.00010225 for a computed
-/// 0.00010224999999999998). `modelDescription.xml` keeps the exact values.
-pub fn doc_real(x: f64) -> String {
-    match format!("{x:.*e}", DOC_DIGITS - 1).parse::<f64>() {
-        Ok(r) if x.is_finite() => format!("{r:?}"),
-        _ => format!("{x:?}"),
-    }
-}
-
-/// Significant digits of a real number in the documentation tables.
-pub const DOC_DIGITS: usize = 6;
-
-/// A start value as the documentation tables show it (reals by [`doc_real`]).
-fn doc_start(s: Option<Start>) -> String {
-    match s {
-        Some(Start::Real(x)) => doc_real(x),
-        s => start_text(s),
-    }
-}
-
-fn bound_text(x: Option<f64>) -> String {
-    x.map(doc_real).unwrap_or_default()
-}
-
 /// The variable table as Markdown rows (README).
 pub fn markdown_table() -> String {
-    let mut s = String::from(
-        "| name | causality | variability | type | unit | start | min | max | description |\n\
-         |---|---|---|---|---|---|---|---|---|\n",
-    );
-    for v in VARS.iter() {
-        let sp = &v.spec;
-        s.push_str(&format!(
-            "| `{}` | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-            sp.name,
-            sp.causality.name(),
-            sp.variability.name(),
-            sp.var_type.name(),
-            sp.unit
-                .map(|u| match sp.display_unit {
-                    Some(d) => format!("{u} ({d})"),
-                    None => u.to_string(),
-                })
-                .unwrap_or_default(),
-            doc_start(sp.start),
-            bound_text(sp.min),
-            bound_text(sp.max),
-            sp.description.replace('|', "/"),
-        ));
-    }
-    s
+    description::markdown_table(VARS.iter().map(|v| &v.spec))
 }
 
 fn esc(s: &str) -> String {
@@ -342,8 +293,8 @@ pub fn documentation_html() -> String {
                 None => u.to_string(),
             }).unwrap_or_default()),
             esc(&doc_start(sp.start)),
-            bound_text(sp.min),
-            bound_text(sp.max),
+            doc_bound(sp.min),
+            doc_bound(sp.max),
             esc(sp.description),
         ));
     }
