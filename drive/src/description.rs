@@ -1,7 +1,7 @@
 //! Generated documents, all from the one variable table [`crate::table::VARS`]:
 //! `modelDescription.xml` (FMI 2.0), `documentation/index.html` and the README's variable table.
 
-use fmi2::description::{self, start_text, unit_text, ModelInfo, Standard, UnitDef};
+use fmi2::description::{start_text, unit_text, ModelInfo, UnitDef};
 
 use crate::fmu::{GUID, MODEL_IDENTIFIER};
 use crate::table::{counts, SPECS, VARS};
@@ -44,20 +44,7 @@ controller with resistive and back-emf feed-forward (supply-voltage limit). Shaf
 TwoStageGearbox torque drive: output shaft.torque -> input.torque, input shaft.speed <- \
 shaft.input.speed. The rotor inertia is counted in the gearbox (boundary.motorInertia).";
 
-/// The FMI 2.0 `modelDescription.xml`.
-pub fn model_description() -> String {
-    description::model_description(&INFO, Standard::Fmi2)
-}
-
-/// The FMI 3.0 `modelDescription.xml` (same table, same token).
-pub fn model_description_fmi3() -> String {
-    description::model_description(&INFO, Standard::Fmi3)
-}
-
-/// The variable table as Markdown rows (README).
-pub fn markdown_table() -> String {
-    description::markdown_table(VARS.iter().map(|v| &v.spec))
-}
+fmi2::model_documents!(INFO);
 
 fn esc(s: &str) -> String {
     quick_xml::escape::escape(s).into_owned()

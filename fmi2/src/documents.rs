@@ -25,6 +25,29 @@ macro_rules! generated_by {
     };
 }
 
+/// A model's three document functions from its [`ModelInfo`] (a `static`):
+/// `model_description()` (FMI 2.0), `model_description_fmi3()` (FMI 3.0, same table and
+/// token) and `markdown_table()` (the variable table for the docs).
+#[macro_export]
+macro_rules! model_documents {
+    ($info:path) => {
+        /// The FMI 2.0 `modelDescription.xml`.
+        pub fn model_description() -> String {
+            $crate::description::model_description(&$info, $crate::description::Standard::Fmi2)
+        }
+
+        /// The FMI 3.0 `modelDescription.xml` (same table, same token).
+        pub fn model_description_fmi3() -> String {
+            $crate::description::model_description(&$info, $crate::description::Standard::Fmi3)
+        }
+
+        /// The variable table as Markdown rows (docs).
+        pub fn markdown_table() -> String {
+            $crate::description::markdown_table($info.variables)
+        }
+    };
+}
+
 impl ModelInfo {
     /// A model's description: its `modelIdentifier`, GUID / instantiation token, one-paragraph
     /// summary and variable table; no units, default experiment 0 to 1 s with a step of

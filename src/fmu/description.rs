@@ -5,7 +5,7 @@
 use super::table::VARS;
 use super::{GUID, MODEL_IDENTIFIER};
 pub use crate::fmi::description::doc_real;
-use crate::fmi::description::{self, doc_bound, doc_start, ModelInfo, Standard, UnitDef};
+use crate::fmi::description::{doc_bound, doc_start, ModelInfo, UnitDef};
 use crate::fmi::Start;
 
 /// The default experiment: the paper's operating point window.
@@ -67,20 +67,7 @@ communication step longer than half the period of the highest mesh harmonic the 
 resolves aliases stageN.meshForce: use stageN.meshForceStepMean and stageN.meshForceStepMax \
 (a warning is logged once).";
 
-/// The FMI 2.0 `modelDescription.xml`.
-pub fn model_description() -> String {
-    description::model_description(&INFO, Standard::Fmi2)
-}
-
-/// The FMI 3.0 `modelDescription.xml` (same table, same token).
-pub fn model_description_fmi3() -> String {
-    description::model_description(&INFO, Standard::Fmi3)
-}
-
-/// The variable table as Markdown rows (README).
-pub fn markdown_table() -> String {
-    description::markdown_table(VARS.iter().map(|v| &v.spec))
-}
+crate::fmi::model_documents!(INFO);
 
 fn esc(s: &str) -> String {
     quick_xml::escape::escape(s).into_owned()
