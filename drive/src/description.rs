@@ -1,10 +1,10 @@
 //! Generated documents, all from the one variable table [`crate::table::VARS`]:
 //! `modelDescription.xml` (FMI 2.0), `documentation/index.html` and the README's variable table.
 
-use fmi2::description::{start_text, unit_text, ModelInfo, UnitDef};
+use fmi2::description::{ModelInfo, UnitDef};
 
 use crate::fmu::{GUID, MODEL_IDENTIFIER};
-use crate::table::{counts, SPECS, VARS};
+use crate::table::{counts, SPECS};
 
 /// Default experiment: start (s).
 pub const DEFAULT_START_S: f64 = 0.0;
@@ -64,21 +64,9 @@ pub fn documentation_html() -> String {
         "<p>GUID <code>{GUID}</code>. {p} parameters (fixed, validated in fmi2ExitInitializationMode), {i} inputs \
          (held over each communication step), {o} outputs. Each fmi2DoStep splits h into ceil(h / control.timeStep) \
          equal sub-steps, each solved exactly (exponentials) for its current/voltage regime. Default experiment \
-         {DEFAULT_START_S} to {DEFAULT_STOP_S} s, step {DEFAULT_STEP_S} s.</p>\n<table>\n"
+         {DEFAULT_START_S} to {DEFAULT_STOP_S} s, step {DEFAULT_STEP_S} s.</p>\n"
     ));
-    for v in VARS.iter() {
-        let sp = &v.spec;
-        s.push_str(&format!(
-            "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            sp.vr,
-            esc(sp.name),
-            sp.causality.name(),
-            sp.var_type.name(),
-            esc(&unit_text(sp.unit, sp.display_unit)),
-            esc(&start_text(sp.start)),
-            esc(sp.description),
-        ));
-    }
-    s.push_str("</table>\n</body>\n</html>\n");
+    s.push_str(&fmi2::description::html_variable_table(INFO.variables));
+    s.push_str("</body>\n</html>\n");
     s
 }

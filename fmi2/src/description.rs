@@ -315,6 +315,40 @@ pub fn markdown_table<'a>(specs: impl IntoIterator<Item = &'a VariableSpec>) -> 
     s
 }
 
+/// A model's variables as the `<table>` of its HTML documentation page (XHTML: every element
+/// closed): a header row, then value reference, name, causality, variability, type, unit (with
+/// its display unit), start, min, max, description per variable, escaped.
+pub fn html_variable_table<'a>(specs: impl IntoIterator<Item = &'a VariableSpec>) -> String {
+    let esc = |t: &str| quick_xml::escape::escape(t).into_owned();
+    let mut s = String::from(
+        "<table>\n<tr><th>vr</th><th>name</th><th>causality</th><th>variability</th><th>type</th>\
+         <th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n",
+    );
+    for sp in specs {
+        let unit = match (sp.unit, sp.display_unit) {
+            (Some(u), Some(d)) => format!("{u} (display {d})"),
+            (Some(u), None) => u.to_string(),
+            _ => String::new(),
+        };
+        s.push_str(&format!(
+            "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
+             <td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            sp.vr,
+            esc(sp.name),
+            sp.causality.name(),
+            sp.variability.name(),
+            sp.var_type.name(),
+            esc(&unit),
+            esc(&doc_start(sp.start)),
+            doc_bound(sp.min),
+            doc_bound(sp.max),
+            esc(sp.description),
+        ));
+    }
+    s.push_str("</table>\n");
+    s
+}
+
 /// A model's FMI 2.0 documentation page in the words of FMI 3.0: the standard's name, the
 /// function prefix (the functions named in the pages exist in both standards) and the GUID
 /// called instantiation token.

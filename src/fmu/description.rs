@@ -2,10 +2,9 @@
 //! `modelDescription.xml` (FMI 2.0.5 section 2.2), `documentation/index.html` and the README's
 //! variable table.
 
-use super::table::VARS;
 use super::{GUID, MODEL_IDENTIFIER};
 pub use crate::fmi::description::doc_real;
-use crate::fmi::description::{doc_bound, doc_start, ModelInfo, UnitDef};
+use crate::fmi::description::{self, ModelInfo, UnitDef};
 use crate::fmi::Start;
 
 /// The default experiment: the paper's operating point window.
@@ -265,26 +264,8 @@ pub fn documentation_html() -> String {
          {DEFAULT_STEP_S} s: the paper's operating point, 500 rpm input speed and 100 N m output torque \
          (the start values of input.speed and output.loadTorque).</p>\n"
     ));
-    s.push_str("<h2>Variables</h2>\n<table>\n<tr><th>vr</th><th>name</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
-    for v in VARS.iter() {
-        let sp = &v.spec;
-        s.push_str(&format!(
-            "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            sp.vr,
-            esc(sp.name),
-            sp.causality.name(),
-            sp.variability.name(),
-            sp.var_type.name(),
-            esc(&sp.unit.map(|u| match sp.display_unit {
-                Some(d) => format!("{u} (display {d})"),
-                None => u.to_string(),
-            }).unwrap_or_default()),
-            esc(&doc_start(sp.start)),
-            doc_bound(sp.min),
-            doc_bound(sp.max),
-            esc(sp.description),
-        ));
-    }
-    s.push_str("</table>\n</body>\n</html>\n");
+    s.push_str("<h2>Variables</h2>\n");
+    s.push_str(&description::html_variable_table(INFO.variables));
+    s.push_str("</body>\n</html>\n");
     s
 }
