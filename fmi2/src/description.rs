@@ -284,8 +284,14 @@ pub fn doc_bound(x: Option<f64>) -> String {
 
 /// A unit with its display unit in parentheses ("rad/s (rpm)"), empty for none.
 pub fn unit_text(unit: Option<&str>, display: Option<&str>) -> String {
+    unit_labelled(unit, display, "")
+}
+
+/// A unit with its display unit in parentheses after `label` ("rad/s (display rpm)" for
+/// `label` = "display "), empty for none.
+fn unit_labelled(unit: Option<&str>, display: Option<&str>, label: &str) -> String {
     match (unit, display) {
-        (Some(u), Some(d)) => format!("{u} ({d})"),
+        (Some(u), Some(d)) => format!("{u} ({label}{d})"),
         (Some(u), None) => u.to_string(),
         _ => String::new(),
     }
@@ -325,11 +331,7 @@ pub fn html_variable_table<'a>(specs: impl IntoIterator<Item = &'a VariableSpec>
          <th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n",
     );
     for sp in specs {
-        let unit = match (sp.unit, sp.display_unit) {
-            (Some(u), Some(d)) => format!("{u} (display {d})"),
-            (Some(u), None) => u.to_string(),
-            _ => String::new(),
-        };
+        let unit = unit_labelled(sp.unit, sp.display_unit, "display ");
         s.push_str(&format!(
             "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
              <td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
