@@ -93,6 +93,31 @@ impl SymBand {
         }
     }
 
+    /// For matrices on one pattern, per stored sub-diagonal k: the row range `lo..hi` of
+    /// `sub(k)` outside which every matrix's entry is an exact zero (`lo == hi` when the
+    /// whole sub-diagonal is zero). A product over `lo..hi` adds the same terms in the
+    /// same order as one over the whole sub-diagonal, less exact zeros.
+    ///
+    /// # Panics
+    /// If the patterns differ.
+    pub fn structural_rows(mats: &[&SymBand]) -> Vec<(usize, usize)> {
+        let first = mats[0];
+        (0..first.offsets.len())
+            .map(|k| {
+                let nonzero = |j: &usize| mats.iter().any(|m| m.sub[k][*j] != 0.0);
+                assert!(
+                    mats.iter().all(|m| m.offsets == first.offsets),
+                    "SymBand::structural_rows: patterns differ"
+                );
+                let len = first.sub[k].len();
+                match (0..len).find(nonzero) {
+                    Some(lo) => (lo, (0..len).rfind(nonzero).map_or(lo, |h| h + 1)),
+                    None => (0, 0),
+                }
+            })
+            .collect()
+    }
+
     /// Sorted union of the offsets of several matrices.
     pub fn union_offsets(mats: &[&SymBand]) -> Vec<usize> {
         let mut o: Vec<usize> = mats
@@ -598,6 +623,36 @@ mod tests {
             }
         }
         a
+    }
+
+    /// The structural row range of each stored sub-diagonal is the union over the matrices:
+    /// an offset that one matrix holds only near the top, one that another holds in the
+    /// middle, one that only the pattern holds (all zero).
+    #[test]
+    fn structural_rows_are_the_union_of_the_nonzero_rows() {
+        let n = 12;
+        let mut a = Mat::<f64>::zeros(n, n);
+        let mut b = Mat::<f64>::zeros(n, n);
+        for i in 0..n {
+            a[(i, i)] = 1.0;
+            b[(i, i)] = 2.0;
+        }
+        for (in_b, row, off) in [(false, 0, 2), (false, 1, 2), (true, 6, 3), (false, 4, 3)] {
+            let m = if in_b { &mut b } else { &mut a };
+            m[(row + off, row)] = -0.5;
+            m[(row, row + off)] = -0.5;
+        }
+        let (sa, sb) = (SymBand::from_dense(&a), SymBand::from_dense(&b));
+        let offsets = [2, 3, 5];
+        let (pa, pb) = (sa.with_offsets(&offsets), sb.with_offsets(&offsets));
+        assert_eq!(
+            SymBand::structural_rows(&[&pa, &pb]),
+            vec![(0, 2), (4, 7), (0, 0)]
+        );
+        assert_eq!(
+            SymBand::structural_rows(&[&pb]),
+            vec![(0, 0), (6, 7), (0, 0)]
+        );
     }
 
     /// A x = b solved through the padded band factor matches the dense matrix product, for

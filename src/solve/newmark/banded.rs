@@ -53,6 +53,10 @@ pub struct BandedStepper {
     m: SymBand,
     c: SymBand,
     k: SymBand,
+    /// per stored sub-diagonal of M, C_b, K_b: the rows lo..hi that hold its structural
+    /// nonzeros in any of them (an offset present at a held end only is short); the banded
+    /// products loop over those rows only
+    sub_rows: Vec<(usize, usize)>,
     damped: bool,
     springs: SpringSet,
     spring_damping: Vec<f64>,
@@ -142,13 +146,20 @@ impl BandedStepper {
             || spring_damping.iter().any(|&x| x != 0.0)
             || p > 0;
         let l_m = mb.cholesky("M")?;
+        let (m, c, k) = (
+            on_pattern(m, &offsets),
+            on_pattern(c_band, &offsets),
+            on_pattern(k_band, &offsets),
+        );
+        let sub_rows = SymBand::structural_rows(&[&m, &c, &k]);
         let mut this = BandedStepper {
             n,
             params,
             coef: params.coefficients(),
-            m: on_pattern(m, &offsets),
-            c: on_pattern(c_band, &offsets),
-            k: on_pattern(k_band, &offsets),
+            m,
+            c,
+            k,
+            sub_rows,
             damped,
             springs,
             spring_damping: spring_damping.to_vec(),
@@ -501,7 +512,8 @@ impl BandedStepper {
                 an[i] = a_new;
                 vn[i] = v_new;
                 yi[i] = q[i] + dq;
-                finite &= (dq + a_new + v_new).is_finite();
+                // a non-finite dq or a_new makes v_new non-finite (a0, a7 > 0)
+                finite &= v_new.is_finite();
             }
             finite
         };

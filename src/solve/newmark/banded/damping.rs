@@ -73,14 +73,19 @@ impl BandedStepper {
             y[i] = f[i] + (md[i] * gmi + kd[i] * gki + dd[i] * wci);
         }
         let (gm, gk) = (&*gm, &*gk);
-        for (kk, &off) in kb.offsets().iter().enumerate() {
-            let len = n - off;
-            let (ks, ms) = (&kb.sub(kk)[..len], &mb.sub(kk)[..len]);
-            let (yl, gml, gkl) = (&mut y[off..], &gm[..len], &gk[..len]);
+        for (kk, (&off, &(lo, hi))) in kb.offsets().iter().zip(&self.sub_rows).enumerate() {
+            // rows lo..hi of the sub-diagonal hold its structural nonzeros (see sub_rows)
+            let (ks, ms) = (&kb.sub(kk)[lo..hi], &mb.sub(kk)[lo..hi]);
+            let len = hi - lo;
+            let (yl, gml, gkl) = (&mut y[off + lo..off + hi], &gm[lo..hi], &gk[lo..hi]);
             for j in 0..len {
                 yl[j] += ms[j] * gml[j] + ks[j] * gkl[j];
             }
-            let (yu, gmu, gku) = (&mut y[..len], &gm[off..], &gk[off..]);
+            let (yu, gmu, gku) = (
+                &mut y[lo..hi],
+                &gm[off + lo..off + hi],
+                &gk[off + lo..off + hi],
+            );
             for j in 0..len {
                 yu[j] += ms[j] * gmu[j] + ks[j] * gku[j];
             }
@@ -107,16 +112,30 @@ impl BandedStepper {
             y[i] = f[i] + (md[i] * wmi + cd[i] * wci - kd[i] * q[i]);
         }
         let (wm, wc) = (&*wm, &*wc);
-        for (kk, &off) in kb.offsets().iter().enumerate() {
-            let len = n - off;
-            let (ks, ms, cs) = (&kb.sub(kk)[..len], &mb.sub(kk)[..len], &cb.sub(kk)[..len]);
+        for (kk, (&off, &(lo, hi))) in kb.offsets().iter().zip(&self.sub_rows).enumerate() {
+            let (ks, ms, cs) = (
+                &kb.sub(kk)[lo..hi],
+                &mb.sub(kk)[lo..hi],
+                &cb.sub(kk)[lo..hi],
+            );
+            let len = hi - lo;
             // lower triangle: y[j + off] += A[j + off, j] x[j]
-            let (yl, ql, wml, wcl) = (&mut y[off..], &q[..len], &wm[..len], &wc[..len]);
+            let (yl, ql, wml, wcl) = (
+                &mut y[off + lo..off + hi],
+                &q[lo..hi],
+                &wm[lo..hi],
+                &wc[lo..hi],
+            );
             for j in 0..len {
                 yl[j] += ms[j] * wml[j] + cs[j] * wcl[j] - ks[j] * ql[j];
             }
             // upper triangle: y[j] += A[j, j + off] x[j + off]
-            let (yu, qu, wmu, wcu) = (&mut y[..len], &q[off..], &wm[off..], &wc[off..]);
+            let (yu, qu, wmu, wcu) = (
+                &mut y[lo..hi],
+                &q[off + lo..off + hi],
+                &wm[off + lo..off + hi],
+                &wc[off + lo..off + hi],
+            );
             for j in 0..len {
                 yu[j] += ms[j] * wmu[j] + cs[j] * wcu[j] - ks[j] * qu[j];
             }
@@ -176,6 +195,7 @@ impl BandedStepper {
             self.g = old_g;
             return Err(e);
         }
+        self.sub_rows = SymBand::structural_rows(&[&self.m, &self.c, &self.k]);
         if self.rayleigh.is_some() {
             self.rayleigh = Some((alpha, beta, extra.to_vec()));
         }
