@@ -11,13 +11,16 @@ use faer::Mat;
 use super::band::{inner, inner_mut, padded, BandCholesky, SymBand};
 use super::clock::{clock_accessors, Clock};
 use super::params::{validate_dt, Coefficients};
+use super::spring_set::{axpy, dot, dot2};
 use super::stepper::lu_solve_in_place;
 use super::system::{check_len, validate_system};
 use super::{static_solution, NewmarkError, NewmarkParams, SpringSet, StepperSnapshot};
 
+mod bordered;
 mod damping;
 mod solve;
 
+use bordered::Bordered;
 use solve::solve_c;
 
 /// Newmark integrator (Bathe Table 9.3, incremental form, same equations as
@@ -68,6 +71,11 @@ pub struct BandedStepper {
     z: Vec<f64>,
     z_range: Vec<(usize, usize)>,
     s: Vec<f64>,
+    /// the passes of `y -= Z c`: (first column, with the next one, row range); two adjacent
+    /// columns with the same row range are one pass
+    z_passes: Vec<(usize, bool, usize, usize)>,
+    /// the r x r system's factor when it is bordered block diagonal (bearing pairs, meshes)
+    bordered: Option<Bordered>,
     /// instruction set the step is dispatched to (detected once, at construction)
     arch: pulp::Arch,
     /// Rayleigh split of C_b (see [`Self::use_rayleigh_split`]): (alpha, beta, diagonal rest)
@@ -161,6 +169,8 @@ impl BandedStepper {
             z: vec![0.0; n * r],
             z_range: vec![(0, 0); r],
             s: vec![0.0; r * r],
+            z_passes: Vec::new(),
+            bordered: None,
             arch: pulp::Arch::new(),
             rayleigh: None,
             g_m: vec![0.0; n],
@@ -302,7 +312,17 @@ impl BandedStepper {
         for (k, &j) in perm.iter().enumerate() {
             zp[k * n..(k + 1) * n].copy_from_slice(&z[j * n..(j + 1) * n]);
         }
-        let z_range = perm.iter().map(|&j| z_range[j]).collect();
+        let z_range: Vec<(usize, usize)> = perm.iter().map(|&j| z_range[j]).collect();
+        let mut z_passes = Vec::with_capacity(r);
+        let mut k = 0;
+        while k < r {
+            let (lo, hi) = z_range[k];
+            let two = k + 1 < r && z_range[k + 1] == (lo, hi);
+            z_passes.push((k, two, lo, hi));
+            k += 1 + usize::from(two);
+        }
+        self.bordered = Bordered::new(&sp, &first, r);
+        self.z_passes = z_passes;
         self.l_a = l_a;
         self.zw = zw;
         self.pw = pw;
@@ -457,17 +477,26 @@ impl BandedStepper {
         {
             let q = inner(&self.q);
             let yi = inner_mut(&mut y);
-            // springs: -d_i u_i u_i^T q + c_i u_i u_i^T wc
-            for (i, (&di, &ci)) in d.iter().zip(&self.spring_damping).enumerate() {
+            // springs: -d_i u_i u_i^T q + c_i u_i u_i^T wc (a mesh with both: one gather)
+            for ((u, &di), &ci) in self
+                .springs
+                .vectors()
+                .iter()
+                .zip(d)
+                .zip(&self.spring_damping)
+            {
                 let mut coef = 0.0;
-                if di != 0.0 {
-                    coef -= di * self.springs.dot(i, q);
-                }
-                if ci != 0.0 {
-                    coef += ci * self.springs.dot(i, &self.w_c);
+                if di != 0.0 && ci != 0.0 {
+                    let (xq, xc) = dot2(u, q, &self.w_c);
+                    coef -= di * xq;
+                    coef += ci * xc;
+                } else if di != 0.0 {
+                    coef -= di * dot(u, q);
+                } else if ci != 0.0 {
+                    coef += ci * dot(u, &self.w_c);
                 }
                 if coef != 0.0 {
-                    self.springs.axpy(i, coef, yi);
+                    axpy(u, coef, yi);
                 }
             }
             for (wj, gj) in self.w.chunks_exact(n.max(1)).zip(&self.g) {

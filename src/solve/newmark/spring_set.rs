@@ -1,26 +1,21 @@
-//! Sparse vectors of any length in CSR form: the springs u_i of the banded and modal paths
-//! (their deflections u_i^T x and loads alpha u_i, no bounds checks in the stepping loop).
+//! Sparse vectors of any length: the springs u_i of the banded and modal paths (their
+//! deflections u_i^T x and loads alpha u_i, no bounds checks in the stepping loop but the
+//! one on each gathered index).
 
 use super::NewmarkError;
 
-/// Sparse vectors of any length in CSR form: spring i has entries `ptr[i]..ptr[i + 1]`.
+/// Sparse vectors of any length: spring i is its list of `(index, value)` entries, stored as
+/// a slice of its own so that the stepping loops walk the springs without looking up (and
+/// bounds-checking) an offset table.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpringSet {
     n: usize,
-    ptr: Vec<usize>,
-    idx: Vec<usize>,
-    val: Vec<f64>,
+    u: Vec<Box<[(usize, f64)]>>,
 }
 
 impl SpringSet {
     /// From `(index, value)` lists, one per spring, in R^n. Checks index < n, finite values.
     pub fn new(n: usize, springs: &[Vec<(usize, f64)>]) -> Result<Self, NewmarkError> {
-        let mut s = SpringSet {
-            n,
-            ptr: vec![0],
-            idx: Vec::new(),
-            val: Vec::new(),
-        };
         for u in springs {
             for &(i, x) in u {
                 if i >= n {
@@ -34,17 +29,20 @@ impl SpringSet {
                         value: x,
                     });
                 }
-                s.idx.push(i);
-                s.val.push(x);
             }
-            s.ptr.push(s.idx.len());
         }
-        Ok(s)
+        Ok(SpringSet {
+            n,
+            u: springs
+                .iter()
+                .map(|u| u.clone().into_boxed_slice())
+                .collect(),
+        })
     }
 
     /// Number of springs r.
     pub fn len(&self) -> usize {
-        self.ptr.len() - 1
+        self.u.len()
     }
 
     /// True when there is no spring.
@@ -59,42 +57,60 @@ impl SpringSet {
 
     /// `(index, value)` pairs of spring i.
     pub fn entries(&self, i: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
-        let r = self.ptr[i]..self.ptr[i + 1];
-        self.idx[r.clone()]
-            .iter()
-            .copied()
-            .zip(self.val[r].iter().copied())
+        self.u[i].iter().copied()
     }
 
-    /// u_i^T x (x of length n).
+    /// The springs' entry lists in order (for loops over all springs).
+    #[inline(always)]
+    pub(super) fn vectors(&self) -> &[Box<[(usize, f64)]>] {
+        &self.u
+    }
+
+    /// u_i^T x (x of length >= n).
     #[inline(always)]
     pub fn dot(&self, i: usize, x: &[f64]) -> f64 {
-        let x = &x[..self.n];
-        let (a, b) = (self.ptr[i], self.ptr[i + 1]);
-        if b == a + 1 {
-            // single-DOF spring (a bearing): the same product without the loop
-            return self.val[a] * x[self.idx[a]];
-        }
-        let r = a..b;
-        self.idx[r.clone()]
-            .iter()
-            .zip(&self.val[r])
-            .map(|(&j, v)| v * x[j])
-            .sum()
+        dot(&self.u[i], x)
     }
 
-    /// y += alpha u_i (y of length n).
+    /// y += alpha u_i (y of length >= n).
     #[inline(always)]
     pub fn axpy(&self, i: usize, alpha: f64, y: &mut [f64]) {
-        let y = &mut y[..self.n];
-        let (a, b) = (self.ptr[i], self.ptr[i + 1]);
-        if b == a + 1 {
-            y[self.idx[a]] += alpha * self.val[a];
-            return;
-        }
-        let r = a..b;
-        for (&j, v) in self.idx[r.clone()].iter().zip(&self.val[r]) {
-            y[j] += alpha * v;
-        }
+        axpy(&self.u[i], alpha, y)
+    }
+}
+
+/// u^T x for one spring's entries, summed in entry order from -0.0 (as `Iterator::sum`).
+#[inline(always)]
+pub(super) fn dot(u: &[(usize, f64)], x: &[f64]) -> f64 {
+    if let [(j, v)] = *u {
+        // single-DOF spring (a bearing): the same product without the loop
+        return v * x[j];
+    }
+    u.iter().map(|&(j, v)| v * x[j]).sum()
+}
+
+/// (u^T x1, u^T x2) in one pass over the entries, each summed as [`dot`].
+#[inline(always)]
+pub(super) fn dot2(u: &[(usize, f64)], x1: &[f64], x2: &[f64]) -> (f64, f64) {
+    if let [(j, v)] = *u {
+        return (v * x1[j], v * x2[j]);
+    }
+    let (mut s1, mut s2) = (-0.0, -0.0);
+    for &(j, v) in u {
+        s1 += v * x1[j];
+        s2 += v * x2[j];
+    }
+    (s1, s2)
+}
+
+/// y += alpha u for one spring's entries.
+#[inline(always)]
+pub(super) fn axpy(u: &[(usize, f64)], alpha: f64, y: &mut [f64]) {
+    if let [(j, v)] = *u {
+        y[j] += alpha * v;
+        return;
+    }
+    for &(j, v) in u {
+        y[j] += alpha * v;
     }
 }

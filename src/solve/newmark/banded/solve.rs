@@ -4,6 +4,7 @@
 
 use super::BandedStepper;
 use crate::solve::newmark::band::{inner_mut, BandCholesky};
+use crate::solve::newmark::spring_set::dot;
 use crate::solve::newmark::stepper::lu_solve_in_place;
 
 impl BandedStepper {
@@ -32,19 +33,17 @@ impl BandedStepper {
         if nonneg {
             // (I + E^1/2 S E^1/2) x = E^1/2 U^T y, c = E^1/2 x; e_i <- sqrt(e_i)
             // a spring with e_i = 0 (a flank out of contact) has x_i = 0 and no coupling
+            let u = self.springs.vectors();
             for ((e, cv), &j) in self.e.iter_mut().zip(self.cv.iter_mut()).zip(&self.perm) {
                 *e = e.sqrt();
-                *cv = if *e == 0.0 {
-                    0.0
-                } else {
-                    *e * self.springs.dot(j, yi)
-                };
+                *cv = if *e == 0.0 { 0.0 } else { *e * dot(&u[j], yi) };
             }
             let (s, e, h, cv, first) = (&self.s, &self.e, &mut self.h, &mut self.cv, &self.first);
-            if all {
-                scaled_envelope_solve::<false>(s, e, h, cv, first, r)?;
-            } else {
-                scaled_envelope_solve::<true>(s, e, h, cv, first, r)?;
+            match &mut self.bordered {
+                // the bordered solve needs the pair rows' e_i nonzero (bearings always are)
+                Some(b) if all || e[..b.lead_rows()].iter().all(|&x| x != 0.0) => b.solve(e, cv)?,
+                _ if all => scaled_envelope_solve::<false>(s, e, h, cv, first, r)?,
+                _ => scaled_envelope_solve::<true>(s, e, h, cv, first, r)?,
             }
             for (cv, e) in self.cv.iter_mut().zip(&self.e) {
                 *cv *= e;
@@ -67,10 +66,29 @@ impl BandedStepper {
             }
             lu_solve_in_place(&mut self.h, &mut self.cv, r, scale)?;
         }
-        for ((zc, &(lo, hi)), &c) in self.z.chunks_exact(n).zip(&self.z_range).zip(&self.cv) {
-            if c != 0.0 {
-                for (y, z) in yi[lo..hi].iter_mut().zip(&zc[lo..hi]) {
-                    *y -= c * z;
+        // dq = y - Z c, column by column in order; two adjacent columns over the same rows
+        // (a shaft's two bearings in one direction) in one pass: each row still subtracts
+        // column k before column k + 1, so the result is the same, with y read once
+        let (z, cv) = (&self.z, &self.cv);
+        for &(k, two, lo, hi) in &self.z_passes {
+            let (c0, c1) = (cv[k], if two { cv[k + 1] } else { 0.0 });
+            let z0 = &z[k * n + lo..k * n + hi];
+            if c0 != 0.0 && c1 != 0.0 {
+                let z1 = &z[(k + 1) * n + lo..(k + 1) * n + hi];
+                for ((y, a), b) in yi[lo..hi].iter_mut().zip(z0).zip(z1) {
+                    *y = (*y - c0 * a) - c1 * b;
+                }
+                continue;
+            }
+            if c0 != 0.0 {
+                for (y, a) in yi[lo..hi].iter_mut().zip(z0) {
+                    *y -= c0 * a;
+                }
+            }
+            if c1 != 0.0 {
+                let z1 = &z[(k + 1) * n + lo..(k + 1) * n + hi];
+                for (y, b) in yi[lo..hi].iter_mut().zip(z1) {
+                    *y -= c1 * b;
                 }
             }
         }

@@ -1,0 +1,333 @@
+//! The r x r system of the spring correction when it is bordered block diagonal: leading
+//! pairs of rows that couple only with each other (the two bearings of a shaft in one
+//! direction) and a tail of rows that may couple with anything (the meshes).
+//!
+//! [`Bordered::solve`] gives bit for bit the numbers of the envelope Cholesky
+//! ([`super::solve::scaled_envelope_solve`]): every nonzero term of every sum is added in the
+//! same order, starting from the same zero; only terms that are exactly zero are left out
+//! (a product with an entry of L outside a row's pairs, which the envelope computes as +-0).
+//! Adding +-0 to a sum that started at +0.0 never changes it, so the sums are the same doubles.
+//! The envelope walks every column of a mesh row's envelope and every k of each dot product,
+//! most of them zero; here a pair row costs a few flops and a mesh row only its pairs.
+
+/// Structure and factor of a bordered block-diagonal `H = I + E S E` (see the module).
+#[derive(Debug, Clone)]
+pub(super) struct Bordered {
+    /// per leading pair (rows a = 2p, b = 2p + 1): S_aa, S_ba, S_bb
+    pair_s: Vec<[f64; 3]>,
+    /// per leading pair: 1/L_aa, L_ba, 1/L_bb of the current factor
+    pair_l: Vec<[f64; 3]>,
+    /// the tail rows of S (rows 2 * pairs.. r), row-major, r wide
+    tail_s: Vec<f64>,
+    /// the tail rows of L, r wide, 1/L_ii on the diagonal; only the columns of the row's
+    /// pairs and of the tail are written
+    tail_l: Vec<f64>,
+    /// per tail row: the pairs it couples with (ascending)
+    touched: Vec<Vec<usize>>,
+    /// per tail row t and earlier tail row u (at t (t - 1) / 2 + u): the pairs both couple with
+    common: Vec<Vec<usize>>,
+}
+
+impl Bordered {
+    /// The bordered structure of the permuted S (row-major r x r) whose row i is zero left of
+    /// `first[i]`, or None when it has no leading pair (then the envelope is as cheap).
+    /// Leading pair p is rows (2p, 2p + 1) with row 2p zero left of its diagonal and row
+    /// 2p + 1 zero left of 2p: the envelope then has no entry between pairs.
+    pub(super) fn new(s: &[f64], first: &[usize], r: usize) -> Option<Self> {
+        let mut pairs = 0;
+        while 2 * pairs + 1 < r
+            && first[2 * pairs] == 2 * pairs
+            && first[2 * pairs + 1] >= 2 * pairs
+        {
+            pairs += 1;
+        }
+        if pairs == 0 {
+            return None;
+        }
+        let m = 2 * pairs;
+        let tail = r - m;
+        let pair_s = (0..pairs)
+            .map(|p| {
+                let (a, b) = (2 * p, 2 * p + 1);
+                [s[a * r + a], s[b * r + a], s[b * r + b]]
+            })
+            .collect();
+        let touched: Vec<Vec<usize>> = (m..r)
+            .map(|i| {
+                (0..pairs)
+                    .filter(|&p| s[i * r + 2 * p] != 0.0 || s[i * r + 2 * p + 1] != 0.0)
+                    .collect()
+            })
+            .collect();
+        let mut common = Vec::new();
+        for t in 0..tail {
+            for u in 0..t {
+                common.push(
+                    touched[t]
+                        .iter()
+                        .copied()
+                        .filter(|p| touched[u].contains(p))
+                        .collect(),
+                );
+            }
+        }
+        Some(Bordered {
+            pair_s,
+            pair_l: vec![[0.0; 3]; pairs],
+            tail_s: s[m * r..].to_vec(),
+            tail_l: vec![0.0; tail * r],
+            touched,
+            common,
+        })
+    }
+
+    /// Rows in leading pairs (2 x pairs); [`Self::solve`] needs their e_i nonzero.
+    pub(super) fn lead_rows(&self) -> usize {
+        2 * self.pair_s.len()
+    }
+
+    /// Solves `(I + E S E) x = b` in place, with `e_i != 0` on the leading rows; a tail row
+    /// with e_i = 0 (a flank out of contact) is the unit row, as in the envelope solve. A
+    /// pivot <= r eps returns `Err((row, pivot))` for the first such row. No allocation.
+    #[inline(always)]
+    pub(super) fn solve(&mut self, e: &[f64], b: &mut [f64]) -> Result<(), (usize, f64)> {
+        let r = e.len();
+        let m = self.lead_rows();
+        let tol = r as f64 * f64::EPSILON;
+        let b = &mut b[..r];
+        // leading pairs; the envelope's empty sums are the literal 0.0 (x - 0.0 is x)
+        for (p, ((s, l), (ep, bp))) in self
+            .pair_s
+            .iter()
+            .zip(self.pair_l.iter_mut())
+            .zip(e[..m].chunks_exact(2).zip(b[..m].chunks_exact_mut(2)))
+            .enumerate()
+        {
+            let (ea, eb) = (ep[0], ep[1]);
+            let pa = ea * s[0] * ea + 1.0;
+            if !(pa > tol) {
+                return Err((2 * p, pa));
+            }
+            let inv_a = 1.0 / pa.sqrt();
+            bp[0] *= inv_a;
+            let lba = (eb * s[1] * ea) * inv_a;
+            let bs = 0.0 + lba * bp[0];
+            let pb = (eb * s[2] * eb + 1.0) - lba * lba;
+            if !(pb > tol) {
+                return Err((2 * p + 1, pb));
+            }
+            let inv_b = 1.0 / pb.sqrt();
+            bp[1] = (bp[1] - bs) * inv_b;
+            *l = [inv_a, lba, inv_b];
+        }
+        // tail rows: their pairs, then the tail columns before them
+        for (t, (touched, s_i)) in self
+            .touched
+            .iter()
+            .zip(self.tail_s.chunks_exact(r))
+            .enumerate()
+        {
+            let i = m + t;
+            let ei = e[i];
+            let (done, rest) = self.tail_l.split_at_mut(t * r);
+            let row = &mut rest[..r];
+            if ei == 0.0 {
+                // row and column i of E S E are zero: L_i = e_i^T, x_i = b_i (= 0 here)
+                for &p in touched {
+                    row[2 * p] = 0.0;
+                    row[2 * p + 1] = 0.0;
+                }
+                row[m..i].fill(0.0);
+                row[i] = 1.0;
+                continue;
+            }
+            let mut sq = 0.0;
+            let mut bs = 0.0;
+            for &p in touched {
+                let (a, c) = (2 * p, 2 * p + 1);
+                let [inv_a, lba, inv_b] = self.pair_l[p];
+                let la = (ei * s_i[a] * e[a]) * inv_a;
+                row[a] = la;
+                sq += la * la;
+                bs += la * b[a];
+                let dot = 0.0 + la * lba;
+                let lc = (ei * s_i[c] * e[c] - dot) * inv_b;
+                row[c] = lc;
+                sq += lc * lc;
+                bs += lc * b[c];
+            }
+            let c0 = t * t.saturating_sub(1) / 2;
+            for ((u, lj), common) in done
+                .chunks_exact(r)
+                .enumerate()
+                .zip(&self.common[c0..c0 + t])
+            {
+                let j = m + u;
+                let mut dot = 0.0;
+                for &p in common {
+                    dot += row[2 * p] * lj[2 * p];
+                    dot += row[2 * p + 1] * lj[2 * p + 1];
+                }
+                for k in m..j {
+                    dot += row[k] * lj[k];
+                }
+                let l = (ei * s_i[j] * e[j] - dot) * lj[j];
+                row[j] = l;
+                sq += l * l;
+                bs += l * b[j];
+            }
+            let pi = (ei * s_i[i] * ei + 1.0) - sq;
+            if !(pi > tol) {
+                return Err((i, pi));
+            }
+            let inv = 1.0 / pi.sqrt();
+            row[i] = inv;
+            b[i] = (b[i] - bs) * inv;
+        }
+        // L^T x = z: the tail rows from the last, then each pair (b before a)
+        for (t, (touched, row)) in self
+            .touched
+            .iter()
+            .zip(self.tail_l.chunks_exact(r))
+            .enumerate()
+            .rev()
+        {
+            let i = m + t;
+            let xi = b[i] * row[i];
+            b[i] = xi;
+            if xi == 0.0 {
+                continue;
+            }
+            for &p in touched {
+                b[2 * p] -= row[2 * p] * xi;
+                b[2 * p + 1] -= row[2 * p + 1] * xi;
+            }
+            for k in m..i {
+                b[k] -= row[k] * xi;
+            }
+        }
+        for (l, bp) in self.pair_l.iter().zip(b[..m].chunks_exact_mut(2)) {
+            let xb = bp[1] * l[2];
+            bp[1] = xb;
+            if xb != 0.0 {
+                bp[0] -= l[1] * xb;
+            }
+            bp[0] *= l[0];
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::solve::scaled_envelope_solve;
+    use super::*;
+
+    /// A pseudo-random number in [-1, 1) (a fixed LCG: the test is reproducible).
+    fn next(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (*state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    }
+
+    /// S = sum of G G^T over index sets {pair p, the tail rows that couple with p} and over
+    /// the tail: six pairs and four tail rows coupled like the bearings and meshes of the
+    /// two-stage gearbox (the second mesh and the back flanks also through the tail).
+    fn bordered_s(r: usize, seed: u64) -> Vec<f64> {
+        let mut st = seed;
+        let tail_of_pair: [&[usize]; 6] = [
+            &[12, 14],
+            &[12, 14],
+            &[13, 15],
+            &[13, 15],
+            &[12, 13, 14, 15],
+            &[12, 13, 14, 15],
+        ];
+        let mut sets: Vec<Vec<usize>> = tail_of_pair
+            .iter()
+            .enumerate()
+            .map(|(p, t)| {
+                [2 * p, 2 * p + 1]
+                    .into_iter()
+                    .chain(t.iter().copied())
+                    .collect()
+            })
+            .collect();
+        sets.push(vec![12, 13, 14, 15]);
+        let mut s = vec![0.0; r * r];
+        for set in &sets {
+            let g: Vec<f64> = (0..set.len() * 2).map(|_| next(&mut st)).collect();
+            for (a, &i) in set.iter().enumerate() {
+                for (b, &j) in set.iter().enumerate() {
+                    s[i * r + j] += g[2 * a] * g[2 * b] + g[2 * a + 1] * g[2 * b + 1];
+                }
+            }
+        }
+        s
+    }
+
+    /// The bordered solve gives the envelope Cholesky's x bit for bit, with every e_i
+    /// nonzero and with tail rows out (e_i = 0, the envelope's skipping variant), and finds
+    /// the same failing pivot.
+    #[test]
+    fn bordered_solve_equals_envelope_bit_for_bit() {
+        let r = 16;
+        for seed in 1..20u64 {
+            let s = bordered_s(r, seed);
+            let first: Vec<usize> = (0..r)
+                .map(|i| (0..=i).find(|&j| s[i * r + j] != 0.0).unwrap_or(i))
+                .collect();
+            let mut b = Bordered::new(&s, &first, r).expect("bordered structure");
+            assert_eq!(b.lead_rows(), 12);
+            let mut st = seed * 977;
+            for out in [&[][..], &[14, 15], &[12], &[13, 14], &[12, 13, 14, 15]] {
+                let e: Vec<f64> = (0..r)
+                    .map(|i| {
+                        if out.contains(&i) {
+                            0.0
+                        } else {
+                            1e3 * (1.5 + next(&mut st))
+                        }
+                    })
+                    .collect();
+                let rhs: Vec<f64> = (0..r)
+                    .map(|i| if out.contains(&i) { 0.0 } else { next(&mut st) })
+                    .collect();
+                let mut x_env = rhs.clone();
+                let mut h = vec![0.0; r * r];
+                if out.is_empty() {
+                    scaled_envelope_solve::<false>(&s, &e, &mut h, &mut x_env, &first, r).unwrap();
+                } else {
+                    scaled_envelope_solve::<true>(&s, &e, &mut h, &mut x_env, &first, r).unwrap();
+                }
+                let mut x = rhs.clone();
+                b.solve(&e, &mut x).unwrap();
+                let moved = x.iter().filter(|v| **v != 0.0).count();
+                assert_eq!(moved, r - out.len(), "seed {seed} out {out:?}: {x:?}");
+                for (i, (a, c)) in x.iter().zip(&x_env).enumerate() {
+                    assert_eq!(
+                        a.to_bits(),
+                        c.to_bits(),
+                        "seed {seed} out {out:?} row {i}: {a} vs {c}"
+                    );
+                }
+            }
+            // a negative definite tail makes a pivot fail at the same row in both
+            let mut bad = s.clone();
+            bad[13 * r + 13] = -1.0;
+            let e = vec![1.0; r];
+            let mut h = vec![0.0; r * r];
+            let mut x_env = vec![1.0; r];
+            let env = scaled_envelope_solve::<false>(&bad, &e, &mut h, &mut x_env, &first, r);
+            let mut b = Bordered::new(&bad, &first, r).unwrap();
+            let mut x = vec![1.0; r];
+            let got = b.solve(&e, &mut x);
+            assert!(env.is_err(), "seed {seed}");
+            assert_eq!(
+                got.map_err(|(i, p)| (i, p.to_bits())),
+                env.map_err(|(i, p)| (i, p.to_bits()))
+            );
+        }
+    }
+}
