@@ -20,24 +20,24 @@ impl BandedStepper {
         let mut any = false;
         let mut all = true;
         let mut nonneg = true;
-        for (e, &j) in self.e.iter_mut().zip(&self.perm) {
-            *e = d[j] + a1 * self.spring_damping[j];
-            any |= *e != 0.0;
-            all &= *e != 0.0;
-            nonneg &= *e >= 0.0;
+        let yi = inner_mut(y);
+        let u = self.springs.vectors();
+        // one pass for e_i, the flags and what the usual case (every e_i >= 0) needs:
+        // e_i <- sqrt(e_i) and E^1/2 U^T y; a spring with e_i = 0 (a flank out of contact)
+        // has x_i = 0 and no coupling. A negative e_i recomputes below.
+        for ((se, cv), &j) in self.e.iter_mut().zip(self.cv.iter_mut()).zip(&self.perm) {
+            let e = d[j] + a1 * self.spring_damping[j];
+            any |= e != 0.0;
+            all &= e != 0.0;
+            nonneg &= e >= 0.0;
+            *se = e.sqrt();
+            *cv = if e == 0.0 { 0.0 } else { *se * dot(&u[j], yi) };
         }
         if !any {
             return Ok(());
         }
-        let yi = inner_mut(y);
         if nonneg {
-            // (I + E^1/2 S E^1/2) x = E^1/2 U^T y, c = E^1/2 x; e_i <- sqrt(e_i)
-            // a spring with e_i = 0 (a flank out of contact) has x_i = 0 and no coupling
-            let u = self.springs.vectors();
-            for ((e, cv), &j) in self.e.iter_mut().zip(self.cv.iter_mut()).zip(&self.perm) {
-                *e = e.sqrt();
-                *cv = if *e == 0.0 { 0.0 } else { *e * dot(&u[j], yi) };
-            }
+            // (I + E^1/2 S E^1/2) x = E^1/2 U^T y, c = E^1/2 x (the scaling in the Z pass)
             let (s, e, h, cv, first) = (&self.s, &self.e, &mut self.h, &mut self.cv, &self.first);
             match &mut self.bordered {
                 // the bordered solve needs the pair rows' e_i nonzero (bearings always are)
@@ -45,10 +45,10 @@ impl BandedStepper {
                 _ if all => scaled_envelope_solve::<false>(s, e, h, cv, first, r)?,
                 _ => scaled_envelope_solve::<true>(s, e, h, cv, first, r)?,
             }
-            for (cv, e) in self.cv.iter_mut().zip(&self.e) {
-                *cv *= e;
-            }
         } else {
+            for (e, &j) in self.e.iter_mut().zip(&self.perm) {
+                *e = d[j] + a1 * self.spring_damping[j];
+            }
             let mut scale = 1.0_f64;
             for (i, ((grow, srow), &ei)) in self
                 .h
@@ -69,9 +69,10 @@ impl BandedStepper {
         // dq = y - Z c, column by column in order; two adjacent columns over the same rows
         // (a shaft's two bearings in one direction) in one pass: each row still subtracts
         // column k before column k + 1, so the result is the same, with y read once
-        let (z, cv) = (&self.z, &self.cv);
+        let (z, cv, e) = (&self.z, &self.cv, &self.e);
+        let c = |k: usize| if nonneg { cv[k] * e[k] } else { cv[k] };
         for &(k, two, lo, hi) in &self.z_passes {
-            let (c0, c1) = (cv[k], if two { cv[k + 1] } else { 0.0 });
+            let (c0, c1) = (c(k), if two { c(k + 1) } else { 0.0 });
             let z0 = &z[k * n + lo..k * n + hi];
             if c0 != 0.0 && c1 != 0.0 {
                 let z1 = &z[(k + 1) * n + lo..(k + 1) * n + hi];
