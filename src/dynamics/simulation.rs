@@ -25,7 +25,7 @@
 //! `energy_terms` (what the energy accounting reads), `state` (save and restore),
 //! `tunables` (parameters that may change between steps).
 
-use super::contact::{ContactLaw, ContactModel, ContactState, ContactStats, MeshEnd};
+use super::contact::{ContactLaw, ContactModel, ContactState, ContactStats};
 use super::energy::{Energies, EnergyAccount};
 use super::growth::GrowthMonitor;
 use crate::config::{Drive, Reduction};
@@ -54,6 +54,7 @@ use load::Excitation;
 use meshes::MeshRuntime;
 pub use outputs::Outputs;
 use reactions::ReactionRow;
+use step::EndPoint;
 pub use tunables::Tunables;
 
 /// A mesh deflection beyond this (m) means the integration diverged ([`Simulation::check_state`]):
@@ -114,8 +115,11 @@ pub struct Simulation {
     dash_state: [ContactState; 2],
     /// shaft angles and length of the step being taken (state iteration)
     pending: ([f64; 3], f64),
-    /// drive and back gaps per mesh at the current time (m), for impact speeds
+    /// drive and back gaps per mesh at the current time (m), for impact speeds; a back gap
+    /// the end point left NaN (open, see `mesh_end_with_deflection`) is its back deflection
+    /// (m) minus the TE at its back-flank position (cycles) in `back_gap_parts`
     gaps: [[f64; 2]; 2],
+    back_gap_parts: [(f64, f64); 2],
     /// mesh advance per stage of the last step (cycles): width of the stiffness cell mean
     last_ds: [f64; 2],
     /// contact statistics since the start (or the last reset) and over the last
@@ -133,7 +137,7 @@ pub struct Simulation {
     /// the end points the state iteration evaluated for the step just taken (cleared by
     /// every step taken or undone) and the mesh deflections of the current time (m): the
     /// statistics and the outputs of a step read them instead of evaluating again
-    end_cache: [Option<(MeshEnd, f64)>; 2],
+    end_cache: [Option<EndPoint>; 2],
     end_deflection: [f64; 2],
     force_range: [[f64; 2]; 2],
     /// dashpot per spring of the last load (energy accounting, N s/m)

@@ -44,5 +44,5 @@ pub use potential_energy::{
     ToothCompliance,
 };
 pub use revolution_table::RevolutionTable;
-pub use stiffness_jumps::first_jump_in;
+pub use stiffness_jumps::{first_jump_in, next_jump_after, JumpBound};
 pub use transmission_error::TransmissionError;

@@ -86,34 +86,25 @@ impl MeshStiffness {
     /// [`Self::window_mean`] with the jump positions of [`Self::jumps`] given (a caller that
     /// evaluates the mean every time step keeps them instead of finding them again).
     pub fn window_mean_among(&self, jumps: &[f64], a: f64, b: f64) -> f64 {
-        if let MeshStiffness::Ltca(t) = self {
-            return t.window_mean(a, b);
+        self.window_mean_by(a, b, |lo, hi| first_jump_in(jumps, lo, hi))
+    }
+
+    /// [`Self::window_mean`] with the jump search given: `first_jump(lo, hi)` must answer
+    /// what [`first_jump_in`] over the curve's jumps answers (e.g. [`JumpBound::first_jump_in`]).
+    pub fn window_mean_by(
+        &self,
+        a: f64,
+        b: f64,
+        first_jump: impl FnMut(f64, f64) -> Option<f64>,
+    ) -> f64 {
+        // one loop per model, so that each point value is the model's own (inlined) one
+        match self {
+            MeshStiffness::Ltca(t) => t.window_mean(a, b),
+            MeshStiffness::Constant(m) => m.stiffness_at(a),
+            MeshStiffness::Rectangular(m) => window_mean_of(m, a, b, first_jump),
+            MeshStiffness::PotentialEnergy(m) => window_mean_of(&**m, a, b, first_jump),
+            MeshStiffness::Table(m) => window_mean_of(m, a, b, first_jump),
         }
-        let (a, b) = if a <= b { (a, b) } else { (b, a) };
-        let w = b - a;
-        if !(w > 0.0) || matches!(self, MeshStiffness::Constant(_)) {
-            return self.stiffness_at(if w > 0.0 { a } else { b });
-        }
-        let mut sum = 0.0;
-        let mut lo = a;
-        loop {
-            let hi = match first_jump_in(jumps, lo, b) {
-                Some(x) if x < b && x > lo => x,
-                _ => b,
-            };
-            let (c, r) = (0.5 * (lo + hi), 0.5 * (hi - lo));
-            if r > 0.0 {
-                sum += r * GAUSS
-                    .iter()
-                    .map(|g| self.stiffness_at(c + g * r))
-                    .sum::<f64>();
-            }
-            if hi >= b {
-                break;
-            }
-            lo = hi;
-        }
-        sum / w
     }
 
     /// Mean of k over the dual cell of a step end point at mesh position `s`: half the mesh
@@ -135,18 +126,114 @@ impl MeshStiffness {
 pub fn first_jump_in(jumps: &[f64], a: f64, b: f64) -> Option<f64> {
     let mut best: Option<f64> = None;
     for &x in jumps {
-        // smallest x + m > a
-        let m = floor_fast(a - x) + 1.0;
-        let mut p = x + m;
-        if p <= a {
-            // a - x rounded just below a whole number
-            p += 1.0;
-        }
+        let p = jump_above(x, a);
         if p <= b && best.is_none_or(|q| p < q) {
             best = Some(p);
         }
     }
     best
+}
+
+/// The mean of `k` over [a, b] (any order; equal ends give k at the upper one), split at
+/// the jumps `first_jump` finds and integrated by two-point Gauss on each smooth piece.
+#[inline]
+fn window_mean_of<M: MeshStiffnessModel>(
+    k: &M,
+    a: f64,
+    b: f64,
+    mut first_jump: impl FnMut(f64, f64) -> Option<f64>,
+) -> f64 {
+    let (a, b) = if a <= b { (a, b) } else { (b, a) };
+    let w = b - a;
+    if !(w > 0.0) {
+        return k.stiffness_at(b);
+    }
+    let mut sum = 0.0;
+    let mut lo = a;
+    loop {
+        let hi = match first_jump(lo, b) {
+            Some(x) if x < b && x > lo => x,
+            _ => b,
+        };
+        let (c, r) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+        if r > 0.0 {
+            sum += r * GAUSS.iter().map(|g| k.stiffness_at(c + g * r)).sum::<f64>();
+        }
+        if hi >= b {
+            break;
+        }
+        lo = hi;
+    }
+    sum / w
+}
+
+/// Smallest of the positions [`first_jump_in`] would find above `a` for each jump (no upper
+/// end), +inf without jumps (or for a NaN `a`).
+pub fn next_jump_after(jumps: &[f64], a: f64) -> f64 {
+    let mut next = f64::INFINITY;
+    for &x in jumps {
+        let p = jump_above(x, a);
+        if p < next {
+            next = p;
+        }
+    }
+    next
+}
+
+/// The position `x + m` just above `a` of the periodic jump `x`, as [`first_jump_in`]
+/// computes it.
+#[inline(always)]
+fn jump_above(x: f64, a: f64) -> f64 {
+    // smallest x + m > a
+    let m = floor_fast(a - x) + 1.0;
+    let p = x + m;
+    if p <= a {
+        // a - x rounded just below a whole number
+        p + 1.0
+    } else {
+        p
+    }
+}
+
+/// [`first_jump_in`] with a remembered bound: a time step asks for the jumps of a window
+/// that moves a little each step, and most windows hold none. The position
+/// [`first_jump_in`] finds for a jump does not decrease as the lower end `a` grows (its
+/// whole number m does not, and x + m is rounded once more, by an ulp, at most), so the
+/// positions above any `a >= from` are at least [`next_jump_after`]`(from)` less a few ulps;
+/// `below` is that less a margin far above the rounding. A window (a, b] with `a >= from`
+/// and `b < below` holds no jump; any other is searched (and the bound moved to its `a`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JumpBound {
+    from: f64,
+    below: f64,
+}
+
+impl Default for JumpBound {
+    /// No bound yet: the first window is searched.
+    fn default() -> Self {
+        JumpBound {
+            from: f64::INFINITY,
+            below: f64::NEG_INFINITY,
+        }
+    }
+}
+
+impl JumpBound {
+    /// `first_jump_in(jumps, a, b)`, bit for bit; `jumps` must be the same every call.
+    #[inline]
+    pub fn first_jump_in(&mut self, jumps: &[f64], a: f64, b: f64) -> Option<f64> {
+        if a >= self.from && b < self.below {
+            return None;
+        }
+        let next = next_jump_after(jumps, a);
+        self.from = a;
+        self.below = if next.is_finite() {
+            next - (next.abs() + 1.0) * 1e-12
+        } else {
+            next
+        };
+        first_jump_in(jumps, a, b)
+    }
 }
 
 #[cfg(test)]
@@ -173,6 +260,40 @@ mod tests {
         // zero width = point value
         assert_eq!(k.cell_mean(0.2, 0.0), 2e8);
         assert_eq!(k.cell_mean(0.7, 1e-3), 1e8);
+    }
+
+    #[test]
+    fn jump_bound_answers_as_the_search() {
+        let jumps = [0.0, 0.6];
+        let mut bound = JumpBound::default();
+        let mut skipped = 0;
+        // windows moving forward (ends on the jumps too), then backward, then far out
+        let starts = (0..4000)
+            .map(|k| -2.0 + k as f64 * 0.00125)
+            .chain((0..400).map(|k| 3.0 - k as f64 * 0.0031))
+            .chain((0..400).map(|k| 1e6 + k as f64 * 0.0013));
+        for a in starts {
+            for b in [a, a + 0.0025, a + 0.6, a + 1.5] {
+                let searched = first_jump_in(&jumps, a, b);
+                let before = bound;
+                assert_eq!(bound.first_jump_in(&jumps, a, b), searched, "({a}, {b}]");
+                skipped += usize::from(bound == before);
+            }
+        }
+        assert!(skipped > 8000, "the bound answered only {skipped} windows");
+        // the cached search gives the same window means, bit for bit
+        let r = RectangularStiffness::from_values(1.6, 1e8, 2e8).unwrap();
+        let k = MeshStiffness::Rectangular(r);
+        let (j, n) = k.jumps();
+        let mut bound = JumpBound::default();
+        for step in 0..3000 {
+            let s = 0.3 + step as f64 * 0.0021;
+            let exact = k.window_mean_among(&j[..n], s - 0.00105, s + 0.00105);
+            let cached = k.window_mean_by(s - 0.00105, s + 0.00105, |lo, hi| {
+                bound.first_jump_in(&j[..n], lo, hi)
+            });
+            assert_eq!(cached.to_bits(), exact.to_bits(), "{s}");
+        }
     }
 
     #[test]

@@ -128,6 +128,7 @@ impl Simulation {
             dash_state: [ContactState::Drive; 2],
             pending: ([0.0; 3], 0.0),
             gaps: [[0.0; 2]; 2],
+            back_gap_parts: [(f64::NAN, f64::NAN); 2],
             last_ds: [0.0; 2],
             contact_total: [ContactStats::default(); 2],
             contact_window: [ContactStats::default(); 2],

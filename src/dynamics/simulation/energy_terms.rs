@@ -58,10 +58,10 @@ impl Simulation {
             self.spring_c[i] = 0.0;
         }
         for i in 0..self.meshes.len().min(2) {
-            let k_back = if self.contact[i] == ContactState::Back {
-                self.back_stiffness(i)
+            let (k_back, e_back) = if self.contact[i] == ContactState::Back {
+                (self.back_stiffness(i), self.back_te(i))
             } else {
-                0.0
+                (0.0, 0.0)
             };
             let m = &self.meshes[i];
             match self.contact[i] {
@@ -71,8 +71,7 @@ impl Simulation {
                 }
                 ContactState::Back => {
                     if let Some(b) = &m.back {
-                        self.spring_te[b.spring] =
-                            k_back * (self.exc.e_back[i] - m.law.backlash_m) * m.sigma;
+                        self.spring_te[b.spring] = k_back * (e_back - m.law.backlash_m) * m.sigma;
                         self.spring_c[b.spring] = m.dash;
                     }
                 }

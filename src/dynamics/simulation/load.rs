@@ -18,9 +18,9 @@ pub(super) struct Excitation {
     /// mesh stiffness (mean over the step's dual cell) and transmission error per stage
     pub(super) k: [f64; 2],
     pub(super) e: [f64; 2],
-    /// back-flank stiffness and TE per stage (0 without back flanks); the stiffness is
-    /// NaN until first asked for (see [`Simulation::back_stiffness`]): only a back flank
-    /// whose gap is closed needs it
+    /// back-flank stiffness and TE per stage (0 without back flanks); both are NaN until
+    /// first asked for (see [`Simulation::back_stiffness`], [`Simulation::back_te`]): only a
+    /// back flank whose gap can close needs them
     pub(super) k_back: [f64; 2],
     pub(super) e_back: [f64; 2],
     /// mesh position per stage (cycles, not reduced)
@@ -83,8 +83,9 @@ impl Simulation {
     }
 
     /// Mesh stiffness (mean over the dual cell of the last step's mesh advance) and TE per
-    /// stage, on both flanks, and the bearing stiffness per shaft at `angles` (cached: one
-    /// evaluation per instant, reused by the state iteration and the outputs).
+    /// stage and the bearing stiffness per shaft at `angles` (cached: one evaluation per
+    /// instant, reused by the state iteration and the outputs). The back flanks' stiffness
+    /// and TE are left for their first use ([`Self::back_stiffness`], [`Self::back_te`]).
     #[inline]
     pub(super) fn excitation(&mut self, angles: [f64; 3]) -> Excitation {
         if self.exc.valid && self.exc.angles == angles {
@@ -95,16 +96,16 @@ impl Simulation {
             valid: true,
             ..Excitation::default()
         };
-        for (i, m) in self.meshes.iter().enumerate().take(2) {
-            let s = self.position(m, angles);
+        for i in 0..self.meshes.len().min(2) {
+            let s = self.position(&self.meshes[i], angles);
             let ds = self.last_ds[i];
+            let m = &mut self.meshes[i];
             x.s[i] = s;
             x.k[i] = m.cell_mean(s, ds);
             x.e[i] = m.te.value_at(s);
-            if let Some(b) = &m.back {
-                let sb = b.origin_cycles - s;
+            if m.back.is_some() {
                 x.k_back[i] = f64::NAN;
-                x.e_back[i] = m.te.value_at(sb);
+                x.e_back[i] = f64::NAN;
             }
         }
         for (kb, &a) in x.kb.iter_mut().zip(&angles) {
@@ -122,10 +123,10 @@ impl Simulation {
         let nm = self.meshes.len();
         for i in 0..nm.min(2) {
             let st = self.contact[i];
-            let k_back = if st == ContactState::Back {
-                self.back_stiffness(i)
+            let (k_back, e_back) = if st == ContactState::Back {
+                (self.back_stiffness(i), self.back_te(i))
             } else {
-                0.0
+                (0.0, 0.0)
             };
             let m = &self.meshes[i];
             if st == ContactState::Drive {
@@ -143,7 +144,7 @@ impl Simulation {
                 if st == ContactState::Back {
                     let k = k_back;
                     self.d[j] = k - self.base[j];
-                    let off = x.e_back[i] - m.law.backlash_m;
+                    let off = e_back - m.law.backlash_m;
                     self.stepper.spring_axpy(j, k * off * m.sigma, &mut self.f);
                 } else {
                     self.d[j] = -self.base[j];

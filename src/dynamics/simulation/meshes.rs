@@ -6,7 +6,7 @@ use crate::dynamics::contact::{
     back_flank_direction, back_flank_phase_cycles, ContactLaw, ContactModel,
 };
 use crate::error::{Error, Result};
-use crate::excitation::{MeshStiffness, TransmissionError};
+use crate::excitation::{JumpBound, MeshStiffness, TransmissionError};
 use crate::gearbox::Gearbox;
 use crate::solve::newmark::SparseVec;
 use faer::Mat;
@@ -18,6 +18,9 @@ pub(super) struct MeshRuntime {
     /// where the stiffness jumps in a mesh cycle ([`MeshStiffness::jumps`], found once):
     /// positions in [0, 1) and their count
     pub(super) jumps: ([f64; 4], usize),
+    /// what the drive flank's last jump searches found: most steps' windows hold no jump
+    /// and need no search
+    pub(super) jump_bound: JumpBound,
     pub(super) te: TransmissionError,
     pub(super) k_mean: f64,
     pub(super) sigma: f64,
@@ -44,16 +47,29 @@ impl MeshRuntime {
         &self.jumps.0[..self.jumps.1]
     }
 
-    /// The first stiffness jump in (a, b] (mesh positions, a <= b), or None.
+    /// The first stiffness jump in (a, b] (mesh positions, a <= b), or None: the drive
+    /// flank's windows, which move forward with the mesh.
     #[inline]
-    pub(super) fn jump_in(&self, a: f64, b: f64) -> Option<f64> {
-        crate::excitation::first_jump_in(self.jump_positions(), a, b)
+    pub(super) fn jump_in(&mut self, a: f64, b: f64) -> Option<f64> {
+        let (jumps, n) = &self.jumps;
+        self.jump_bound.first_jump_in(&jumps[..*n], a, b)
     }
 
-    /// Mean stiffness over the dual cell of an end point at mesh position `s` with mesh
-    /// advance `ds` per step (N/m).
+    /// Mean stiffness over the dual cell of a drive-flank end point at mesh position `s`
+    /// with mesh advance `ds` per step (N/m).
     #[inline]
-    pub(super) fn cell_mean(&self, s: f64, ds: f64) -> f64 {
+    pub(super) fn cell_mean(&mut self, s: f64, ds: f64) -> f64 {
+        let h = 0.5 * ds.abs();
+        let (jumps, n) = &self.jumps;
+        let bound = &mut self.jump_bound;
+        self.stiffness.window_mean_by(s - h, s + h, |lo, hi| {
+            bound.first_jump_in(&jumps[..*n], lo, hi)
+        })
+    }
+
+    /// [`Self::cell_mean`] at a back-flank position (it moves the other way: no bound).
+    #[inline]
+    pub(super) fn back_cell_mean(&self, s: f64, ds: f64) -> f64 {
         self.stiffness.cell_mean_among(self.jump_positions(), s, ds)
     }
 }
@@ -116,6 +132,7 @@ pub(super) fn build_meshes(
         meshes.push(MeshRuntime {
             stiffness: gb.mesh_stiffness[i].clone(),
             jumps: gb.mesh_stiffness[i].jumps(),
+            jump_bound: JumpBound::default(),
             te: gb.transmission_error[i].clone(),
             k_mean: md.k_mean,
             sigma: md.sigma,

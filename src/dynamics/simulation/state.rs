@@ -97,8 +97,11 @@ impl Simulation {
             ]
         };
         let g = self.growth.to_floats();
-        self.gaps
-            .into_iter()
+        let gaps = std::array::from_fn::<_, 2, _>(|i| {
+            let [d, b] = self.gaps[i];
+            [d, self.recorded_back_gap(i, b, self.back_gap_parts[i])]
+        });
+        gaps.into_iter()
             .flatten()
             .chain(self.last_ds)
             .chain(self.stat_state.map(|s| s.as_i32() as f64))
@@ -140,6 +143,7 @@ impl Simulation {
         let total = [stats(&x[8..17])?, stats(&x[17..26])?];
         let window = [stats(&x[26..35])?, stats(&x[35..44])?];
         self.gaps = [[x[0], x[1]], [x[2], x[3]]];
+        self.back_gap_parts = [(f64::NAN, f64::NAN); 2];
         self.last_ds = [x[4], x[5]];
         self.stat_state = stat_state;
         self.contact_total = total;

@@ -45,22 +45,22 @@ impl Simulation {
         let mut dq_old = [(0.0, 0.0); 2];
         let mut jump = [None; 2];
         for i in 0..nm {
-            let m = &self.meshes[i];
             s_old[i] = if self.exc.valid && self.exc.angles == now {
                 self.exc.s[i]
             } else {
-                self.position(m, now)
+                self.position(&self.meshes[i], now)
             };
-            let s_new = self.position(m, angles);
+            let s_new = self.position(&self.meshes[i], angles);
             let ds = s_new - s_old[i];
             if ds != self.last_ds[i] {
                 self.last_ds[i] = ds;
                 self.exc.valid = false;
             }
-            jump[i] = m.jump_in(s_old[i], s_new);
+            jump[i] = self.meshes[i].jump_in(s_old[i], s_new);
             if jump[i].is_some() {
                 let (uq, uv) = self.stepper.spring_q_v(i);
-                dq_old[i] = (m.sigma * uq, m.sigma * uv);
+                let sigma = self.meshes[i].sigma;
+                dq_old[i] = (sigma * uq, sigma * uv);
             }
         }
         self.pending = (angles, h);
@@ -90,12 +90,17 @@ impl Simulation {
             self.angle_in += self.speed_in * h;
         }
         let t = self.stepper.time();
-        let gaps_old = self.gaps;
+        let (gaps_old, parts_old) = (self.gaps, self.back_gap_parts);
         self.note_end_point();
         for i in 0..nm {
             let to = self.stat_state[i];
-            let flank = if to == ContactState::Back { 1 } else { 0 };
-            let closing = (self.gaps[i][flank] - gaps_old[i][flank]) / h;
+            let closing = if to == ContactState::Back {
+                let g_old = self.recorded_back_gap(i, gaps_old[i][1], parts_old[i]);
+                let g = self.recorded_back_gap(i, self.gaps[i][1], self.back_gap_parts[i]);
+                (g - g_old) / h
+            } else {
+                (self.gaps[i][0] - gaps_old[i][0]) / h
+            };
             for st in [&mut self.contact_total[i], &mut self.contact_window[i]] {
                 st.record(h, t, from[i], to, closing, report.consistent);
             }
@@ -242,12 +247,18 @@ impl Simulation {
     /// point (the state iteration's last evaluation when it has one).
     pub(super) fn note_end_point(&mut self) {
         for i in 0..self.meshes.len().min(2) {
-            let (e, deflection) = match self.end_cache[i].take() {
+            let p = match self.end_cache[i].take() {
                 Some(c) => c,
                 None => self.mesh_end_with_deflection(i),
             };
-            self.end_deflection[i] = deflection;
+            let e = p.end;
+            self.end_deflection[i] = p.deflection;
             self.gaps[i] = [e.gap_m, e.back_gap_m];
+            if e.back_gap_m.is_nan() {
+                if let Some(b) = &self.meshes[i].back {
+                    self.back_gap_parts[i] = (p.back_deflection, b.origin_cycles - self.exc.s[i]);
+                }
+            }
             self.forces[i] = force_in(self.contact[i], &e);
             self.stat_state[i] = match self.meshes[i].law.model {
                 ContactModel::Linear => self.laws[i].would_be(&e),
@@ -289,12 +300,15 @@ impl Simulation {
     /// act (its gap closed, or the flank in contact); elsewhere it is reported as 0.
     #[inline]
     pub(super) fn mesh_end_now(&mut self, i: usize) -> MeshEnd {
-        self.mesh_end_with_deflection(i).0
+        self.mesh_end_with_deflection(i).end
     }
 
-    /// [`Self::mesh_end_now`] and the drive-flank mesh deflection sigma u^T q (m).
+    /// [`Self::mesh_end_now`] and the deflections behind it. The back gap is left NaN
+    /// where it is open whatever the back-flank TE (its deflection beyond the backlash by
+    /// more than the TE can reach) and the flank is not in contact: no law reads it there,
+    /// and the TE is not evaluated.
     #[inline]
-    pub(super) fn mesh_end_with_deflection(&mut self, i: usize) -> (MeshEnd, f64) {
+    pub(super) fn mesh_end_with_deflection(&mut self, i: usize) -> EndPoint {
         let m = &self.meshes[i];
         let (sigma, dash, backlash) = (m.sigma, m.dash, m.law.backlash_m);
         let back_spring = m.back.as_ref().map(|b| b.spring);
@@ -303,16 +317,27 @@ impl Simulation {
         let deflection = sigma * uq;
         let gap = deflection - x.e[i];
         let drive_force_n = x.k[i] * gap + dash * (sigma * uv);
+        let mut back_deflection = 0.0;
         let (back_gap_m, back_force_n) = match back_spring {
             Some(j) => {
-                let g = sigma * self.stepper.spring_q(j) - x.e_back[i];
-                let f = if g + backlash < 0.0 || self.contact[i] == ContactState::Back {
-                    let bv = self.stepper.spring_v(j);
-                    self.back_stiffness(i) * (g + backlash) + dash * (sigma * bv)
+                back_deflection = sigma * self.stepper.spring_q(j);
+                let in_contact = self.contact[i] == ContactState::Back;
+                // |e_b| <= the bound, and the gap db - e_b is rounded monotonically: with
+                // db - bound >= -B neither g < -B nor g + B < 0 can hold (the margin covers
+                // a table's interpolation rounding)
+                let reach = 1.001 * m.te.amplitude_bound();
+                if !in_contact && back_deflection - reach >= -backlash {
+                    (f64::NAN, 0.0)
                 } else {
-                    0.0
-                };
-                (g, f)
+                    let g = back_deflection - self.back_te(i);
+                    let f = if g + backlash < 0.0 || in_contact {
+                        let bv = self.stepper.spring_v(j);
+                        self.back_stiffness(i) * (g + backlash) + dash * (sigma * bv)
+                    } else {
+                        0.0
+                    };
+                    (g, f)
+                }
             }
             None => (gap, 0.0),
         };
@@ -322,7 +347,46 @@ impl Simulation {
             drive_force_n,
             back_force_n,
         };
-        (end, deflection)
+        EndPoint {
+            end,
+            deflection,
+            back_deflection,
+        }
+    }
+
+    /// Back-flank TE of stage `i` (m) at the excitation last evaluated, e(s_b) at the back
+    /// flank's position, computed on first use and kept with the excitation.
+    pub(super) fn back_te(&mut self, i: usize) -> f64 {
+        let e = self.exc.e_back[i];
+        if !e.is_nan() {
+            return e;
+        }
+        let m = &self.meshes[i];
+        let e = match &m.back {
+            Some(b) => m.te.value_at(b.origin_cycles - self.exc.s[i]),
+            None => 0.0,
+        };
+        self.exc.e_back[i] = e;
+        e
+    }
+
+    /// The back gap of stage `i` as an end point recorded it (m): `gap`, or where that was
+    /// left NaN, its back deflection minus the TE at its back-flank position (`parts`),
+    /// the same double as if evaluated then.
+    pub(super) fn recorded_back_gap(&self, i: usize, gap: f64, parts: (f64, f64)) -> f64 {
+        if gap.is_nan() {
+            parts.0 - self.meshes[i].te.value_at(parts.1)
+        } else {
+            gap
+        }
+    }
+
+    /// Evaluates the back gaps the current end point left NaN (before the TE changes, or
+    /// to save them).
+    pub(super) fn resolve_back_gaps(&mut self) {
+        for i in 0..self.meshes.len().min(2) {
+            self.gaps[i][1] = self.recorded_back_gap(i, self.gaps[i][1], self.back_gap_parts[i]);
+        }
     }
 
     /// Back-flank stiffness of stage `i` (N/m) at the excitation last evaluated: the mean
@@ -335,12 +399,22 @@ impl Simulation {
         }
         let m = &self.meshes[i];
         let k = match &m.back {
-            Some(b) => b.ratio * m.cell_mean(b.origin_cycles - self.exc.s[i], self.last_ds[i]),
+            Some(b) => b.ratio * m.back_cell_mean(b.origin_cycles - self.exc.s[i], self.last_ds[i]),
             None => 0.0,
         };
         self.exc.k_back[i] = k;
         k
     }
+}
+
+/// A mesh's end point and the deflections behind it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct EndPoint {
+    pub(super) end: MeshEnd,
+    /// drive-flank mesh deflection sigma u^T q (m)
+    pub(super) deflection: f64,
+    /// back-flank deflection sigma u_b^T q (m, 0 without back flanks)
+    pub(super) back_deflection: f64,
 }
 
 /// The force of a mesh in contact state `st` from its end point (N).
@@ -388,10 +462,10 @@ impl ContactStepper for Simulation {
         self.stepper.undo_step();
     }
     fn mesh_end(&mut self, i: usize) -> MeshEnd {
-        let (e, deflection) = self.mesh_end_with_deflection(i);
+        let p = self.mesh_end_with_deflection(i);
         if let Some(c) = self.end_cache.get_mut(i) {
-            *c = Some((e, deflection));
+            *c = Some(p);
         }
-        e
+        p.end
     }
 }

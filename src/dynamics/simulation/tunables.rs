@@ -236,6 +236,8 @@ impl Simulation {
         self.check_tunables(t)?;
         let rayleigh_changed = t.rayleigh_alpha_per_s != self.tun.rayleigh_alpha_per_s
             || t.rayleigh_beta_s != self.tun.rayleigh_beta_s;
+        // the back gaps recorded with the old TE, before it changes
+        self.resolve_back_gaps();
         let kept = rayleigh_changed.then(|| self.clone());
         let (alpha, beta) = (t.rayleigh_alpha_per_s, t.rayleigh_beta_s);
         for i in 0..self.meshes.len().min(2) {
