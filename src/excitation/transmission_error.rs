@@ -19,6 +19,12 @@ pub struct TransmissionError {
     amplitudes: Vec<f64>,
     /// phi_k (rad), index k - 1.
     phases: Vec<f64>,
+    /// [k, A_k, phi_k] of the harmonics of non-zero amplitude, the terms e(s) sums: a
+    /// harmonic of zero amplitude adds exactly zero (the FMU carries three harmonics per
+    /// stage, usually with only the first one set)
+    terms: Vec<[f64; 3]>,
+    /// [`Self::amplitude_bound`] (m)
+    bound: f64,
     /// Tabulated e(s) over revolutions; when present it replaces the harmonics.
     table: Option<Arc<RevolutionTable>>,
 }
@@ -38,9 +44,18 @@ impl TransmissionError {
             require_non_negative(&format!("transmission_error.amplitudes_m[{i}]"), a)?;
             require_finite(&format!("transmission_error.phases_rad[{i}]"), p)?;
         }
+        let terms = amplitudes_m
+            .iter()
+            .zip(phases_rad)
+            .enumerate()
+            .filter(|(_, (&a, _))| a != 0.0)
+            .map(|(i, (&a, &p))| [(i + 1) as f64, a, p])
+            .collect();
         Ok(TransmissionError {
             amplitudes: amplitudes_m.to_vec(),
             phases: phases_rad.to_vec(),
+            terms,
+            bound: amplitudes_m.iter().sum(),
             table: None,
         })
     }
@@ -48,6 +63,7 @@ impl TransmissionError {
     /// e(s) from the TE column of a revolution table (no harmonics).
     pub fn from_table(table: Arc<RevolutionTable>) -> Self {
         TransmissionError {
+            bound: table.te_bound(),
             table: Some(table),
             ..Self::default()
         }
@@ -84,13 +100,9 @@ impl TransmissionError {
             return t.te_at(s);
         }
         let w = std::f64::consts::TAU * s;
-        // a harmonic of zero amplitude adds exactly zero: its sine is not evaluated (the
-        // FMU carries three harmonics per stage, usually with only the first one set)
         let mut e = -0.0;
-        for (i, (&a, &p)) in self.amplitudes.iter().zip(&self.phases).enumerate() {
-            if a != 0.0 {
-                e += a * ((i + 1) as f64 * w + p).sin();
-            }
+        for &[k, a, p] in &self.terms {
+            e += a * (k * w + p).sin();
         }
         e
     }
@@ -114,10 +126,9 @@ impl TransmissionError {
     }
 
     /// Upper bound of |e| (m): sum of the amplitudes (the largest |e| sample of a table).
+    /// For the harmonics it bounds the computed e(s) too: each term's magnitude is at most
+    /// its amplitude and the sums round monotonically in the same order.
     pub fn amplitude_bound(&self) -> f64 {
-        if let Some(t) = &self.table {
-            return t.te_bound();
-        }
-        self.amplitudes.iter().sum()
+        self.bound
     }
 }

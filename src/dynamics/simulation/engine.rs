@@ -144,8 +144,9 @@ impl Engine {
             Engine::Modal(s) => s.a(),
         }
     }
-    /// u_i^T q: deflection of spring `i` (m or rad).
-    #[inline]
+    /// u_i^T q: deflection of spring `i` (m or rad). The spring products are inlined
+    /// (`always`): the time step takes about six, and the LTO build left them as calls.
+    #[inline(always)]
     pub(super) fn spring_q(&self, i: usize) -> f64 {
         match self {
             Engine::Banded(s) => s.springs().dot(i, s.q()),
@@ -157,7 +158,7 @@ impl Engine {
         }
     }
     /// u_i^T v: deflection rate of spring `i`.
-    #[inline]
+    #[inline(always)]
     pub(super) fn spring_v(&self, i: usize) -> f64 {
         match self {
             Engine::Banded(s) => s.springs().dot(i, s.v()),
@@ -169,7 +170,7 @@ impl Engine {
         }
     }
     /// u_i^T of the integrator's displacements and velocities (deflection, rate).
-    #[inline]
+    #[inline(always)]
     pub(super) fn spring_q_v(&self, i: usize) -> (f64, f64) {
         match self {
             Engine::Banded(s) => (s.springs().dot(i, s.q()), s.springs().dot(i, s.v())),
@@ -181,7 +182,7 @@ impl Engine {
         }
     }
     /// f += alpha u_i in the integrator's coordinates.
-    #[inline]
+    #[inline(always)]
     pub(super) fn spring_axpy(&self, i: usize, alpha: f64, f: &mut [f64]) {
         match self {
             Engine::Banded(s) => s.springs().axpy(i, alpha, f),

@@ -87,11 +87,16 @@ impl Simulation {
     /// instant, reused by the state iteration and the outputs). The back flanks' stiffness
     /// and TE are left for their first use ([`Self::back_stiffness`], [`Self::back_te`]).
     #[inline]
-    pub(super) fn excitation(&mut self, angles: [f64; 3]) -> Excitation {
-        if self.exc.valid && self.exc.angles == angles {
-            return self.exc;
+    pub(super) fn excitation(&mut self, angles: [f64; 3]) -> &Excitation {
+        if !(self.exc.valid && self.exc.angles == angles) {
+            self.evaluate_excitation(angles);
         }
-        let mut x = Excitation {
+        &self.exc
+    }
+
+    /// [`Self::excitation`] evaluated, in place.
+    fn evaluate_excitation(&mut self, angles: [f64; 3]) {
+        self.exc = Excitation {
             angles,
             valid: true,
             ..Excitation::default()
@@ -100,6 +105,7 @@ impl Simulation {
             let s = self.position(&self.meshes[i], angles);
             let ds = self.last_ds[i];
             let m = &mut self.meshes[i];
+            let x = &mut self.exc;
             x.s[i] = s;
             x.k[i] = m.cell_mean(s, ds);
             x.e[i] = m.te.value_at(s);
@@ -108,17 +114,16 @@ impl Simulation {
                 x.e_back[i] = f64::NAN;
             }
         }
-        for (kb, &a) in x.kb.iter_mut().zip(&angles) {
+        for (kb, &a) in self.exc.kb.iter_mut().zip(&angles) {
             *kb = self.bearing_law.stiffness_at(a) + self.bearing_offset;
         }
-        self.exc = x;
-        x
     }
 
     /// Fills the integrator's spring stiffnesses (k_i(t) minus what its constant matrix
     /// holds) and the load vector for the given angles and the current contact states.
     pub(super) fn load_at(&mut self, angles: [f64; 3]) {
         let x = self.excitation(angles);
+        let (k_drive, e_drive, kb) = (x.k, x.e, x.kb);
         self.f.copy_from_slice(&self.f_base);
         let nm = self.meshes.len();
         for i in 0..nm.min(2) {
@@ -130,9 +135,9 @@ impl Simulation {
             };
             let m = &self.meshes[i];
             if st == ContactState::Drive {
-                let k = x.k[i];
+                let k = k_drive[i];
                 self.d[i] = k - self.base[i];
-                let e = x.e[i];
+                let e = e_drive[i];
                 if e != 0.0 {
                     self.stepper.spring_axpy(i, k * e * m.sigma, &mut self.f);
                 }
@@ -152,7 +157,7 @@ impl Simulation {
             }
         }
         for (b, br) in self.bearings.iter().enumerate() {
-            let k = x.kb[br.shaft];
+            let k = kb[br.shaft];
             self.d[nm + 2 * b] = k - self.base[nm + 2 * b];
             self.d[nm + 2 * b + 1] = k - self.base[nm + 2 * b + 1];
         }

@@ -56,7 +56,7 @@ impl Simulation {
         let angles = self.angles_after(0.0);
         // the end point's excitation is the outputs' one (speed drive: the same angles)
         let reuse = after_step && self.exc.valid && self.exc.angles == angles;
-        let x = self.excitation(angles);
+        let x = *self.excitation(angles);
         let t = self.stepper.time();
         let mut o = Outputs {
             time_s: t,
