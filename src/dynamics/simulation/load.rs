@@ -76,10 +76,9 @@ impl Simulation {
         }
     }
 
+    /// Mesh position of `m` (cycles, not reduced) at the shaft `angles` (rad).
     pub(super) fn position(&self, m: &MeshRuntime, angles: [f64; 3]) -> f64 {
-        // mesh cycles per pinion-shaft revolution = cycles per input rev / shaft ratio
-        m.cycles_per_input_rev / self.ratio[m.pinion_shaft] * angles[m.pinion_shaft] / (2.0 * PI)
-            + m.phase_cycles
+        m.cycles_per_pinion_rev * angles[m.pinion_shaft] / (2.0 * PI) + m.phase_cycles
     }
 
     /// Mesh stiffness (mean over the dual cell of the last step's mesh advance) and TE per

@@ -34,7 +34,9 @@ pub(super) struct MeshRuntime {
     pub(super) law: ContactLaw,
     /// back-flank contact (backlash model only)
     pub(super) back: Option<BackFlank>,
-    pub(super) cycles_per_input_rev: f64,
+    /// mesh cycles per revolution of the pinion's shaft: cycles per input revolution over
+    /// the shaft's speed ratio (the quotient the position needs, kept)
+    pub(super) cycles_per_pinion_rev: f64,
     pub(super) phase_cycles: f64,
     /// shaft of the pinion (its angle drives the position in torque drive)
     pub(super) pinion_shaft: usize,
@@ -101,6 +103,7 @@ pub(super) fn build_meshes(
     let sys = &gb.system;
     let n = asm.n();
     let cycles = gb.mesh_cycles_per_input_rev();
+    let ratio = gb.shaft_speed_ratios();
     let mut meshes = Vec::new();
     for (i, md) in asm.meshes.iter().enumerate() {
         let u = SparseVec::new(n, &asm.mesh_vector_reduced(i))
@@ -146,7 +149,7 @@ pub(super) fn build_meshes(
             dash: sys.rayleigh_beta_s * md.k_mean + damping,
             law,
             back: None,
-            cycles_per_input_rev: cycles[i],
+            cycles_per_pinion_rev: cycles[i] / ratio[p.at.shaft],
             phase_cycles: st.phase_cycles,
             pinion_shaft: p.at.shaft,
         });
