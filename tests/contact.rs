@@ -91,18 +91,28 @@ fn parametric_instability_is_an_error_in_linear_and_bounded_with_backlash() {
 /// The automatic time step (`simulation.time_step_s = 0`) gives maxima and impact counts that move by less
 /// than 1 % when it is halved: at 500 rpm, where every stiffness jump rings the mesh-coupled
 /// modes near 8 kHz, and at 5090 rpm, where stage 1 separates and hits its drive flanks
-/// every mesh cycle. The command line's default system (input end held at the speed).
+/// every mesh cycle: the command line's default system (input end held at the speed); and at
+/// 500 rpm the paper's system (output end held), whose lateral mesh-coupled modes near 10 kHz
+/// need the finer ceiling of 2.5e-6 s (halving 5e-6 s moves its stage-1 maximum over
+/// 0.2-1.2 s by 1.1 %).
 #[test]
 fn automatic_time_step_converges_to_one_percent() {
-    for (rpm, auto_dt) in [(500.0, 5e-6), (5090.0, 2.5e-6)] {
+    for (rpm, torsion, auto_dt) in [
+        (500.0, TorsionBoundary::InputHeld, 5e-6),
+        (5090.0, TorsionBoundary::InputHeld, 2.5e-6),
+        (500.0, TorsionBoundary::OutputHeld, 2.5e-6),
+    ] {
         let mut c = Config::default();
         c.simulation.time_step_s = 0.0;
-        c.boundary.torsion = TorsionBoundary::InputHeld;
+        c.boundary.torsion = torsion;
         c.load.input_speed_rpm = rpm;
         c.simulation.duration_s = 0.6;
         c.simulation.discard_s = 0.3;
         let g = Gearbox::new(&c).unwrap();
-        assert_eq!(g.config.simulation.time_step_s, auto_dt, "{rpm} rpm");
+        assert_eq!(
+            g.config.simulation.time_step_s, auto_dt,
+            "{rpm} rpm {torsion:?}"
+        );
         let coarse = run(&g, &RunOptions::from_config(&g), None).unwrap();
         let mut h = g.config.clone();
         h.simulation.time_step_s = auto_dt / 2.0;
@@ -114,7 +124,7 @@ fn automatic_time_step_converges_to_one_percent() {
                 (s.contact.drive_impacts + s.contact.back_impacts) as f64
             };
             eprintln!(
-                "{rpm} rpm {}: max {:.2} / {:.2} N ({:+.3} %), impacts {} / {}",
+                "{rpm} rpm {torsion:?} {}: max {:.2} / {:.2} N ({:+.3} %), impacts {} / {}",
                 a.name,
                 a.mesh_force_n.max,
                 b.mesh_force_n.max,
@@ -122,7 +132,11 @@ fn automatic_time_step_converges_to_one_percent() {
                 impacts(a),
                 impacts(b)
             );
-            assert!(change.abs() <= 0.01, "{rpm} rpm {}: {change:e}", a.name);
+            assert!(
+                change.abs() <= 0.01,
+                "{rpm} rpm {torsion:?} {}: {change:e}",
+                a.name
+            );
             assert!(
                 a.mesh_force_n.min >= 0.0,
                 "teeth only push: {}",

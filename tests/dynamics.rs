@@ -34,7 +34,10 @@ fn mean_dynamic_mesh_force_equals_static_and_dlf_exceeds_one() {
         );
     }
     assert_eq!(r.factorisations, 1, "the constant part is factorised once");
-    assert_eq!(r.steps, 60_000, "0.3 s at the automatic 5e-6 s");
+    assert_eq!(
+        r.steps, 120_000,
+        "0.3 s at the automatic 2.5e-6 s of the output end held"
+    );
 }
 
 #[test]

@@ -19,7 +19,8 @@ fn check(c: &Config, integrator: Integrator) {
         for _ in 0..300 {
             s.step().unwrap();
         }
-        // 1 ms in whole internal steps (dt = 5e-6 s, the automatic step at 500 rpm)
+        // 1 ms in whole internal steps (dt = 2.5e-6 s, the automatic step at 500 rpm of the
+        // output-held and inertia boundaries)
         s.advance(1e-3).unwrap();
         s.set_input_speed(60.0);
         s.set_load_torque(90.0);
@@ -32,8 +33,8 @@ fn check(c: &Config, integrator: Integrator) {
         count, 0,
         "{integrator:?}: the stepping loop allocated {count} times"
     );
-    assert_eq!(s.time_step(), 5e-6);
-    assert_eq!(s.steps(), 551);
+    assert_eq!(s.time_step(), 2.5e-6);
+    assert_eq!(s.steps(), 1 + 300 + 400 + 50);
 }
 
 #[test]

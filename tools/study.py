@@ -35,8 +35,9 @@ PHASE = "mesh.phaseAngle"  # FMU parameter of the two-stage phase angle (deg)
 RESERVED = {"drive": "the study prescribes the input speed (speed drive)",
             "solver.timeStep": "set by --time-step"}
 # The library's automatic internal step (simulation.time_step_s = 0), which the FMU cannot take
-# (it does not know its speeds to come) but the study can (each point has one speed): 5e-6 s,
-# halved until mesh harmonic 4 of the faster stage has 30 steps per period (docs/model.md).
+# (it does not know its speeds to come) but the study can (each point has one speed), with the
+# input end held (the FMU's speed drive allows no other boundary): 5e-6 s, halved until mesh
+# harmonic 4 of the faster stage has 30 steps per period (docs/model.md).
 AUTO_TIME_STEP_MAX_S = 5e-6
 AUTO_STEPS_PER_PERIOD = 30.0
 AUTO_HARMONIC = 4.0

@@ -167,7 +167,7 @@ pub const KEY_DOCS: &[(&str, &str)] = &[
     ("load.output_torque_n_m", "output (load) torque (N m); input torque = this / overall ratio (8.6207)"),
     ("load.input_speed_rpm", "input shaft speed (rpm)"),
     ("simulation.drive", "time simulation drive: \"speed\" (input speed prescribed, the paper) | \"torque\" (input and load torque, rotation integrated)"),
-    ("simulation.time_step_s", "Newmark time step (s); 0 = automatic: 5e-6 s, halved until mesh harmonic 4 of the faster stage has 30 steps per period at the run's highest speed (force maxima converged to 1 %)"),
+    ("simulation.time_step_s", "Newmark time step (s); 0 = automatic: 5e-6 s with the input end held in torsion, 2.5e-6 s with any other boundary, halved until mesh harmonic 4 of the faster stage has 30 steps per period at the run's highest speed (force maxima converged to 1 %)"),
     ("simulation.duration_s", "simulated duration (s)"),
     ("simulation.discard_s", "initial transient excluded from statistics and spectra (s)"),
     ("simulation.newmark_beta", "Newmark beta (-), 0 < beta <= 0.5; 0.25 = average acceleration"),

@@ -477,9 +477,10 @@ pub enum Reduction {
 pub struct SimulationConfig {
     /// "speed" or "torque".
     pub drive: Drive,
-    /// Newmark time step (s); 0 (the default) = chosen from the run's highest input speed
-    /// when the gearbox is built (5e-6 s, halved until mesh harmonic 4 of the faster stage
-    /// has 30 steps per period: force maxima converged to 1 %).
+    /// Newmark time step (s); 0 (the default) = chosen from the run's highest input speed and
+    /// the torsion boundary when the gearbox is built ([`auto_time_step`]: 5e-6 s with the
+    /// input end held, 2.5e-6 s with any other boundary, halved until mesh harmonic 4 of the
+    /// faster stage has 30 steps per period: force maxima converged to 1 %).
     pub time_step_s: f64,
     /// Simulated duration (s).
     pub duration_s: f64,
@@ -510,10 +511,28 @@ impl Default for SimulationConfig {
     }
 }
 
-/// Largest internal step the automatic choice takes (s): resolves the mesh-coupled modes
-/// near 8 kHz that every stiffness jump rings, so that force maxima move by less than 1 %
-/// when the step is halved (measured at 500 rpm; docs/model.md).
-pub const AUTO_TIME_STEP_MAX_S: f64 = 5e-6;
+/// Largest internal step the automatic choice takes with the input end held in torsion (s),
+/// the command line's system and the FMU's: at 500 rpm its force maxima are within 0.64 % of
+/// those at 6.25e-7 s, and move by less than 1 % when the step is halved (docs/model.md).
+pub const AUTO_TIME_STEP_MAX_INPUT_HELD_S: f64 = 5e-6;
+/// Largest internal step the automatic choice takes with every other torsion boundary (s):
+/// with the output end held (the paper's system) 5e-6 s leaves the stage-1 maximum at 500 rpm
+/// 1.5 % under its converged value (the lateral mesh-coupled modes near 10 kHz), 2.5e-6 s
+/// 0.45 %; the free, both-held and inertia boundaries were not measured and take the finer
+/// step.
+pub const AUTO_TIME_STEP_MAX_S: f64 = 2.5e-6;
+
+/// The ceiling of the automatic step for the torsion boundary `torsion` (s):
+/// [`AUTO_TIME_STEP_MAX_INPUT_HELD_S`] with the input end held, else [`AUTO_TIME_STEP_MAX_S`].
+pub fn auto_time_step_max(torsion: TorsionBoundary) -> f64 {
+    match torsion {
+        TorsionBoundary::InputHeld => AUTO_TIME_STEP_MAX_INPUT_HELD_S,
+        TorsionBoundary::Free
+        | TorsionBoundary::OutputHeld
+        | TorsionBoundary::BothHeld
+        | TorsionBoundary::Inertias => AUTO_TIME_STEP_MAX_S,
+    }
+}
 /// Steps per period of mesh harmonic [`AUTO_HARMONIC`] of the faster stage that the
 /// automatic choice gives at least (-): impacts at high speed are then resolved.
 pub const AUTO_STEPS_PER_PERIOD: f64 = 30.0;
@@ -521,18 +540,19 @@ pub const AUTO_STEPS_PER_PERIOD: f64 = 30.0;
 pub const AUTO_HARMONIC: f64 = 4.0;
 
 /// The automatic internal step (`simulation.time_step_s = 0`) for a run whose fastest mesh
-/// runs at `mesh_hz` (Hz): the largest 5e-6 s / 2^k (k = 0, 1, ...) that is at most
-/// [`AUTO_TIME_STEP_MAX_S`] and at most 1 / ([`AUTO_STEPS_PER_PERIOD`] [`AUTO_HARMONIC`]
-/// `mesh_hz`). In the paper's gearbox the faster stage is stage 1 (36 pinion teeth, so
-/// mesh harmonic 4 is at 2.4 Hz per rpm): 5e-6 s up to 2777.8 rpm, 2.5e-6 s up to
-/// 5555.6 rpm, 1.25e-6 s up to 11111 rpm (1 / (30 * 2.4 Hz/rpm * step)).
-pub fn auto_time_step(mesh_hz: f64) -> f64 {
+/// runs at `mesh_hz` (Hz) with torsion boundary `torsion`: the largest 5e-6 s / 2^k
+/// (k = 0, 1, ...) that is at most [`auto_time_step_max`] of the boundary and at most
+/// 1 / ([`AUTO_STEPS_PER_PERIOD`] [`AUTO_HARMONIC`] `mesh_hz`). In the paper's gearbox the
+/// faster stage is stage 1 (36 pinion teeth, so mesh harmonic 4 is at 2.4 Hz per rpm): with the
+/// input end held 5e-6 s up to 2777.8 rpm, with any other boundary 2.5e-6 s there; 2.5e-6 s up
+/// to 5555.6 rpm, 1.25e-6 s up to 11111 rpm (1 / (30 * 2.4 Hz/rpm * step)) with every boundary.
+pub fn auto_time_step(mesh_hz: f64, torsion: TorsionBoundary) -> f64 {
     let limit = if mesh_hz > 0.0 && mesh_hz.is_finite() {
         1.0 / (AUTO_STEPS_PER_PERIOD * AUTO_HARMONIC * mesh_hz)
     } else {
         f64::INFINITY
     };
-    let mut dt = AUTO_TIME_STEP_MAX_S;
+    let mut dt = auto_time_step_max(torsion);
     // 40 halvings reach 5e-18 s: far below any mesh frequency a gearbox has
     for _ in 0..40 {
         if dt <= limit {
@@ -556,12 +576,13 @@ impl Config {
     }
 
     /// Replaces an automatic `simulation.time_step_s` (0) by [`auto_time_step`] for a run
-    /// whose input speed reaches `max_rpm` (rpm); an explicit step is kept.
+    /// whose input speed reaches `max_rpm` (rpm) with this configuration's torsion boundary;
+    /// an explicit step is kept.
     pub fn resolve_time_step(&mut self, max_rpm: f64) {
         if self.simulation.time_step_s == 0.0 {
             let c = self.mesh_cycles_per_input_rev();
             let mesh_hz = c[0].max(c[1]) * max_rpm.abs() / 60.0;
-            self.simulation.time_step_s = auto_time_step(mesh_hz);
+            self.simulation.time_step_s = auto_time_step(mesh_hz, self.boundary.torsion);
         }
     }
 }
@@ -570,9 +591,9 @@ impl Config {
 mod time_step_tests {
     use super::*;
 
-    /// The automatic step: 5e-6 s at the paper's 500 rpm, halved at the speeds where mesh
-    /// harmonic 4 of stage 1 would have fewer than 30 steps per period; an explicit step is
-    /// kept.
+    /// The automatic step with the input end held: 5e-6 s at 500 rpm, halved at the speeds
+    /// where mesh harmonic 4 of stage 1 would have fewer than 30 steps per period; an
+    /// explicit step is kept.
     #[test]
     fn automatic_step_follows_the_mesh_frequency() {
         let mut c = Config::default();
@@ -580,6 +601,7 @@ mod time_step_tests {
             c.simulation.time_step_s, 0.0,
             "the default step is automatic"
         );
+        c.boundary.torsion = TorsionBoundary::InputHeld;
         let at = |c: &Config, rpm: f64| {
             let mut c = c.clone();
             c.resolve_time_step(rpm);
@@ -606,5 +628,50 @@ mod time_step_tests {
         }
         c.simulation.time_step_s = 1e-5;
         assert_eq!(at(&c, 5090.0), 1e-5, "explicit step kept");
+    }
+
+    /// The ceiling of the automatic step depends on the torsion boundary: 5e-6 s with the
+    /// input end held, 2.5e-6 s with the output end held (the library's default, the paper's
+    /// system) and with the boundaries that were not measured; above 2777.8 rpm the speed
+    /// rule gives the same step with every boundary.
+    #[test]
+    fn automatic_step_ceiling_follows_the_torsion_boundary() {
+        let at = |torsion: TorsionBoundary, rpm: f64| {
+            let mut c = Config::default();
+            c.boundary.torsion = torsion;
+            c.resolve_time_step(rpm);
+            c.simulation.time_step_s
+        };
+        let mut d = Config::default();
+        assert_eq!(d.boundary.torsion, TorsionBoundary::OutputHeld);
+        d.resolve_time_step(d.load.input_speed_rpm);
+        assert_eq!(
+            d.simulation.time_step_s, 2.5e-6,
+            "the paper's system at 500 rpm"
+        );
+        assert_eq!(at(TorsionBoundary::InputHeld, 500.0), 5e-6);
+        assert_eq!(at(TorsionBoundary::InputHeld, 2777.7), 5e-6);
+        for torsion in [
+            TorsionBoundary::OutputHeld,
+            TorsionBoundary::Free,
+            TorsionBoundary::BothHeld,
+            TorsionBoundary::Inertias,
+        ] {
+            for rpm in [0.0, 500.0, 1500.0, 2777.7, 2777.9, 5555.5] {
+                assert_eq!(at(torsion, rpm), 2.5e-6, "{torsion:?} at {rpm} rpm");
+            }
+            assert_eq!(at(torsion, 5555.7), 1.25e-6, "{torsion:?}");
+            assert_eq!(at(torsion, 11112.0), 6.25e-7, "{torsion:?}");
+        }
+        // above 2777.8 rpm the boundary makes no difference
+        for rpm in [2777.9, 3460.0, 5090.0, 9000.0, 20000.0] {
+            assert_eq!(
+                at(TorsionBoundary::InputHeld, rpm),
+                at(TorsionBoundary::OutputHeld, rpm),
+                "{rpm} rpm"
+            );
+        }
+        assert_eq!(auto_time_step_max(TorsionBoundary::InputHeld), 5e-6);
+        assert_eq!(auto_time_step_max(TorsionBoundary::OutputHeld), 2.5e-6);
     }
 }

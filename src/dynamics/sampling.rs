@@ -6,14 +6,15 @@
 //!   transmission-error harmonics 1..n of each stage (the highest one with a non-zero
 //!   amplitude, at least the first): a step of 1e-5 s gives 333 steps per stage-1 mesh period
 //!   at 500 rpm and meets the rule up to 8333 rpm.
-//! - Automatic step (`simulation.time_step_s = 0`, the default of the library and the CLI): 5e-6 s,
-//!   halved until mesh harmonic 4 of the faster stage has 30 steps per period
-//!   ([`crate::config::auto_time_step`]).
+//! - Automatic step (`simulation.time_step_s = 0`, the default of the library and the CLI): 5e-6 s
+//!   with the input end held in torsion, 2.5e-6 s with any other boundary, halved until mesh
+//!   harmonic 4 of the faster stage has 30 steps per period ([`crate::config::auto_time_step`]).
 //! - Sampling: a sampled history (communication points of the FMU, rows of a recorded
 //!   table) aliases the mesh force as soon as its interval exceeds half the period of a mesh
 //!   harmonic that the internal step resolves (by the rule above: up to 1 / (20 dt), 5 kHz at
 //!   the default step); its mean and maximum are then those of the samples, not of the
-//!   signal. At 500 rpm the 5e-6 s step (the automatic one there, and the FMU's default)
+//!   signal. At 500 rpm the 5e-6 s step (the automatic one there with the input end held, and the
+//!   FMU's default)
 //!   resolves harmonic 103 of stage 2 (9.96 kHz), so intervals above 0.050 ms alias; a
 //!   1e-5 s step resolves harmonic 51 (4.93 kHz), intervals above 0.101 ms alias.
 

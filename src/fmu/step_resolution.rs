@@ -1,13 +1,13 @@
 //! The warning that the fixed internal step no longer resolves the mesh excitation. The FMU
 //! cannot know its input speeds to come, so `solver.timeStep` is fixed at initialisation
 //! (default 5e-6 s) instead of the automatic step of the command line, which is chosen from
-//! the run's highest speed ([`crate::config::auto_time_step`]: at least
+//! the run's highest speed and the torsion boundary ([`crate::config::auto_time_step`]: at least
 //! [`AUTO_STEPS_PER_PERIOD`] steps per period of mesh harmonic [`AUTO_HARMONIC`] of the
 //! faster stage). [`StepResolution`] holds the highest input speed the step in use meets that
 //! rule at and warns once each time the input speed rises above it; below it each step costs
 //! one comparison and allocates nothing.
 
-use crate::config::{auto_time_step, AUTO_HARMONIC, AUTO_STEPS_PER_PERIOD};
+use crate::config::{auto_time_step, TorsionBoundary, AUTO_HARMONIC, AUTO_STEPS_PER_PERIOD};
 
 /// rad/s -> rpm.
 const RPM_PER_RAD_S: f64 = 30.0 / std::f64::consts::PI;
@@ -71,7 +71,10 @@ impl StepResolution {
 
     fn warning(&self, speed_rad_s: f64, t_s: f64) -> String {
         let rpm = speed_rad_s * RPM_PER_RAD_S;
-        let better = auto_time_step(self.cycles_per_rev * rpm / 60.0);
+        // the automatic step with the input end held (the FMU's system in the speed drive):
+        // the warning is about resolving the mesh harmonic at this speed, and above 2777.8 rpm
+        // the speed rule gives the same step with every boundary
+        let better = auto_time_step(self.cycles_per_rev * rpm / 60.0, TorsionBoundary::InputHeld);
         let better_limit = StepResolution::new(better, [self.cycles_per_rev, 0.0]).limit_rpm();
         // the communication point to the nanosecond (0.0003 s, not 0.00030000000000000003 s)
         let t_s = (t_s * 1e9).round() / 1e9;
@@ -94,8 +97,9 @@ mod tests {
         let rad_s = |rpm: f64| rpm / RPM_PER_RAD_S;
         let mut r = StepResolution::new(5e-6, [36.0, 36.0 * 29.0 / 90.0]);
         assert!((r.limit_rpm() - 2777.78).abs() < 0.01, "{}", r.limit_rpm());
-        assert_eq!(auto_time_step(36.0 * 2777.0 / 60.0), 5e-6);
-        assert_eq!(auto_time_step(36.0 * 2778.0 / 60.0), 2.5e-6);
+        let held = TorsionBoundary::InputHeld;
+        assert_eq!(auto_time_step(36.0 * 2777.0 / 60.0, held), 5e-6);
+        assert_eq!(auto_time_step(36.0 * 2778.0 / 60.0, held), 2.5e-6);
         assert_eq!(r.check(rad_s(2777.0), 0.0), None);
         let w = r
             .check(rad_s(2900.0), 0.1 + 0.2)
