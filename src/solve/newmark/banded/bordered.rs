@@ -17,15 +17,27 @@ pub(super) struct Bordered {
     pair_s: Vec<[f64; 3]>,
     /// per leading pair: 1/L_aa, L_ba, 1/L_bb of the current factor
     pair_l: Vec<[f64; 3]>,
-    /// the tail rows of S (rows 2 * pairs.. r), row-major, r wide
-    tail_s: Vec<f64>,
-    /// the tail rows of L, r wide, 1/L_ii on the diagonal; only the columns of the row's
-    /// pairs and of the tail are written
-    tail_l: Vec<f64>,
-    /// per tail row: the pairs it couples with (ascending)
-    touched: Vec<Vec<usize>>,
-    /// per tail row t and earlier tail row u (at t (t - 1) / 2 + u): the pairs both couple with
-    common: Vec<Vec<usize>>,
+    /// the tail rows (rows 2 x pairs.. r)
+    tail: Vec<TailRow>,
+    /// per tail row t and earlier tail row u (at t (t - 1) / 2 + u): the pairs both couple
+    /// with, as positions in the pair lists of t and of u (ascending)
+    common: Vec<Vec<(usize, usize)>>,
+}
+
+/// One tail row of S and of its factor L, stored by the pairs it couples with (so the loops
+/// walk them without index arithmetic or bounds checks) and by the tail columns.
+#[derive(Debug, Clone)]
+struct TailRow {
+    /// the pairs this row couples with (ascending)
+    pairs: Vec<usize>,
+    /// S and L in the two columns of each of those pairs
+    s_pairs: Vec<[f64; 2]>,
+    l_pairs: Vec<[f64; 2]>,
+    /// S in the tail columns up to and including the diagonal; L left of the diagonal
+    s_tail: Vec<f64>,
+    l_tail: Vec<f64>,
+    /// 1/L_ii
+    inv: f64,
 }
 
 impl Bordered {
@@ -45,28 +57,41 @@ impl Bordered {
             return None;
         }
         let m = 2 * pairs;
-        let tail = r - m;
         let pair_s = (0..pairs)
             .map(|p| {
                 let (a, b) = (2 * p, 2 * p + 1);
                 [s[a * r + a], s[b * r + a], s[b * r + b]]
             })
             .collect();
-        let touched: Vec<Vec<usize>> = (m..r)
+        let tail: Vec<TailRow> = (m..r)
             .map(|i| {
-                (0..pairs)
-                    .filter(|&p| s[i * r + 2 * p] != 0.0 || s[i * r + 2 * p + 1] != 0.0)
-                    .collect()
+                let row = &s[i * r..(i + 1) * r];
+                let pairs: Vec<usize> = (0..pairs)
+                    .filter(|&p| row[2 * p] != 0.0 || row[2 * p + 1] != 0.0)
+                    .collect();
+                TailRow {
+                    s_pairs: pairs
+                        .iter()
+                        .map(|&p| [row[2 * p], row[2 * p + 1]])
+                        .collect(),
+                    l_pairs: vec![[0.0; 2]; pairs.len()],
+                    pairs,
+                    s_tail: row[m..=i].to_vec(),
+                    l_tail: vec![0.0; i - m],
+                    inv: 1.0,
+                }
             })
             .collect();
         let mut common = Vec::new();
-        for t in 0..tail {
-            for u in 0..t {
+        for (t, row) in tail.iter().enumerate() {
+            for earlier in &tail[..t] {
                 common.push(
-                    touched[t]
+                    row.pairs
                         .iter()
-                        .copied()
-                        .filter(|p| touched[u].contains(p))
+                        .enumerate()
+                        .filter_map(|(x, p)| {
+                            earlier.pairs.iter().position(|q| q == p).map(|y| (x, y))
+                        })
                         .collect(),
                 );
             }
@@ -74,9 +99,7 @@ impl Bordered {
         Some(Bordered {
             pair_s,
             pair_l: vec![[0.0; 3]; pairs],
-            tail_s: s[m * r..].to_vec(),
-            tail_l: vec![0.0; tail * r],
-            touched,
+            tail,
             common,
         })
     }
@@ -94,16 +117,18 @@ impl Bordered {
         let r = e.len();
         let m = self.lead_rows();
         let tol = r as f64 * f64::EPSILON;
-        let b = &mut b[..r];
+        let (e_pairs, e_tail) = e.split_at(m);
+        let (b_pairs, b_tail) = b[..r].split_at_mut(m);
+        let (e_pairs, _) = e_pairs.as_chunks::<2>();
+        let (b_pairs, _) = b_pairs.as_chunks_mut::<2>();
         // leading pairs; the envelope's empty sums are the literal 0.0 (x - 0.0 is x)
-        for (p, ((s, l), (ep, bp))) in self
+        for (p, ((s, l), (&[ea, eb], bp))) in self
             .pair_s
             .iter()
             .zip(self.pair_l.iter_mut())
-            .zip(e[..m].chunks_exact(2).zip(b[..m].chunks_exact_mut(2)))
+            .zip(e_pairs.iter().zip(b_pairs.iter_mut()))
             .enumerate()
         {
-            let (ea, eb) = (ep[0], ep[1]);
             let pa = ea * s[0] * ea + 1.0;
             if !(pa > tol) {
                 return Err((2 * p, pa));
@@ -121,92 +146,76 @@ impl Bordered {
             *l = [inv_a, lba, inv_b];
         }
         // tail rows: their pairs, then the tail columns before them
-        for (t, (touched, s_i)) in self
-            .touched
-            .iter()
-            .zip(self.tail_s.chunks_exact(r))
-            .enumerate()
-        {
-            let i = m + t;
-            let ei = e[i];
-            let (done, rest) = self.tail_l.split_at_mut(t * r);
-            let row = &mut rest[..r];
+        for t in 0..self.tail.len() {
+            let (done, rest) = self.tail.split_at_mut(t);
+            let row = &mut rest[0];
+            let ei = e_tail[t];
             if ei == 0.0 {
                 // row and column i of E S E are zero: L_i = e_i^T, x_i = b_i (= 0 here)
-                for &p in touched {
-                    row[2 * p] = 0.0;
-                    row[2 * p + 1] = 0.0;
-                }
-                row[m..i].fill(0.0);
-                row[i] = 1.0;
+                row.l_pairs.fill([0.0; 2]);
+                row.l_tail.fill(0.0);
+                row.inv = 1.0;
                 continue;
             }
             let mut sq = 0.0;
             let mut bs = 0.0;
-            for &p in touched {
-                let (a, c) = (2 * p, 2 * p + 1);
+            for ((&p, s), l) in row
+                .pairs
+                .iter()
+                .zip(&row.s_pairs)
+                .zip(row.l_pairs.iter_mut())
+            {
                 let [inv_a, lba, inv_b] = self.pair_l[p];
-                let la = (ei * s_i[a] * e[a]) * inv_a;
-                row[a] = la;
+                let ([ea, ec], [ba, bc]) = (e_pairs[p], b_pairs[p]);
+                let la = (ei * s[0] * ea) * inv_a;
                 sq += la * la;
-                bs += la * b[a];
+                bs += la * ba;
                 let dot = 0.0 + la * lba;
-                let lc = (ei * s_i[c] * e[c] - dot) * inv_b;
-                row[c] = lc;
+                let lc = (ei * s[1] * ec - dot) * inv_b;
                 sq += lc * lc;
-                bs += lc * b[c];
+                bs += lc * bc;
+                *l = [la, lc];
             }
             let c0 = t * t.saturating_sub(1) / 2;
-            for ((u, lj), common) in done
-                .chunks_exact(r)
-                .enumerate()
-                .zip(&self.common[c0..c0 + t])
-            {
-                let j = m + u;
+            for (u, (earlier, common)) in done.iter().zip(&self.common[c0..c0 + t]).enumerate() {
                 let mut dot = 0.0;
-                for &p in common {
-                    dot += row[2 * p] * lj[2 * p];
-                    dot += row[2 * p + 1] * lj[2 * p + 1];
+                for &(x, y) in common {
+                    let (a, c) = (row.l_pairs[x], earlier.l_pairs[y]);
+                    dot += a[0] * c[0];
+                    dot += a[1] * c[1];
                 }
-                for k in m..j {
-                    dot += row[k] * lj[k];
+                for (a, c) in row.l_tail[..u].iter().zip(&earlier.l_tail) {
+                    dot += a * c;
                 }
-                let l = (ei * s_i[j] * e[j] - dot) * lj[j];
-                row[j] = l;
+                let l = (ei * row.s_tail[u] * e_tail[u] - dot) * earlier.inv;
+                row.l_tail[u] = l;
                 sq += l * l;
-                bs += l * b[j];
+                bs += l * b_tail[u];
             }
-            let pi = (ei * s_i[i] * ei + 1.0) - sq;
+            let pi = (ei * row.s_tail[t] * ei + 1.0) - sq;
             if !(pi > tol) {
-                return Err((i, pi));
+                return Err((m + t, pi));
             }
-            let inv = 1.0 / pi.sqrt();
-            row[i] = inv;
-            b[i] = (b[i] - bs) * inv;
+            row.inv = 1.0 / pi.sqrt();
+            b_tail[t] = (b_tail[t] - bs) * row.inv;
         }
         // L^T x = z: the tail rows from the last, then each pair (b before a)
-        for (t, (touched, row)) in self
-            .touched
-            .iter()
-            .zip(self.tail_l.chunks_exact(r))
-            .enumerate()
-            .rev()
-        {
-            let i = m + t;
-            let xi = b[i] * row[i];
-            b[i] = xi;
+        for (t, row) in self.tail.iter().enumerate().rev() {
+            let xi = b_tail[t] * row.inv;
+            b_tail[t] = xi;
             if xi == 0.0 {
                 continue;
             }
-            for &p in touched {
-                b[2 * p] -= row[2 * p] * xi;
-                b[2 * p + 1] -= row[2 * p + 1] * xi;
+            for (&p, l) in row.pairs.iter().zip(&row.l_pairs) {
+                let bp = &mut b_pairs[p];
+                bp[0] -= l[0] * xi;
+                bp[1] -= l[1] * xi;
             }
-            for k in m..i {
-                b[k] -= row[k] * xi;
+            for (bk, l) in b_tail[..t].iter_mut().zip(&row.l_tail) {
+                *bk -= l * xi;
             }
         }
-        for (l, bp) in self.pair_l.iter().zip(b[..m].chunks_exact_mut(2)) {
+        for (l, bp) in self.pair_l.iter().zip(b_pairs.iter_mut()) {
             let xb = bp[1] * l[2];
             bp[1] = xb;
             if xb != 0.0 {
