@@ -11,7 +11,6 @@ use faer::Mat;
 use super::band::{inner, inner_mut, padded, BandCholesky, SymBand};
 use super::clock::{clock_accessors, Clock};
 use super::params::{validate_dt, Coefficients};
-use super::spring_set::{axpy, dot, dot2};
 use super::stepper::lu_solve_in_place;
 use super::system::{check_len, validate_system};
 use super::{static_solution, NewmarkError, NewmarkParams, SpringSet, StepperSnapshot};
@@ -76,6 +75,8 @@ pub struct BandedStepper {
     z_passes: Vec<(usize, bool, usize, usize)>,
     /// the r x r system's factor when it is bordered block diagonal (bearing pairs, meshes)
     bordered: Option<Bordered>,
+    /// the springs in the elimination order (the gathers of the correction walk them in order)
+    springs_perm: SpringSet,
     /// instruction set the step is dispatched to (detected once, at construction)
     arch: pulp::Arch,
     /// Rayleigh split of C_b (see [`Self::use_rayleigh_split`]): (alpha, beta, diagonal rest)
@@ -171,6 +172,7 @@ impl BandedStepper {
             s: vec![0.0; r * r],
             z_passes: Vec::new(),
             bordered: None,
+            springs_perm: SpringSet::new(n, &[])?,
             arch: pulp::Arch::new(),
             rayleigh: None,
             g_m: vec![0.0; n],
@@ -323,6 +325,7 @@ impl BandedStepper {
         }
         self.bordered = Bordered::new(&sp, &first, r);
         self.z_passes = z_passes;
+        self.springs_perm = self.springs.permuted(&perm);
         self.l_a = l_a;
         self.zw = zw;
         self.pw = pw;
@@ -477,28 +480,9 @@ impl BandedStepper {
         {
             let q = inner(&self.q);
             let yi = inner_mut(&mut y);
-            // springs: -d_i u_i u_i^T q + c_i u_i u_i^T wc (a mesh with both: one gather)
-            for ((u, &di), &ci) in self
-                .springs
-                .vectors()
-                .iter()
-                .zip(d)
-                .zip(&self.spring_damping)
-            {
-                let mut coef = 0.0;
-                if di != 0.0 && ci != 0.0 {
-                    let (xq, xc) = dot2(u, q, &self.w_c);
-                    coef -= di * xq;
-                    coef += ci * xc;
-                } else if di != 0.0 {
-                    coef -= di * dot(u, q);
-                } else if ci != 0.0 {
-                    coef += ci * dot(u, &self.w_c);
-                }
-                if coef != 0.0 {
-                    axpy(u, coef, yi);
-                }
-            }
+            // springs: -d_i u_i u_i^T q + c_i u_i u_i^T wc
+            self.springs
+                .add_forces(d, &self.spring_damping, q, &self.w_c, yi);
             for (wj, gj) in self.w.chunks_exact(n.max(1)).zip(&self.g) {
                 let t: f64 = wj.iter().zip(&self.w_c).map(|(a, b)| a * b).sum();
                 for (r, x) in yi.iter_mut().zip(wj) {

@@ -11,6 +11,10 @@ use super::NewmarkError;
 pub struct SpringSet {
     n: usize,
     u: Vec<Box<[(usize, f64)]>>,
+    /// the single-DOF springs (spring, DOF, value) whose DOF no other spring touches (the
+    /// bearings), and the other springs: [`Self::add_forces`] takes the single ones apart
+    singles: Vec<(usize, usize, f64)>,
+    others: Vec<usize>,
 }
 
 impl SpringSet {
@@ -31,13 +35,36 @@ impl SpringSet {
                 }
             }
         }
-        Ok(SpringSet {
+        Ok(SpringSet::from_vectors(
             n,
-            u: springs
+            springs
                 .iter()
                 .map(|u| u.clone().into_boxed_slice())
                 .collect(),
-        })
+        ))
+    }
+
+    /// The set of the (checked) entry lists `u`, with its split into single-DOF springs and
+    /// the others.
+    fn from_vectors(n: usize, u: Vec<Box<[(usize, f64)]>>) -> Self {
+        let mut touched = vec![0usize; n];
+        for &(j, _) in u.iter().flat_map(|u| u.iter()) {
+            touched[j] += 1;
+        }
+        let single = |u: &[(usize, f64)]| match *u {
+            [(j, v)] if touched[j] == 1 => Some((j, v)),
+            _ => None,
+        };
+        let singles = (0..u.len())
+            .filter_map(|i| single(&u[i]).map(|(j, v)| (i, j, v)))
+            .collect();
+        let others = (0..u.len()).filter(|&i| single(&u[i]).is_none()).collect();
+        SpringSet {
+            n,
+            u,
+            singles,
+            others,
+        }
     }
 
     /// Number of springs r.
@@ -60,10 +87,40 @@ impl SpringSet {
         self.u[i].iter().copied()
     }
 
+    /// The springs in the order `perm` (spring k of the result is spring `perm[k]`).
+    pub(super) fn permuted(&self, perm: &[usize]) -> SpringSet {
+        SpringSet::from_vectors(self.n, perm.iter().map(|&j| self.u[j].clone()).collect())
+    }
+
     /// The springs' entry lists in order (for loops over all springs).
     #[inline(always)]
     pub(super) fn vectors(&self) -> &[Box<[(usize, f64)]>] {
         &self.u
+    }
+
+    /// y += sum_i (-d_i u_i^T q + c_i u_i^T wc) u_i: the spring and dashpot forces of the
+    /// step's right-hand side (d_i N/m, c_i N s/m; a zero coefficient skips its gather and
+    /// a zero force its scatter). The springs in order, except that the single-DOF ones whose
+    /// DOF no other spring touches come last, in a loop of their own: they add to distinct
+    /// entries of y, so every entry receives the same terms in the same order.
+    #[inline(always)]
+    pub(super) fn add_forces(&self, d: &[f64], c: &[f64], q: &[f64], wc: &[f64], y: &mut [f64]) {
+        for &i in &self.others {
+            force(&self.u[i], d[i], c[i], q, wc, y);
+        }
+        for &(i, j, v) in &self.singles {
+            let (di, ci) = (d[i], c[i]);
+            let mut coef = 0.0;
+            if di != 0.0 {
+                coef -= di * (v * q[j]);
+            }
+            if ci != 0.0 {
+                coef += ci * (v * wc[j]);
+            }
+            if coef != 0.0 {
+                y[j] += coef * v;
+            }
+        }
     }
 
     /// u_i^T x (x of length >= n).
@@ -76,6 +133,24 @@ impl SpringSet {
     #[inline(always)]
     pub fn axpy(&self, i: usize, alpha: f64, y: &mut [f64]) {
         axpy(&self.u[i], alpha, y)
+    }
+}
+
+/// y += (-d u^T q + c u^T wc) u for one spring (a mesh with both: one pass over its entries).
+#[inline(always)]
+fn force(u: &[(usize, f64)], di: f64, ci: f64, q: &[f64], wc: &[f64], y: &mut [f64]) {
+    let mut coef = 0.0;
+    if di != 0.0 && ci != 0.0 {
+        let (xq, xc) = dot2(u, q, wc);
+        coef -= di * xq;
+        coef += ci * xc;
+    } else if di != 0.0 {
+        coef -= di * dot(u, q);
+    } else if ci != 0.0 {
+        coef += ci * dot(u, wc);
+    }
+    if coef != 0.0 {
+        axpy(u, coef, y);
     }
 }
 

@@ -21,17 +21,23 @@ impl BandedStepper {
         let mut all = true;
         let mut nonneg = true;
         let yi = inner_mut(y);
-        let u = self.springs.vectors();
+        let u = self.springs_perm.vectors();
         // one pass for e_i, the flags and what the usual case (every e_i >= 0) needs:
         // e_i <- sqrt(e_i) and E^1/2 U^T y; a spring with e_i = 0 (a flank out of contact)
         // has x_i = 0 and no coupling. A negative e_i recomputes below.
-        for ((se, cv), &j) in self.e.iter_mut().zip(self.cv.iter_mut()).zip(&self.perm) {
+        for (((se, cv), &j), u) in self
+            .e
+            .iter_mut()
+            .zip(self.cv.iter_mut())
+            .zip(&self.perm)
+            .zip(u)
+        {
             let e = d[j] + a1 * self.spring_damping[j];
             any |= e != 0.0;
             all &= e != 0.0;
             nonneg &= e >= 0.0;
             *se = e.sqrt();
-            *cv = if e == 0.0 { 0.0 } else { *se * dot(&u[j], yi) };
+            *cv = if e == 0.0 { 0.0 } else { *se * dot(u, yi) };
         }
         if !any {
             return Ok(());
