@@ -20,7 +20,7 @@ mod damping;
 mod solve;
 
 use bordered::Bordered;
-use solve::solve_c;
+use solve::{solve_c, ZPass};
 
 /// Newmark integrator (Bathe Table 9.3, incremental form, same equations as
 /// [`super::NewmarkStepper`]) of
@@ -66,13 +66,10 @@ pub struct BandedStepper {
     /// A_b^{-1} W (n x p) and (1/(a1 G) + W^T A_b^{-1} W)^{-1} (p x p, row-major)
     zw: Vec<f64>,
     pw: Vec<f64>,
-    /// Z = A_c^{-1} U (n x r column-major), the nonzero row range of each column, S = U^T Z.
-    z: Vec<f64>,
-    z_range: Vec<(usize, usize)>,
+    /// Z = A_c^{-1} U by the passes of `y -= Z c` (each column over its nonzero rows; two
+    /// adjacent columns over the same rows in one pass), S = U^T Z.
+    z_passes: Vec<ZPass>,
     s: Vec<f64>,
-    /// the passes of `y -= Z c`: (first column, with the next one, row range); two adjacent
-    /// columns with the same row range are one pass
-    z_passes: Vec<(usize, bool, usize, usize)>,
     /// the r x r system's factor when it is bordered block diagonal (bearing pairs, meshes)
     bordered: Option<Bordered>,
     /// the springs in the elimination order (the gathers of the correction walk them in order)
@@ -167,10 +164,8 @@ impl BandedStepper {
             l_m,
             zw: vec![0.0; n * p],
             pw: vec![0.0; p * p],
-            z: vec![0.0; n * r],
-            z_range: vec![(0, 0); r],
-            s: vec![0.0; r * r],
             z_passes: Vec::new(),
+            s: vec![0.0; r * r],
             bordered: None,
             springs_perm: SpringSet::new(n, &[])?,
             arch: pulp::Arch::new(),
@@ -310,18 +305,19 @@ impl BandedStepper {
         let first: Vec<usize> = (0..r)
             .map(|i| (0..=i).find(|&j| sp[i * r + j] != 0.0).unwrap_or(i))
             .collect();
-        let mut zp = vec![0.0; n * r];
-        for (k, &j) in perm.iter().enumerate() {
-            zp[k * n..(k + 1) * n].copy_from_slice(&z[j * n..(j + 1) * n]);
-        }
-        let z_range: Vec<(usize, usize)> = perm.iter().map(|&j| z_range[j]).collect();
+        let z_col = |k: usize| &z[perm[k] * n..(perm[k] + 1) * n];
         let mut z_passes = Vec::with_capacity(r);
         let mut k = 0;
         while k < r {
-            let (lo, hi) = z_range[k];
-            let two = k + 1 < r && z_range[k + 1] == (lo, hi);
-            z_passes.push((k, two, lo, hi));
-            k += 1 + usize::from(two);
+            let (lo, hi) = z_range[perm[k]];
+            let two = k + 1 < r && z_range[perm[k + 1]] == (lo, hi);
+            let cols = if two {
+                vec![z_col(k), z_col(k + 1)]
+            } else {
+                vec![z_col(k)]
+            };
+            z_passes.push(ZPass::new(k, lo, hi, &cols));
+            k += cols.len();
         }
         self.bordered = Bordered::new(&sp, &first, r);
         self.z_passes = z_passes;
@@ -329,8 +325,6 @@ impl BandedStepper {
         self.l_a = l_a;
         self.zw = zw;
         self.pw = pw;
-        self.z = zp;
-        self.z_range = z_range;
         self.s = sp;
         self.perm = perm;
         self.first = first;

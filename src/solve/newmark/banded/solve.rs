@@ -12,7 +12,7 @@ impl BandedStepper {
     /// elimination order `perm` (S, Z and the work vectors are stored permuted).
     #[inline(always)]
     pub(super) fn woodbury(&mut self, d: &[f64], y: &mut [f64]) -> Result<(), (usize, f64)> {
-        let (n, r) = (self.n, self.springs.len());
+        let r = self.springs.len();
         if r == 0 {
             return Ok(());
         }
@@ -72,32 +72,12 @@ impl BandedStepper {
             }
             lu_solve_in_place(&mut self.h, &mut self.cv, r, scale)?;
         }
-        // dq = y - Z c, column by column in order; two adjacent columns over the same rows
-        // (a shaft's two bearings in one direction) in one pass: each row still subtracts
-        // column k before column k + 1, so the result is the same, with y read once
-        let (z, cv, e) = (&self.z, &self.cv, &self.e);
+        // dq = y - Z c, column by column in order
+        let (cv, e) = (&self.cv, &self.e);
         let c = |k: usize| if nonneg { cv[k] * e[k] } else { cv[k] };
-        for &(k, two, lo, hi) in &self.z_passes {
-            let (c0, c1) = (c(k), if two { c(k + 1) } else { 0.0 });
-            let z0 = &z[k * n + lo..k * n + hi];
-            if c0 != 0.0 && c1 != 0.0 {
-                let z1 = &z[(k + 1) * n + lo..(k + 1) * n + hi];
-                for ((y, a), b) in yi[lo..hi].iter_mut().zip(z0).zip(z1) {
-                    *y = (*y - c0 * a) - c1 * b;
-                }
-                continue;
-            }
-            if c0 != 0.0 {
-                for (y, a) in yi[lo..hi].iter_mut().zip(z0) {
-                    *y -= c0 * a;
-                }
-            }
-            if c1 != 0.0 {
-                let z1 = &z[(k + 1) * n + lo..(k + 1) * n + hi];
-                for (y, b) in yi[lo..hi].iter_mut().zip(z1) {
-                    *y -= c1 * b;
-                }
-            }
+        for pass in &self.z_passes {
+            let c1 = if pass.two { c(pass.k + 1) } else { 0.0 };
+            pass.apply(yi, c(pass.k), c1);
         }
         Ok(())
     }
@@ -208,4 +188,60 @@ pub(super) fn scaled_envelope_solve<const SKIP: bool>(
         }
     }
     Ok(())
+}
+
+/// One pass of `y -= Z c`: column k of Z, or columns k and k + 1 when they have the same
+/// nonzero rows (a shaft's two bearings in one direction), over those rows `lo..lo + len`.
+/// The columns' rows are copied out (column k, then column k + 1) so that the pass reads
+/// them without index arithmetic. Two columns in one pass: each row still subtracts column
+/// k before column k + 1, so the result is the same, with y read and written once.
+#[derive(Debug, Clone)]
+pub(super) struct ZPass {
+    k: usize,
+    two: bool,
+    lo: usize,
+    z: Vec<f64>,
+}
+
+impl ZPass {
+    /// The pass of columns `cols` (one or two, each of length n) from column k, rows lo..hi.
+    pub(super) fn new(k: usize, lo: usize, hi: usize, cols: &[&[f64]]) -> Self {
+        ZPass {
+            k,
+            two: cols.len() == 2,
+            lo,
+            z: cols
+                .iter()
+                .flat_map(|c| c[lo..hi].iter().copied())
+                .collect(),
+        }
+    }
+
+    /// y -= c0 z_k (+ c1 z_k+1); a column with c = 0 (a flank out of contact) is skipped.
+    #[inline(always)]
+    fn apply(&self, y: &mut [f64], c0: f64, c1: f64) {
+        let len = if self.two {
+            self.z.len() / 2
+        } else {
+            self.z.len()
+        };
+        let y = &mut y[self.lo..self.lo + len];
+        let (z0, z1) = self.z.split_at(len);
+        if c0 != 0.0 && c1 != 0.0 {
+            for ((y, a), b) in y.iter_mut().zip(z0).zip(z1) {
+                *y = (*y - c0 * a) - c1 * b;
+            }
+            return;
+        }
+        if c0 != 0.0 {
+            for (y, a) in y.iter_mut().zip(z0) {
+                *y -= c0 * a;
+            }
+        }
+        if c1 != 0.0 {
+            for (y, b) in y.iter_mut().zip(z1) {
+                *y -= c1 * b;
+            }
+        }
+    }
 }
