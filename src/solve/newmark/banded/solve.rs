@@ -17,8 +17,7 @@ impl BandedStepper {
             return Ok(());
         }
         let a1 = self.coef.a1;
-        let mut any = false;
-        let mut all = true;
+        let mut zeros = 0;
         let mut nonneg = true;
         let yi = inner_mut(y);
         let u = self.springs_perm.vectors();
@@ -33,12 +32,14 @@ impl BandedStepper {
             .zip(u)
         {
             let e = d[j] + a1 * self.spring_damping[j];
-            any |= e != 0.0;
-            all &= e != 0.0;
+            let zero = e == 0.0;
+            zeros += usize::from(zero);
             nonneg &= e >= 0.0;
             *se = e.sqrt();
-            *cv = if e == 0.0 { 0.0 } else { *se * dot(u, yi) };
+            *cv = if zero { 0.0 } else { *se * dot(u, yi) };
         }
+        // some e_i nonzero, every e_i nonzero
+        let (any, all) = (zeros < r, zeros == 0);
         if !any {
             return Ok(());
         }
