@@ -119,16 +119,20 @@ impl Bordered {
         let tol = r as f64 * f64::EPSILON;
         let (e_pairs, e_tail) = e.split_at(m);
         let (b_pairs, b_tail) = b[..r].split_at_mut(m);
-        let (e_pairs, _) = e_pairs.as_chunks::<2>();
-        let (b_pairs, _) = b_pairs.as_chunks_mut::<2>();
+        // pair p is entries 2p, 2p + 1 of e_pairs and b_pairs (one range check per pair)
+        let pair = |x: &[f64], p: usize| -> [f64; 2] {
+            let x = &x[2 * p..2 * p + 2];
+            [x[0], x[1]]
+        };
         // leading pairs; the envelope's empty sums are the literal 0.0 (x - 0.0 is x)
-        for (p, ((s, l), (&[ea, eb], bp))) in self
+        for (p, ((s, l), (ep, bp))) in self
             .pair_s
             .iter()
             .zip(self.pair_l.iter_mut())
-            .zip(e_pairs.iter().zip(b_pairs.iter_mut()))
+            .zip(e_pairs.chunks_exact(2).zip(b_pairs.chunks_exact_mut(2)))
             .enumerate()
         {
+            let (ea, eb) = (ep[0], ep[1]);
             let pa = ea * s[0] * ea + 1.0;
             if !(pa > tol) {
                 return Err((2 * p, pa));
@@ -166,7 +170,7 @@ impl Bordered {
                 .zip(row.l_pairs.iter_mut())
             {
                 let [inv_a, lba, inv_b] = self.pair_l[p];
-                let ([ea, ec], [ba, bc]) = (e_pairs[p], b_pairs[p]);
+                let ([ea, ec], [ba, bc]) = (pair(e_pairs, p), pair(b_pairs, p));
                 let la = (ei * s[0] * ea) * inv_a;
                 sq += la * la;
                 bs += la * ba;
@@ -207,7 +211,7 @@ impl Bordered {
                 continue;
             }
             for (&p, l) in row.pairs.iter().zip(&row.l_pairs) {
-                let bp = &mut b_pairs[p];
+                let bp = &mut b_pairs[2 * p..2 * p + 2];
                 bp[0] -= l[0] * xi;
                 bp[1] -= l[1] * xi;
             }
@@ -215,7 +219,7 @@ impl Bordered {
                 *bk -= l * xi;
             }
         }
-        for (l, bp) in self.pair_l.iter().zip(b_pairs.iter_mut()) {
+        for (l, bp) in self.pair_l.iter().zip(b_pairs.chunks_exact_mut(2)) {
             let xb = bp[1] * l[2];
             bp[1] = xb;
             if xb != 0.0 {
