@@ -15,8 +15,9 @@
 pub(super) struct Bordered {
     /// per leading pair (rows a = 2p, b = 2p + 1): S_aa, S_ba, S_bb
     pair_s: Vec<[f64; 3]>,
-    /// per leading pair: 1/L_aa, L_ba, 1/L_bb of the current factor
-    pair_l: Vec<[f64; 3]>,
+    /// per leading pair: 1/L_aa, L_ba, 1/L_bb of the current factor, and e_a, e_b and the
+    /// forward-substituted b_a, b_b that the tail rows read (in one place, one bounds check)
+    pair_l: Vec<[f64; 7]>,
     /// the tail rows (rows 2 x pairs.. r)
     tail: Vec<TailRow>,
     /// per tail row t and earlier tail row u (at t (t - 1) / 2 + u): the pairs both couple
@@ -98,7 +99,7 @@ impl Bordered {
         }
         Some(Bordered {
             pair_s,
-            pair_l: vec![[0.0; 3]; pairs],
+            pair_l: vec![[0.0; 7]; pairs],
             tail,
             common,
         })
@@ -119,11 +120,6 @@ impl Bordered {
         let tol = r as f64 * f64::EPSILON;
         let (e_pairs, e_tail) = e.split_at(m);
         let (b_pairs, b_tail) = b[..r].split_at_mut(m);
-        // pair p is entries 2p, 2p + 1 of e_pairs and b_pairs (one range check per pair)
-        let pair = |x: &[f64], p: usize| -> [f64; 2] {
-            let x = &x[2 * p..2 * p + 2];
-            [x[0], x[1]]
-        };
         // leading pairs; the envelope's empty sums are the literal 0.0 (x - 0.0 is x)
         for (p, ((s, l), (ep, bp))) in self
             .pair_s
@@ -147,7 +143,7 @@ impl Bordered {
             }
             let inv_b = 1.0 / pb.sqrt();
             bp[1] = (bp[1] - bs) * inv_b;
-            *l = [inv_a, lba, inv_b];
+            *l = [inv_a, lba, inv_b, ea, eb, bp[0], bp[1]];
         }
         // tail rows: their pairs, then the tail columns before them
         for t in 0..self.tail.len() {
@@ -169,8 +165,7 @@ impl Bordered {
                 .zip(&row.s_pairs)
                 .zip(row.l_pairs.iter_mut())
             {
-                let [inv_a, lba, inv_b] = self.pair_l[p];
-                let ([ea, ec], [ba, bc]) = (pair(e_pairs, p), pair(b_pairs, p));
+                let [inv_a, lba, inv_b, ea, ec, ba, bc] = self.pair_l[p];
                 let la = (ei * s[0] * ea) * inv_a;
                 sq += la * la;
                 bs += la * ba;
