@@ -11,7 +11,6 @@ use faer::Mat;
 use super::band::{inner, inner_mut, padded, BandCholesky, SymBand};
 use super::clock::{clock_accessors, Clock};
 use super::params::{validate_dt, Coefficients};
-use super::spring_set::{axpy, dot, dot2};
 use super::stepper::lu_solve_in_place;
 use super::system::{check_len, validate_system};
 use super::{static_solution, NewmarkError, NewmarkParams, SpringSet, StepperSnapshot};
@@ -21,7 +20,7 @@ mod damping;
 mod solve;
 
 use bordered::Bordered;
-use solve::solve_c;
+use solve::{solve_c, ZPass};
 
 /// Newmark integrator (Bathe Table 9.3, incremental form, same equations as
 /// [`super::NewmarkStepper`]) of
@@ -71,15 +70,14 @@ pub struct BandedStepper {
     /// A_b^{-1} W (n x p) and (1/(a1 G) + W^T A_b^{-1} W)^{-1} (p x p, row-major)
     zw: Vec<f64>,
     pw: Vec<f64>,
-    /// Z = A_c^{-1} U (n x r column-major), the nonzero row range of each column, S = U^T Z.
-    z: Vec<f64>,
-    z_range: Vec<(usize, usize)>,
+    /// Z = A_c^{-1} U by the passes of `y -= Z c` (each column over its nonzero rows; two
+    /// adjacent columns over the same rows in one pass), S = U^T Z.
+    z_passes: Vec<ZPass>,
     s: Vec<f64>,
-    /// the passes of `y -= Z c`: (first column, with the next one, row range); two adjacent
-    /// columns with the same row range are one pass
-    z_passes: Vec<(usize, bool, usize, usize)>,
     /// the r x r system's factor when it is bordered block diagonal (bearing pairs, meshes)
     bordered: Option<Bordered>,
+    /// the springs in the elimination order (the gathers of the correction walk them in order)
+    springs_perm: SpringSet,
     /// instruction set the step is dispatched to (detected once, at construction)
     arch: pulp::Arch,
     /// Rayleigh split of C_b (see [`Self::use_rayleigh_split`]): (alpha, beta, diagonal rest)
@@ -177,11 +175,10 @@ impl BandedStepper {
             l_m,
             zw: vec![0.0; n * p],
             pw: vec![0.0; p * p],
-            z: vec![0.0; n * r],
-            z_range: vec![(0, 0); r],
-            s: vec![0.0; r * r],
             z_passes: Vec::new(),
+            s: vec![0.0; r * r],
             bordered: None,
+            springs_perm: SpringSet::new(n, &[])?,
             arch: pulp::Arch::new(),
             rayleigh: None,
             g_m: vec![0.0; n],
@@ -319,26 +316,26 @@ impl BandedStepper {
         let first: Vec<usize> = (0..r)
             .map(|i| (0..=i).find(|&j| sp[i * r + j] != 0.0).unwrap_or(i))
             .collect();
-        let mut zp = vec![0.0; n * r];
-        for (k, &j) in perm.iter().enumerate() {
-            zp[k * n..(k + 1) * n].copy_from_slice(&z[j * n..(j + 1) * n]);
-        }
-        let z_range: Vec<(usize, usize)> = perm.iter().map(|&j| z_range[j]).collect();
+        let z_col = |k: usize| &z[perm[k] * n..(perm[k] + 1) * n];
         let mut z_passes = Vec::with_capacity(r);
         let mut k = 0;
         while k < r {
-            let (lo, hi) = z_range[k];
-            let two = k + 1 < r && z_range[k + 1] == (lo, hi);
-            z_passes.push((k, two, lo, hi));
-            k += 1 + usize::from(two);
+            let (lo, hi) = z_range[perm[k]];
+            let two = k + 1 < r && z_range[perm[k + 1]] == (lo, hi);
+            let cols = if two {
+                vec![z_col(k), z_col(k + 1)]
+            } else {
+                vec![z_col(k)]
+            };
+            z_passes.push(ZPass::new(k, lo, hi, &cols));
+            k += cols.len();
         }
         self.bordered = Bordered::new(&sp, &first, r);
         self.z_passes = z_passes;
+        self.springs_perm = self.springs.permuted(&perm);
         self.l_a = l_a;
         self.zw = zw;
         self.pw = pw;
-        self.z = zp;
-        self.z_range = z_range;
         self.s = sp;
         self.perm = perm;
         self.first = first;
@@ -488,28 +485,9 @@ impl BandedStepper {
         {
             let q = inner(&self.q);
             let yi = inner_mut(&mut y);
-            // springs: -d_i u_i u_i^T q + c_i u_i u_i^T wc (a mesh with both: one gather)
-            for ((u, &di), &ci) in self
-                .springs
-                .vectors()
-                .iter()
-                .zip(d)
-                .zip(&self.spring_damping)
-            {
-                let mut coef = 0.0;
-                if di != 0.0 && ci != 0.0 {
-                    let (xq, xc) = dot2(u, q, &self.w_c);
-                    coef -= di * xq;
-                    coef += ci * xc;
-                } else if di != 0.0 {
-                    coef -= di * dot(u, q);
-                } else if ci != 0.0 {
-                    coef += ci * dot(u, &self.w_c);
-                }
-                if coef != 0.0 {
-                    axpy(u, coef, yi);
-                }
-            }
+            // springs: -d_i u_i u_i^T q + c_i u_i u_i^T wc
+            self.springs
+                .add_forces(d, &self.spring_damping, q, &self.w_c, yi);
             for (wj, gj) in self.w.chunks_exact(n.max(1)).zip(&self.g) {
                 let t: f64 = wj.iter().zip(&self.w_c).map(|(a, b)| a * b).sum();
                 for (r, x) in yi.iter_mut().zip(wj) {
