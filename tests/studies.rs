@@ -33,17 +33,19 @@ fn attribution_table() {
         (60.0 * 2645.0 / (2.0 * 36.0), (1, 2, 3)), // 2 f_m1 = f_3
         (60.0 * 130.0 / (4.0 * 11.6), (2, 4, 1)),  // 4 f_m2 = f_1
     ];
+    let names = ["stage1".to_string(), "stage2".to_string()];
     for (rpm, (s, k, m)) in cases {
-        let a = attribute(rpm, cyc, &modes, 0.02);
+        let a = attribute(rpm, cyc, &names, &modes, 0.02);
         let b = a
             .first()
             .unwrap_or_else(|| panic!("nothing attributed at {rpm} rpm"));
         assert_eq!((b.stage, b.k, b.mode), (s, k, m), "at {rpm} rpm: {a:?}");
+        assert_eq!(b.line, format!("f_m{s}"));
         assert!(b.mismatch.abs() < 1e-12);
         assert!((b.coincidence_rpm - rpm).abs() < 1e-9);
     }
     // far from every coincidence: nothing within 2%
-    assert!(attribute(60.0 * 986.0 / 11.6 * 1.1, cyc, &modes[1..2], 0.02).is_empty());
+    assert!(attribute(60.0 * 986.0 / 11.6 * 1.1, cyc, &names, &modes[1..2], 0.02).is_empty());
 }
 
 #[test]
@@ -109,6 +111,84 @@ fn sweep_finds_peak_where_harmonic_meets_mode() {
     );
     // the resonance is a real amplification: well above the sweep's end values
     assert!(top.peak.value > 3.0 * cv.values[0].max(*cv.values.last().unwrap()));
+}
+
+/// A sweep of the three-stage reducer (any train): the result carries the three mesh orders
+/// and their Campbell lines by name, and its peak sits where `modes` puts a natural frequency
+/// on a mesh-order line, within the sweep's step. Constructed case: constant mesh stiffness,
+/// the linear contact, a transmission error on the middle mesh only, so that mode 2 (1190 Hz,
+/// torsional, 8 % of its strain energy in that mesh) is met by f_m(stage2) = 7.2 n / 60 alone.
+/// Short windows: nine speeds of 0.04 s each.
+#[test]
+fn three_stage_sweep_names_every_mesh_order_and_finds_the_predicted_peak() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("systems/three_stage.toml");
+    let mut sets = Vec::new();
+    for m in ["stage1", "stage2", "stage3"] {
+        sets.push(format!("meshes.{m}.model=\"constant\""));
+        sets.push(format!("meshes.{m}.contact=\"linear\""));
+        let te = if m == "stage2" { "2e-6" } else { "0.0" };
+        sets.push(format!("meshes.{m}.te_amplitudes_m=[{te}]"));
+    }
+    let c = Config::load(&path).unwrap().with_overrides(&sets).unwrap();
+    let gb = Gearbox::new(&c).unwrap();
+    let cycles = gb.mesh_cycles_per_input_rev();
+    assert!((cycles[1] - 18.0 * 20.0 / 50.0).abs() < 1e-12);
+    let modes = gb.modes().unwrap();
+    let f2 = modes.modes[1].frequency_hz;
+    let n_pred = 60.0 * f2 / cycles[1];
+    let step = (0.015 * n_pred).round();
+    let o = SweepOptions {
+        from_rpm: (n_pred - 4.0 * step).round(),
+        to_rpm: (n_pred + 4.0 * step).round(),
+        step_rpm: step,
+        transient_decay_times: 0.25,
+        transient_cycles: 5.0,
+        record_cycles: 8.0,
+        steps_per_period: 10.0,
+        ..Default::default()
+    };
+    let r = sweep::sweep(&c, &o, None).unwrap();
+    assert_eq!(r.rpm.len(), 9);
+    let v = serde_json::to_value(&r).unwrap();
+    let names: Vec<&str> = v["mesh_orders"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|o| o["mesh"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["stage1", "stage2", "stage3"]);
+    for (o, c) in v["mesh_orders"].as_array().unwrap().iter().zip(&cycles) {
+        assert_eq!(o["cycles_per_input_rev"].as_f64().unwrap(), *c);
+    }
+    let lines = v["campbell_lines"].as_array().unwrap();
+    assert_eq!(lines.len(), 3 * sweep::K_MAX);
+    let third = lines
+        .iter()
+        .find(|l| l["mesh"] == "stage3" && l["harmonic"] == 3)
+        .unwrap();
+    let f = third["frequency_hz"][0].as_f64().unwrap();
+    assert!((f - 3.0 * cycles[2] * r.rpm[0] / 60.0).abs() < 1e-9, "{f}");
+    let cv = r.curve("stage 2 dynamic RMS").unwrap();
+    let top = cv
+        .peaks
+        .iter()
+        .max_by(|a, b| a.peak.value.total_cmp(&b.peak.value))
+        .expect("a peak");
+    assert!(
+        (top.peak.rpm - n_pred).abs() <= step,
+        "peak at {} rpm, mode 2 ({f2} Hz) on f_m(stage2) at {n_pred} rpm, step {step}",
+        top.peak.rpm
+    );
+    let best = &top.coincidences[0];
+    assert_eq!(
+        (best.mesh.as_str(), best.k, best.mode),
+        ("stage2", 1, 2),
+        "{:?}",
+        top.coincidences
+    );
+    assert!(top.peak.value > 2.0 * cv.values[0].max(*cv.values.last().unwrap()));
+    let t = sweep::table(&r);
+    assert!(t.contains("stage3 f_m3 = 2.4000"), "{t}");
 }
 
 #[test]

@@ -315,6 +315,164 @@ fn idler_bearings_carry_the_vector_sum_of_its_mesh_forces() {
     assert!(rel(g.train.overall_ratio, 40.0 / 25.0) < 1e-12);
 }
 
+fn involute(a: f64) -> f64 {
+    a.tan() - a
+}
+
+/// Idler train: the phase of mesh "out" relative to mesh "in" is what the idler's teeth fix.
+/// Hand computation for systems/idler.toml (z = 25 / 31 / 40, m = 2 mm, 20 deg, no shift):
+/// the rule a = 180 - psi_c + s alpha gives a_in = 180 - 30 + 20 = 170 deg (the driver turns
+/// +1) and a_out = 180 + 40 - 20 = 200 deg (the idler drives, turning -1); the idler's tangent
+/// points are at the polar angles -a_in = -170 deg (it is driven) and 180 - a_out = -20 deg (it
+/// drives), in its own sense (-1) tau = 170 and 20 deg. theta_b = pi / 62 + inv 20 deg; the
+/// idler's tip reaches sqrt(33^2 - (31 cos 20)^2) mm beyond A... along "in"; the driven gear's
+/// start of contact on "out" is g_A = 71 sin 20 - sqrt(42^2 - (40 cos 20)^2) mm. The phase is
+/// 31 (2 theta_b + 150 deg) / 2 pi - g_A,out / p_b - (L - g_A)_in / p_b = 13.5637 - 0.9390
+/// - 2.6262 = 9.9986, i.e. -0.0014 cycles (0.9986). A second way: the idler's flanks pass the
+/// pitch points 0.0278 idler pitches apart (trailing flank at the "in" pitch point, polar
+/// angle 210 deg, with the tooth centred 2.903 deg ahead; leading flank at the "out" pitch
+/// point, -40 deg, with the centre 2.903 deg behind), and the pitch points sit at
+/// s = 0.8304 ("in") and 0.8568 ("out"): 0.8568 - 0.8304 - 0.0278 = -0.0014.
+#[test]
+fn idler_mesh_phase_is_the_hand_computed_one() {
+    let g = gearbox_of("idler.toml", &[]);
+    let m = 2e-3;
+    let al = 20f64.to_radians();
+    let pb = std::f64::consts::PI * m * al.cos();
+    let theta_b = std::f64::consts::PI / 62.0 + involute(al);
+    let beyond_in = ((33e-3f64).powi(2) - (31e-3 * al.cos()).powi(2)).sqrt();
+    let ga_out = 71e-3 * al.sin() - ((42e-3f64).powi(2) - (40e-3 * al.cos()).powi(2)).sqrt();
+    let hand = 31.0 * (2.0 * theta_b + 150f64.to_radians()) / std::f64::consts::TAU
+        - ga_out / pb
+        - beyond_in / pb;
+    assert!((hand - 9.9986).abs() < 1e-4, "{hand}");
+    let ph: Vec<f64> = g
+        .train
+        .meshes
+        .iter()
+        .map(|m| m.settings.phase_cycles)
+        .collect();
+    assert_eq!(ph[0], 0.0, "the first mesh keeps its configured phase");
+    assert!(
+        (ph[1] - hand.rem_euclid(1.0)).abs() < 1e-12,
+        "{ph:?} against {hand}"
+    );
+    // the pitch-point route
+    let pp = |k: usize| built_pitch_point(&g, k);
+    let second = pp(1) - pp(0) - 0.0278;
+    assert!(
+        ((ph[1] - second + 0.5).rem_euclid(1.0) - 0.5).abs() < 2e-4,
+        "{second}"
+    );
+    // a phase written for the mesh whose phase the idler fixes is refused, naming the key
+    let e = load("idler.toml")
+        .with_overrides(&["meshes.out.phase_cycles=0.3"])
+        .and_then(|c| Gearbox::new(&c))
+        .err()
+        .expect("refused")
+        .to_string();
+    assert!(
+        e.contains("meshes.out.phase_cycles") && e.contains("idler_gear"),
+        "{e}"
+    );
+}
+
+/// Roll position of the pitch point of mesh `k` (base pitches from A).
+fn built_pitch_point(g: &Gearbox, k: usize) -> f64 {
+    g.train.meshes[k].geometry.pitch_point_position()
+}
+
+/// The stiffness jumps of both idler meshes fall where the idler's own teeth enter and leave
+/// contact: each flank's crossing of the start (A, the driven gear's tip circle) and end (B,
+/// the driving gear's tip circle) of the active line of action, found by plane geometry from
+/// the shaft positions and the involute of the idler's teeth, against the jumps of the model's
+/// stiffness over the mesh positions s = z theta / (2 pi) + phase. Checked for the file and
+/// with the output shaft turned to -46 deg, where the phase of mesh "out" is 0.48 cycles.
+#[test]
+fn idler_stiffness_jumps_follow_the_idler_teeth() {
+    use std::f64::consts::{PI, TAU};
+    for sets in [&[][..], &["shafts.output.angle_deg=-46"][..]] {
+        let g = gearbox_of("idler.toml", sets);
+        let built = g.config.items().build(&g.config, None).unwrap();
+        let idler = 1; // the idler gear (index in the system's gears), on the idler shaft
+        let gi = &g.system.gears[idler];
+        let s_g = g.train.shafts[gi.at.shaft].sense;
+        let c_g = built.positions_m[gi.at.shaft];
+        let z = 31.0;
+        let rb = gi.base_radius_m;
+        let theta_b = PI / (2.0 * z) + involute(20f64.to_radians());
+        let circ = |x: f64| (x + 0.5).rem_euclid(1.0) - 0.5;
+        // events (idler pitches at c0 = 0): [entry at A, exit at B] per mesh
+        let mut geo = Vec::new();
+        let mut model = Vec::new();
+        for k in 0..2 {
+            let ms = &g.system.meshes[k];
+            let (p, q) = (&g.system.gears[ms.pinion], &g.system.gears[ms.gear]);
+            let (cp, cq) = (built.positions_m[p.at.shaft], built.positions_m[q.at.shaft]);
+            let geom = &g.train.meshes[k].geometry;
+            let a = ms.direction_rad;
+            let tp = [
+                cp[0] - p.base_radius_m * a.cos(),
+                cp[1] + p.base_radius_m * a.sin(),
+            ];
+            let tq = [
+                cq[0] + q.base_radius_m * a.cos(),
+                cq[1] - q.base_radius_m * a.sin(),
+            ];
+            let len = (tq[0] - tp[0]).hypot(tq[1] - tp[1]);
+            let u = [(tq[0] - tp[0]) / len, (tq[1] - tp[1]) / len];
+            // the point of the line at distance l from T_p where it cuts the circle (c, r)
+            let cut = |c: [f64; 2], r: f64| {
+                let w = [tp[0] - c[0], tp[1] - c[1]];
+                let b = w[0] * u[0] + w[1] * u[1];
+                let d = (b * b - (w[0] * w[0] + w[1] * w[1] - r * r)).sqrt();
+                let l = [-b - d, -b + d]
+                    .into_iter()
+                    .find(|l| *l >= 0.0 && *l <= len)
+                    .unwrap();
+                [tp[0] + l * u[0], tp[1] + l * u[1]]
+            };
+            use gearbox::excitation::Member;
+            let pa = cut(cq, geom.tip_radius(Member::Gear));
+            let pb = cut(cp, geom.tip_radius(Member::Pinion));
+            let driving = ms.pinion == idler;
+            let event = |pt: [f64; 2]| {
+                let (dy, dz) = (pt[0] - c_g[0], pt[1] - c_g[1]);
+                let r = dy.hypot(dz);
+                let phi = s_g * dz.atan2(dy);
+                let inv = involute((rb / r).acos());
+                let theta = if driving {
+                    phi - theta_b + inv
+                } else {
+                    phi + theta_b - inv
+                };
+                (theta * z / TAU).rem_euclid(1.0)
+            };
+            geo.push([event(pa), event(pb)]);
+            let (j, n) = g.train.meshes[k].stiffness.jumps();
+            assert_eq!(n, 2);
+            let eps = geom.contact_ratio();
+            assert!(circ(j[0]).abs() < 1e-12 && circ(j[1] - (eps - 1.0)).abs() < 1e-12);
+            let ph = g.train.meshes[k].settings.phase_cycles;
+            model.push([(0.0 - ph).rem_euclid(1.0), (eps - 1.0 - ph).rem_euclid(1.0)]);
+        }
+        let delta = geo[0][0] - model[0][0];
+        for k in 0..2 {
+            for e in 0..2 {
+                let miss = circ(geo[k][e] - model[k][e] - delta);
+                assert!(
+                    miss.abs() < 1e-9,
+                    "{sets:?}: mesh {k} event {e}: {miss} pitches"
+                );
+            }
+        }
+        if !sets.is_empty() {
+            let d = g.train.meshes[1].settings.phase_cycles;
+            assert!(circ(d).abs() > 0.4, "{d}");
+        }
+    }
+}
+
 /// Power split: the input torque divides between the two branches (their mesh torques add
 /// up to it), neither branch idles, and a stiffer branch takes the larger share.
 #[test]

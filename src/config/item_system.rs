@@ -96,6 +96,57 @@ fn unique<'a>(kind: &str, names: impl Iterator<Item = (&'a str, &'a str)>) -> Re
 }
 
 impl Items {
+    /// The phase of every mesh that shares a gear with an earlier mesh of the file: the
+    /// earlier mesh's phase plus what the shared gear's teeth fix
+    /// ([`super::mesh_phase`]). A phase written for such a mesh is refused (its key, the
+    /// shared gear and the mesh to set instead).
+    fn shared_gear_phases(
+        &self,
+        mesh_gears: &[(usize, usize)],
+        gear_shaft: &[usize],
+        ratio: &[(f64, f64, f64, f64, f64)],
+        geometry: &[SpurPairGeometry],
+        meshes: &[MeshSpec],
+        settings: &mut [super::StageConfig],
+    ) -> Result<()> {
+        use super::mesh_phase::{shared_gear_phase_cycles, GearInMesh};
+        let place = |k: usize, g: usize| GearInMesh {
+            geometry: &geometry[k],
+            member: if mesh_gears[k].0 == g {
+                Member::Pinion
+            } else {
+                Member::Gear
+            },
+            direction_rad: meshes[k].direction_rad,
+            sense: ratio[gear_shaft[g]].1,
+        };
+        for k in 0..mesh_gears.len() {
+            let (p, q) = mesh_gears[k];
+            let earlier = (0..k).find_map(|j| {
+                let (a, b) = mesh_gears[j];
+                [p, q]
+                    .into_iter()
+                    .find(|g| *g == a || *g == b)
+                    .map(|g| (j, g))
+            });
+            let Some((j, g)) = earlier else { continue };
+            let m = &self.meshes[k];
+            if m.settings.phase_cycles != 0.0 {
+                return Err(Error::invalid(
+                    format!("{}.phase_cycles", m.key),
+                    m.settings.phase_cycles,
+                    format!(
+                        "mesh {:?} shares gear {:?} with mesh {:?}: its phase follows from the teeth of that gear and the shafts' positions (set the phase of {:?} instead, or leave this key out)",
+                        m.name, self.gears[g].name, self.meshes[j].name, self.meshes[j].name
+                    ),
+                ));
+            }
+            let d = shared_gear_phase_cycles(&place(j, g), &place(k, g));
+            settings[k].phase_cycles = (settings[j].phase_cycles + d).rem_euclid(1.0);
+        }
+        Ok(())
+    }
+
     fn shaft_index(&self, key: &str, name: &str) -> Result<usize> {
         self.shafts
             .iter()
@@ -846,6 +897,14 @@ impl Items {
             }
             settings.push(st);
         }
+        self.shared_gear_phases(
+            &mesh_gears,
+            &gear_shaft,
+            &ratio,
+            &geometry,
+            &meshes,
+            &mut settings,
+        )?;
 
         // bearings
         let mut bearings = Vec::new();

@@ -13,6 +13,7 @@ pub mod item_docs;
 pub mod item_system;
 pub mod items;
 pub mod ltca;
+pub mod mesh_phase;
 pub mod names;
 pub mod overrides;
 pub mod validate;

@@ -157,6 +157,9 @@ impl Signal {
 /// One line describing the configuration a result used (element, boundary, mesh model,
 /// stiffness factor, phase angle, damping, bearing fluctuation, load).
 pub fn config_summary(c: &Config) -> String {
+    if c.has_items() {
+        return items_summary(c);
+    }
     format!(
         "{} element, torsion: {}, mesh stiffness {} / {}, k_mean {:.3e}/{:.3e} N/m ratio {}/{}, TE {:?}/{:?} m, shaft factor {}{}, phase angle {} deg, bearing k_bs {:.3e} k_a {:.3e} N/m, Rayleigh zeta {} at {} Hz / {} at {} Hz, output torque {} N m, dt {} s",
         c.shaft.formulation.name(),
@@ -188,6 +191,63 @@ pub fn config_summary(c: &Config) -> String {
                 r.simulation.time_step_s.to_string()
             }
         }
+    )
+}
+
+/// The time step of `c` as a result states it: the configured one, or the automatic one
+/// at the configured speed (s).
+fn time_step_words(c: &Config) -> String {
+    let mut r = c.clone();
+    r.resolve_time_step(c.load.input_speed_rpm);
+    if c.simulation.time_step_s == 0.0 {
+        format!("{} (automatic)", r.simulation.time_step_s)
+    } else {
+        r.simulation.time_step_s.to_string()
+    }
+}
+
+/// [`config_summary`] of a system file: per mesh by name its model, mean stiffness and
+/// transmission error, the bearings with a ball-pass fluctuation, the shaft options, the
+/// damping, the load and the step.
+fn items_summary(c: &Config) -> String {
+    let meshes: Vec<String> = c
+        .meshes
+        .iter()
+        .map(|m| {
+            let st = &m.settings;
+            format!(
+                "{} {} k_mean {:.3e} N/m TE {:?} m",
+                m.name,
+                crate::words::choice(&st.model),
+                st.stiffness_n_per_m,
+                st.te_amplitudes_m
+            )
+        })
+        .collect();
+    let fluctuating: Vec<&str> = c
+        .bearings
+        .iter()
+        .filter(|b| {
+            b.ball_pass
+                .as_ref()
+                .is_some_and(|p| p.fluctuation_n_per_m > 0.0)
+        })
+        .map(|b| b.name.as_str())
+        .collect();
+    format!(
+        "{} element, torsion: {}, meshes: {}; bearing ball-pass fluctuation: {}; shaft factor {}{}, Rayleigh zeta {} at {} Hz / {} at {} Hz, output torque {} N m, dt {} s",
+        c.shaft.formulation.name(),
+        crate::words::choice(&c.boundary.torsion),
+        meshes.join(", "),
+        if fluctuating.is_empty() { "none".to_string() } else { fluctuating.join(", ") },
+        c.shaft.stiffness_factor,
+        if c.shaft.rigid { format!(" x rigid {}", c.shaft.rigid_factor) } else { String::new() },
+        c.damping.zeta1,
+        c.damping.f1_hz,
+        c.damping.zeta2,
+        c.damping.f2_hz,
+        c.load.output_torque_n_m,
+        time_step_words(c)
     )
 }
 

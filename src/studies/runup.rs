@@ -109,6 +109,11 @@ pub struct RunupResult {
     pub mesh_lines: Vec<String>,
     /// Mesh cycles per input revolution of each mesh (-).
     pub cycles_per_rev: Vec<f64>,
+    /// The mesh orders: per mesh its name, line and cycles per input revolution.
+    pub mesh_orders: Vec<crate::studies::sweep::MeshOrder>,
+    /// The Campbell lines: every tracked harmonic of every mesh's frequency at each frame's
+    /// mean speed.
+    pub campbell_lines: Vec<crate::studies::sweep::CampbellLine>,
     /// Natural frequencies up to the analysed band (Hz).
     pub natural_frequencies_hz: Vec<f64>,
     /// Largest mesh force of each mesh during the ramp (N).
@@ -365,6 +370,9 @@ pub fn runup_on(
         }
     }
     let stat = |i: usize, f: fn(f64, f64) -> f64, init: f64| force[i].iter().copied().fold(init, f);
+    let names: Vec<String> = gb.train.meshes.iter().map(|m| m.name.clone()).collect();
+    let orders = crate::studies::sweep::mesh_orders(&names, &cpr);
+    let campbell = crate::studies::sweep::campbell_lines(&orders, o.orders, &frame_rpm);
     Ok(RunupResult {
         from_rpm: o.from_rpm,
         to_rpm: o.to_rpm,
@@ -375,8 +383,10 @@ pub fn runup_on(
         frame_s: len as f64 * dt,
         resolution_hz: resolution,
         frame_rpm,
-        meshes: gb.train.meshes.iter().map(|m| m.name.clone()).collect(),
+        meshes: names,
         mesh_lines: lines,
+        mesh_orders: orders,
+        campbell_lines: campbell,
         cycles_per_rev: cpr,
         natural_frequencies_hz: nat,
         max_mesh_force_n: (0..nm).map(|i| stat(i, f64::max, f64::MIN)).collect(),
@@ -405,6 +415,15 @@ pub fn table(r: &RunupResult) -> String {
         r.frame_s,
         r.f_max_hz,
         r.resolution_hz
+    );
+    let _ = writeln!(
+        s,
+        "# mesh orders (mesh cycles per input revolution): {}",
+        r.mesh_orders
+            .iter()
+            .map(|o| format!("{} {} = {:.4}", o.mesh, o.line, o.cycles_per_input_rev))
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     let loss = |i: usize| match r.first_contact_loss_rpm[i] {
         Some(n) => format!(

@@ -303,8 +303,12 @@ pub enum Direction {
 /// A coincidence of a mesh harmonic with a natural frequency at a given speed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Coincidence {
-    /// Stage 1 or 2.
+    /// Position of the mesh in the train (1-based).
     pub stage: usize,
+    /// Name of the mesh.
+    pub mesh: String,
+    /// Its mesh-frequency line ("f_m1", "f_m(NAME)").
+    pub line: String,
     /// Harmonic k.
     pub k: usize,
     /// Mode order (1-based).
@@ -321,6 +325,72 @@ pub struct Coincidence {
     pub coincidence_rpm: f64,
 }
 
+/// One mesh's order: its frequency per input speed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MeshOrder {
+    /// Name of the mesh.
+    pub mesh: String,
+    /// Its mesh-frequency line ("f_m1", "f_m(NAME)").
+    pub line: String,
+    /// Mesh cycles per input revolution (-): the mesh frequency is this times the input
+    /// speed in rev/s (Hz).
+    pub cycles_per_input_rev: f64,
+}
+
+/// The orders of the meshes `names` with `cycles_per_rev` cycles per input revolution.
+pub fn mesh_orders(names: &[String], cycles_per_rev: &[f64]) -> Vec<MeshOrder> {
+    names
+        .iter()
+        .zip(cycles_per_rev)
+        .enumerate()
+        .map(|(i, (n, c))| MeshOrder {
+            mesh: n.clone(),
+            line: crate::studies::spectra::mesh_line(n, i),
+            cycles_per_input_rev: *c,
+        })
+        .collect()
+}
+
+/// One line of the Campbell (interference) diagram: harmonic k of a mesh's frequency against
+/// the input speed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CampbellLine {
+    /// Name of the mesh.
+    pub mesh: String,
+    /// The line as in the spectra ("f_m1", "3 f_m(NAME)").
+    pub line: String,
+    /// Harmonic k (-).
+    pub harmonic: usize,
+    /// Input speeds (rpm).
+    pub rpm: Vec<f64>,
+    /// k f_m at each speed (Hz).
+    pub frequency_hz: Vec<f64>,
+}
+
+/// The harmonics 1..=`harmonics` of every mesh of `orders` at the input speeds `rpm` (rpm).
+pub fn campbell_lines(orders: &[MeshOrder], harmonics: usize, rpm: &[f64]) -> Vec<CampbellLine> {
+    let mut out = Vec::new();
+    for o in orders {
+        for k in 1..=harmonics {
+            out.push(CampbellLine {
+                mesh: o.mesh.clone(),
+                line: if k == 1 {
+                    o.line.clone()
+                } else {
+                    format!("{k} {}", o.line)
+                },
+                harmonic: k,
+                rpm: rpm.to_vec(),
+                frequency_hz: rpm
+                    .iter()
+                    .map(|n| k as f64 * o.cycles_per_input_rev * n / 60.0)
+                    .collect(),
+            });
+        }
+    }
+    out
+}
+
 /// A natural frequency for the attribution.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModeLine {
@@ -335,14 +405,22 @@ pub struct ModeLine {
 }
 
 /// Every coincidence k f_m(rpm) ~ f_i within `tolerance` (relative), best first.
-/// `cycles_per_rev` are the mesh cycles per input revolution of each mesh of the train.
+/// `cycles_per_rev` are the mesh cycles per input revolution of each mesh of the train,
+/// `meshes` their names (in the train's order).
 pub fn attribute(
     rpm: f64,
     cycles_per_rev: impl AsRef<[f64]>,
+    meshes: &[String],
     modes: &[ModeLine],
     tolerance: f64,
 ) -> Vec<Coincidence> {
     let cycles_per_rev = cycles_per_rev.as_ref();
+    let name = |s: usize| {
+        meshes
+            .get(s)
+            .cloned()
+            .unwrap_or_else(|| format!("mesh{}", s + 1))
+    };
     let mut out = Vec::new();
     for (s, c) in cycles_per_rev.iter().enumerate() {
         for k in 1..=K_MAX {
@@ -352,6 +430,8 @@ pub fn attribute(
                 if mis.abs() <= tolerance {
                     out.push(Coincidence {
                         stage: s + 1,
+                        mesh: name(s),
+                        line: crate::studies::spectra::mesh_line(&name(s), s),
                         k,
                         mode: m.order,
                         mode_hz: m.frequency_hz,
@@ -473,8 +553,8 @@ impl AttributedPeak {
     pub fn label(&self) -> String {
         match self.coincidences.first() {
             Some(c) => format!(
-                "{} f_m{} ~ f_{} ({} {:.0} Hz)",
-                c.k, c.stage, c.mode, c.kind, c.mode_hz
+                "{} {} ~ f_{} ({} {:.0} Hz)",
+                c.k, c.line, c.mode, c.kind, c.mode_hz
             ),
             None => "-".into(),
         }
@@ -503,7 +583,12 @@ pub struct SweepResult {
     pub meshes: Vec<String>,
     /// Mesh cycles per input revolution of each mesh of the train (-).
     pub cycles_per_rev: Vec<f64>,
-    /// Ball passes per input revolution of each shaft's bearings, by shaft name (-).
+    /// The mesh orders: per mesh its name, line and cycles per input revolution.
+    pub mesh_orders: Vec<MeshOrder>,
+    /// The Campbell lines: every harmonic k = 1..=4 of every mesh's frequency at each speed.
+    pub campbell_lines: Vec<CampbellLine>,
+    /// Ball passes per input revolution of each shaft's bearings, by shaft name (-), for the
+    /// shafts whose bearings have a stiffness fluctuation.
     pub ball_pass_per_rev: Vec<(String, f64)>,
     /// Curves: maximum and dynamic RMS mesh force of each mesh ("stage 1 max", "NAME dynamic
     /// RMS"), mean bearing acceleration RMS, the down branch's maxima.
@@ -638,11 +723,13 @@ pub fn sweep(
         }
     };
     let cycles = gb0.mesh_cycles_per_input_rev();
+    let names: Vec<String> = gb0.train.meshes.iter().map(|m| m.name.clone()).collect();
+    let orders = mesh_orders(&names, &cycles);
     let mk = |name: &str, unit: &str, values: Vec<f64>| {
         let peaks = find_peaks(&speeds, &values, opt.prominence)
             .into_iter()
             .map(|p| AttributedPeak {
-                coincidences: attribute(p.rpm, &cycles, &modes, opt.tolerance),
+                coincidences: attribute(p.rpm, &cycles, &names, &modes, opt.tolerance),
                 peak: p,
             })
             .collect();
@@ -699,7 +786,9 @@ pub fn sweep(
         }
     }
     let jumps = jumps(&points, &down_points, opt.direction);
+    let lines = campbell_lines(&orders, K_MAX, &speeds);
     Ok(SweepResult {
+        campbell_lines: lines,
         configuration: super::config_summary(base),
         direction: opt.direction,
         rpm: speeds,
@@ -707,14 +796,23 @@ pub fn sweep(
         down_points,
         jumps,
         modes,
-        meshes: gb0.train.meshes.iter().map(|m| m.name.clone()).collect(),
+        mesh_orders: orders,
+        meshes: names,
         cycles_per_rev: cycles,
+        // the shafts whose bearings vary (no line where nothing excites one)
         ball_pass_per_rev: gb0
             .train
             .shafts
             .iter()
-            .map(|s| s.name.clone())
-            .zip(gb0.ball_pass_frequencies_hz(60.0))
+            .enumerate()
+            .filter(|(i, _)| {
+                gb0.system
+                    .bearings
+                    .iter()
+                    .zip(&gb0.train.bearings)
+                    .any(|(b, r)| b.at.shaft == *i && r.stiffness.amplitude() > 0.0)
+            })
+            .map(|(i, s)| (s.name.clone(), gb0.ball_pass_frequencies_hz(60.0)[i]))
             .collect(),
         curves,
         steps,

@@ -3,6 +3,15 @@
 
 use super::*;
 
+/// The meshes' names for titles: "stage1, stage2 and stage3".
+fn names(r: &SweepResult) -> String {
+    match r.meshes.split_last() {
+        Some((last, [])) => last.clone(),
+        Some((last, rest)) => format!("{} and {last}", rest.join(", ")),
+        None => String::new(),
+    }
+}
+
 /// The peaks of every curve as a table.
 pub fn table(r: &SweepResult) -> String {
     let mut s = String::new();
@@ -24,6 +33,15 @@ pub fn table(r: &SweepResult) -> String {
             .collect::<Vec<_>>()
             .join(" ")
     );
+    let _ = writeln!(
+        s,
+        "# mesh orders (mesh cycles per input revolution; Campbell lines k f_m = k x order x rpm / 60 Hz, k = 1..={K_MAX}): {}\n",
+        r.mesh_orders
+            .iter()
+            .map(|o| format!("{} {} = {:.4}", o.mesh, o.line, o.cycles_per_input_rev))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
     for c in &r.curves {
         let _ = writeln!(s, "{} ({}): {} peak(s)", c.name, c.unit, c.peaks.len());
         let _ = writeln!(
@@ -37,7 +55,7 @@ pub fn table(r: &SweepResult) -> String {
                 .iter()
                 .skip(1)
                 .take(3)
-                .map(|c| format!("{}f_m{}~f_{}", c.k, c.stage, c.mode))
+                .map(|c| format!("{}{}~f_{}", c.k, c.line, c.mode))
                 .collect();
             let _ = writeln!(
                 s,
@@ -191,7 +209,7 @@ pub fn plots(r: &SweepResult, dir: &Path, prefix: &str) -> Result<()> {
         })
         .collect();
     let mut c = Chart::new(
-        "dynamic mesh force against input speed",
+        &format!("dynamic mesh force of {} against input speed", names(r)),
         "input speed (rpm)",
         "mesh force (N)",
     );
@@ -241,7 +259,10 @@ pub fn campbell(r: &SweepResult) -> Chart {
         *r.rpm.last().unwrap_or(&1.0),
     );
     let mut c = Chart::new(
-        "interference diagram: mesh harmonics and natural frequencies",
+        &format!(
+            "interference diagram: harmonics of the mesh frequencies of {} and natural frequencies",
+            names(r)
+        ),
         "input speed (rpm)",
         "frequency (Hz)",
     );
