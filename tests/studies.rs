@@ -302,3 +302,145 @@ fn signal_names_parse() {
     assert!(Signal::parse("accel:nowhere:v", &gb).is_err());
     assert!(Signal::parse("accel:1:x", &gb).is_err());
 }
+
+fn system_file(name: &str) -> Config {
+    Config::load(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("systems")
+            .join(name),
+    )
+    .unwrap()
+}
+
+/// The phase angle study between two named meshes: on the paper's gearbox as items
+/// (systems/paper_items.toml, meshes stage1,stage2) it turns the output shaft about the
+/// intermediate one and gives the paper study's intermediate-shaft deflection at every angle
+/// (1e-9 relative); on the three-stage reducer the deflection of the shared shaft varies with
+/// the angle; meshes on no common shaft are refused.
+#[test]
+fn phase_study_between_named_meshes() {
+    let paper = phase::study(&Config::default(), &phase::angles(), None).unwrap();
+    let named = phase::study_meshes(
+        &system_file("paper_items.toml"),
+        ["stage1", "stage2"],
+        &phase::angles(),
+        None,
+    )
+    .unwrap();
+    assert!((named.file_beta_deg.unwrap() - 180.0).abs() < 1e-9);
+    assert_eq!(named.moved_shaft.as_deref(), Some("output"));
+    assert_eq!(named.cases.len(), paper.cases.len());
+    for (a, b) in named.cases.iter().zip(&paper.cases) {
+        assert_eq!(a.beta_deg, b.beta_deg);
+        let (x, y) = (
+            a.intermediate_max_deflection_m,
+            b.intermediate_max_deflection_m,
+        );
+        assert!(
+            (x - y).abs() <= 1e-9 * y,
+            "beta {}: {x} against {y}",
+            a.beta_deg
+        );
+    }
+    let three = phase::study_meshes(
+        &system_file("three_stage.toml"),
+        ["stage1", "stage2"],
+        &[60.0, 180.0, 300.0],
+        None,
+    )
+    .unwrap();
+    assert_eq!(three.shaft, "second");
+    let d: Vec<f64> = three
+        .cases
+        .iter()
+        .map(|c| c.intermediate_max_deflection_m)
+        .collect();
+    assert!(
+        d.iter().cloned().fold(0.0, f64::max) > 1.05 * d.iter().cloned().fold(1.0, f64::min),
+        "{d:?}"
+    );
+    let e = phase::study_meshes(
+        &system_file("three_stage.toml"),
+        ["stage1", "stage3"],
+        &[180.0],
+        None,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("--meshes") && e.contains("share no shaft"),
+        "{e}"
+    );
+}
+
+/// The mounting position study of a named gear: on systems/paper_items.toml, pinion2 at the
+/// paper's type-1 positions (lambda 37.5 ... 87.5 %) gives the paper study's type-1
+/// frequencies (1e-9 relative); on the three-stage reducer a position where its face would
+/// overlap another gear is left out with the reason, and a gear's face that would leave the
+/// shaft too.
+#[test]
+fn mounting_study_of_a_named_gear() {
+    let paper = mounting::study(&Config::default(), 2).unwrap();
+    let l = [0.375, 0.5, 0.625, 0.75, 0.875];
+    let named = mounting::named::study(&system_file("paper_items.toml"), "pinion2", &l).unwrap();
+    assert!(named.skipped.is_empty(), "{:?}", named.skipped);
+    for (a, b) in named.positions.iter().zip(&paper.types[0].positions) {
+        assert_eq!(a.node, b.nodes[1]);
+        for (x, y) in a.frequencies_hz.iter().zip(&b.frequencies_hz) {
+            assert!(
+                (x - y).abs() <= 1e-9 * y,
+                "lambda {}: {x} against {y} Hz",
+                a.lambda
+            );
+        }
+    }
+    assert!((named.max_frequency_change.0 - paper.types[0].max_frequency_change.0).abs() < 1e-9);
+    let three = mounting::named::study(
+        &system_file("three_stage.toml"),
+        "pinion2",
+        &[0.0, 0.25, 0.5, 0.75],
+    )
+    .unwrap();
+    let run: Vec<f64> = three.positions.iter().map(|p| p.position_m).collect();
+    assert_eq!(run, [0.05, 0.1]);
+    assert!(three.skipped[0].reason.contains("leaves the shaft"));
+    assert!(
+        three.skipped[1].reason.contains("gear1"),
+        "{:?}",
+        three.skipped
+    );
+    assert!(three.max_frequency_change.0 > 0.0);
+}
+
+/// The shaft stiffness study on any train: per shaft by name the largest deflection and the
+/// end-load difference of its bearings; stiffer shafts deflect less; no paper columns.
+#[test]
+fn stiffness_study_of_a_system_file() {
+    use gearbox::studies::stiffness;
+    let s = stiffness::study(&system_file("three_stage.toml"), &[0.5, 2.0], None, None).unwrap();
+    assert!(!s.paper);
+    let (soft, stiff) = (&s.cases[0], &s.cases[1]);
+    assert_eq!(soft.bearing_shafts, ["input", "second", "third", "output"]);
+    for (a, b) in soft.max_deflection.iter().zip(&stiff.max_deflection) {
+        assert!(b.1 < a.1, "{a:?} {b:?}");
+    }
+    let t = stiffness::table(&s);
+    assert!(
+        t.contains("third max (um)") && !t.contains("Table 7"),
+        "{t}"
+    );
+    // the paper's other studies refuse another file with the study and the reason
+    let e = bearing::study(
+        &system_file("paper_items.toml"),
+        &bearing::default_signals,
+        0.01,
+        0.01,
+        2000.0,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("bearing stiffness variation") && e.contains("paper's layout file"),
+        "{e}"
+    );
+}

@@ -372,17 +372,45 @@ fn run(cli: Cli) -> Result<()> {
         Command::Phase {
             model,
             run,
+            meshes,
             no_dynamics,
             out,
         } => {
             use gearbox::studies::phase;
             let cfg = run.apply(load(&model)?);
             let w = window(&run, 0.5);
-            let r = phase::study(
-                &cfg,
-                &phase::angles(),
-                if no_dynamics { None } else { Some(w) },
-            )?;
+            let dynamics = if no_dynamics { None } else { Some(w) };
+            let r = match (&meshes, cfg.has_items()) {
+                (None, false) => phase::study(&cfg, &phase::angles(), dynamics)?,
+                (Some(m), false) if m == "stage1,stage2" => {
+                    phase::study(&cfg, &phase::angles(), dynamics)?
+                }
+                (Some(m), false) => {
+                    return Err(Error::invalid(
+                        "--meshes",
+                        m,
+                        "the paper layout's file has the meshes stage1,stage2 (another pair needs a system file of items)",
+                    ))
+                }
+                (None, true) => {
+                    return Err(Error::invalid(
+                        "--meshes",
+                        "(not given)",
+                        "a system file needs the two meshes on one shaft, e.g. --meshes stage1,stage2",
+                    ))
+                }
+                (Some(m), true) => {
+                    let parts: Vec<&str> = m.split(',').map(str::trim).collect();
+                    let [a, b] = parts[..] else {
+                        return Err(Error::invalid(
+                            "--meshes",
+                            m,
+                            "two mesh names separated by a comma, e.g. stage1,stage2",
+                        ));
+                    };
+                    phase::study_meshes(&cfg, [a, b], &phase::angles(), dynamics)?
+                }
+            };
             phase::plots(&r, &out_dir(&out, "phase"))?;
             if model.json {
                 print_json(&r)
@@ -392,11 +420,43 @@ fn run(cli: Cli) -> Result<()> {
         }
         Command::Mounting {
             model,
+            gear,
+            positions,
             distance,
             out,
         } => {
             use gearbox::studies::mounting;
-            let r = mounting::study(&load(&model)?, distance)?;
+            let cfg = load(&model)?;
+            if let Some(g) = gear {
+                let l = if positions.is_empty() {
+                    mounting::named::default_fractions()
+                } else {
+                    positions
+                };
+                let r = mounting::named::study(&cfg, &g, &l)?;
+                mounting::named::plots(&r, &out_dir(&out, "mounting"))?;
+                if model.json {
+                    print_json(&r)
+                } else {
+                    print!("{}", mounting::named::table(&r))
+                }
+                return Ok(());
+            }
+            if !positions.is_empty() {
+                return Err(Error::invalid(
+                    "--positions",
+                    format!("{positions:?}"),
+                    "positions of the gear named by --gear: give --gear NAME",
+                ));
+            }
+            if cfg.has_items() {
+                return Err(Error::invalid(
+                    "--gear",
+                    "(not given)",
+                    "a system file needs the gear to move, e.g. --gear pinion2",
+                ));
+            }
+            let r = mounting::study(&cfg, distance)?;
             mounting::plots(&r, &out_dir(&out, "mounting"))?;
             if model.json {
                 print_json(&r)

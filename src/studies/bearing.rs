@@ -67,7 +67,7 @@ pub fn study(
         let mut c = base.clone();
         c.bearing.fluctuation_n_per_m = k;
         let gb = Gearbox::new(&c)?;
-        super::paper_layout_only(&gb, "bearing stiffness variation")?;
+        super::paper_layout_file_only(&gb, "bearing stiffness variation", "")?;
         let r = run(
             &gb,
             &RunOptions {

@@ -270,6 +270,24 @@ pub fn paper_layout_only(gb: &Gearbox, study: &str) -> Result<()> {
     ))
 }
 
+/// Refuses `study` unless `gb` was built from the paper layout's own keys (no `--config`, or
+/// a file like systems/paper.toml): the paper's studies change those keys (`mesh`,
+/// `bearing`, `gear` sections) and compare with the paper's tables. `instead` says what runs on
+/// a system file of items ("" when nothing does).
+pub fn paper_layout_file_only(gb: &Gearbox, study: &str, instead: &str) -> Result<()> {
+    paper_layout_only(gb, study)?;
+    if !gb.config.has_items() {
+        return Ok(());
+    }
+    Err(Error::invalid(
+        "study",
+        study,
+        format!(
+            "needs the paper's layout file (systems/paper.toml, or no --config): it varies keys of the paper layout's sections, which a file of items does not have{instead}"
+        ),
+    ))
+}
+
 /// The default output directory of a study: `out/<name>`.
 pub fn default_out(name: &str) -> std::path::PathBuf {
     std::path::Path::new("out").join(name)

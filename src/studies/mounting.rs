@@ -19,6 +19,8 @@ use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;
 
+pub mod named;
+
 /// One position.
 #[derive(Debug, Clone, Serialize)]
 pub struct Position {
@@ -62,7 +64,11 @@ fn position(base: &Config, gear1: usize, pinion2: usize, lambda: f64) -> Result<
     c.gear.gear1.node = gear1;
     c.gear.pinion2.node = pinion2;
     let gb = Gearbox::new(&c)?;
-    super::paper_layout_only(&gb, "gear mounting position")?;
+    super::paper_layout_file_only(
+        &gb,
+        "gear mounting position",
+        "; on a system file: gearbox mounting --gear NAME",
+    )?;
     let m = gb.modes()?;
     let st = gb.statics()?;
     Ok(Position {
@@ -81,10 +87,16 @@ fn position(base: &Config, gear1: usize, pinion2: usize, lambda: f64) -> Result<
 
 /// The largest relative change of any order over the positions, and the order.
 pub fn max_change(p: &[Position]) -> (f64, usize) {
-    let n = p.iter().map(|x| x.frequencies_hz.len()).min().unwrap_or(0);
+    let f: Vec<Vec<f64>> = p.iter().map(|x| x.frequencies_hz.clone()).collect();
+    max_change_of(&f)
+}
+
+/// [`max_change`] of the frequencies (Hz) per position.
+pub fn max_change_of(p: &[Vec<f64>]) -> (f64, usize) {
+    let n = p.iter().map(|x| x.len()).min().unwrap_or(0);
     (0..n)
         .map(|i| {
-            let v: Vec<f64> = p.iter().map(|x| x.frequencies_hz[i]).collect();
+            let v: Vec<f64> = p.iter().map(|x| x[i]).collect();
             let (a, b) = (
                 v.iter().cloned().fold(f64::MAX, f64::min),
                 v.iter().cloned().fold(f64::MIN, f64::max),

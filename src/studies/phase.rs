@@ -18,6 +18,9 @@ use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;
 
+mod named;
+pub use named::study as study_meshes;
+
 /// The 13 angles 54, 75, ..., 306 deg and the paper's 57 and 277 deg, ascending.
 pub fn angles() -> Vec<f64> {
     let mut a: Vec<f64> = (0..13).map(|i| 54.0 + 21.0 * i as f64).collect();
@@ -31,7 +34,7 @@ pub fn angles() -> Vec<f64> {
 pub struct PhaseCase {
     /// beta (deg).
     pub beta_deg: f64,
-    /// Intermediate shaft maximum static deflection (m) and its global node.
+    /// Maximum static deflection of the shared shaft (the paper's intermediate shaft) (m).
     pub intermediate_max_deflection_m: f64,
     /// Its node.
     pub node: usize,
@@ -46,6 +49,15 @@ pub struct PhaseCase {
 pub struct PhaseStudy {
     /// Configuration summary.
     pub configuration: String,
+    /// The two meshes (names): the paper's stage1 and stage2, or those of `--meshes`.
+    pub meshes: Vec<String>,
+    /// The shaft they share, whose deflection the cases report (the paper's intermediate).
+    pub shaft: String,
+    /// The shaft turned about it (a system file), None for the paper layout (its output
+    /// shaft, by the phase angle key).
+    pub moved_shaft: Option<String>,
+    /// beta of the file as written (deg), for a system file.
+    pub file_beta_deg: Option<f64>,
     /// Cases by angle.
     pub cases: Vec<PhaseCase>,
     /// Angle of the smallest intermediate deflection (deg) and the deflection (m).
@@ -64,7 +76,11 @@ pub fn study(base: &Config, angles: &[f64], dynamics: Option<(f64, f64)>) -> Res
             let mut c = base.clone();
             c.mesh.phase_angle_deg = b;
             let gb = Gearbox::new(&c)?;
-            super::paper_layout_only(&gb, "phase angle")?;
+            super::paper_layout_file_only(
+                &gb,
+                "phase angle",
+                "; on a system file: gearbox phase --meshes A,B",
+            )?;
             let st = gb.statics()?;
             let (mut mx, mut fl) = (None, None);
             if let Some((tr, rec)) = dynamics {
@@ -94,6 +110,11 @@ pub fn study(base: &Config, angles: &[f64], dynamics: Option<(f64, f64)>) -> Res
         })
         .collect();
     let cases: Vec<PhaseCase> = cases.into_iter().collect::<Result<_>>()?;
+    Ok(summarise(base, cases))
+}
+
+/// The study of `cases` (by angle): the extreme deflections and the spread of the maxima.
+fn summarise(base: &Config, cases: Vec<PhaseCase>) -> PhaseStudy {
     let by = |c: &PhaseCase| c.intermediate_max_deflection_m;
     let lo = cases
         .iter()
@@ -118,46 +139,89 @@ pub fn study(base: &Config, angles: &[f64], dynamics: Option<(f64, f64)>) -> Res
     } else {
         None
     };
-    Ok(PhaseStudy {
+    PhaseStudy {
         configuration: super::config_summary(base),
+        meshes: vec!["stage1".into(), "stage2".into()],
+        shaft: "intermediate".into(),
+        moved_shaft: None,
+        file_beta_deg: None,
         cases,
         min_deflection: lo,
         max_deflection: hi,
         max_force_spread: spread,
-    })
+    }
 }
 
 /// Tables, Table 8 side by side.
 pub fn table(s: &PhaseStudy) -> String {
     let mut o = String::new();
-    let _ = writeln!(o, "# two-stage phase angle study; {}\n", s.configuration);
+    let paper = s.moved_shaft.is_none();
+    let (m1, m2) = (&s.meshes[0], &s.meshes[1]);
+    match &s.moved_shaft {
+        None => {
+            let _ = writeln!(o, "# two-stage phase angle study; {}\n", s.configuration);
+        }
+        Some(moved) => {
+            let _ = writeln!(
+                o,
+                "# phase angle study of meshes {m1} and {m2} about shaft {}: shaft {moved} turned, beta = a({m2}) - a({m1}) + 90 deg (the file: {:.3} deg); {}\n",
+                s.shaft,
+                s.file_beta_deg.unwrap_or(f64::NAN),
+                s.configuration
+            );
+        }
+    }
     let _ = writeln!(
         o,
         "{:>9} {:>16} {:>6} {:>12} {:>12} {:>14} {:>14}",
         "beta (deg)",
-        "int. defl (um)",
+        format!(
+            "{} defl (um)",
+            if paper { "int." } else { s.shaft.as_str() }
+        ),
         "node",
-        "F1 max (N)",
-        "F2 max (N)",
+        format!("{} max (N)", if paper { "F1" } else { m1.as_str() }),
+        format!("{} max (N)", if paper { "F2" } else { m2.as_str() }),
         "(max-min)/mean1",
         "(max-min)/mean2"
     );
     for c in &s.cases {
-        let (m, f) = (
-            c.mesh_max_n.unwrap_or([f64::NAN; 2]),
-            c.fluctuation.unwrap_or([f64::NAN; 2]),
-        );
+        // no dynamics: "-" (not run), not a number
+        let cell = |v: Option<f64>, w: usize, p: usize| match v {
+            Some(x) => format!("{x:>w$.p$}"),
+            None => format!("{:>w$}", "-"),
+        };
         let _ = writeln!(
             o,
-            "{:>9.0} {:>16.4} {:>6} {:>12.2} {:>12.2} {:>14.3} {:>14.3}",
+            "{:>9.0} {:>16.4} {:>6} {} {} {} {}",
             c.beta_deg,
             c.intermediate_max_deflection_m * 1e6,
             c.node,
-            m[0],
-            m[1],
-            f[0],
-            f[1]
+            cell(c.mesh_max_n.map(|m| m[0]), 12, 2),
+            cell(c.mesh_max_n.map(|m| m[1]), 12, 2),
+            cell(c.fluctuation.map(|f| f[0]), 14, 3),
+            cell(c.fluctuation.map(|f| f[1]), 14, 3)
         );
+    }
+    if !paper {
+        let _ = writeln!(
+            o,
+            "\nminimum deflection of {} {:.4} um at {} deg; maximum {:.4} um at {} deg",
+            s.shaft,
+            s.min_deflection.1 * 1e6,
+            s.min_deflection.0,
+            s.max_deflection.1 * 1e6,
+            s.max_deflection.0
+        );
+        if let Some(sp) = s.max_force_spread {
+            let _ = writeln!(
+                o,
+                "spread of the max dynamic mesh force over the angles: {m1} {:.2}%, {m2} {:.2}%",
+                100.0 * sp[0],
+                100.0 * sp[1]
+            );
+        }
+        return o;
     }
     let _ = writeln!(o, "\nminimum deflection {:.4} um at {} deg (paper {} um at {} deg); maximum {:.4} um at {} deg (paper {} um at {} deg)",
         s.min_deflection.1 * 1e6, s.min_deflection.0, paper::PHASE_MIN_DEFLECTION.1 * 1e6, paper::PHASE_MIN_DEFLECTION.0,
@@ -171,8 +235,12 @@ pub fn table(s: &PhaseStudy) -> String {
 
 /// Writes `phase_deflection.svg` and `phase_max_force.svg`.
 pub fn plots(s: &PhaseStudy, dir: &Path) -> Result<()> {
+    let paper = s.moved_shaft.is_none();
     Chart::new(
-        "intermediate shaft maximum static deflection against phase angle",
+        &format!(
+            "{} shaft maximum static deflection against phase angle ({} / {})",
+            s.shaft, s.meshes[0], s.meshes[1]
+        ),
         "phase angle beta (deg)",
         "deflection (um)",
     )
@@ -192,7 +260,11 @@ pub fn plots(s: &PhaseStudy, dir: &Path) -> Result<()> {
         );
         for i in 0..2 {
             c = c.with(
-                &format!("stage {}", i + 1),
+                &if paper {
+                    format!("stage {}", i + 1)
+                } else {
+                    s.meshes[i].clone()
+                },
                 s.cases
                     .iter()
                     .map(|k| (k.beta_deg, k.mesh_max_n.unwrap()[i]))

@@ -203,7 +203,7 @@ pub fn relief_dlf(base: &Config, o: &ReliefDlfOptions) -> Result<ReliefDlfStudy>
         ))
     })?;
     let gb0 = Gearbox::new(&plain)?;
-    super::paper_layout_only(&gb0, "relief-dlf")?;
+    super::paper_layout_file_only(&gb0, "relief-dlf", "")?;
     let (_, first) = sweep::mode_lines(&gb0, o.sweep.f_cap_hz)?;
     let mut speeds = Vec::new();
     for rpm in [o.low_rpm, resonance.0] {

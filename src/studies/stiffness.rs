@@ -1,7 +1,8 @@
 //! Shaft stiffness study (seed Section 7.2-7.3, Table 7): the shaft stiffness scaled by
-//! 0.25 ... 10 (`shaft.stiffness_factor`): natural frequencies, mode kinds of the orders in
-//! Table 7, static deflection maxima, the bearing load difference between the two ends of
-//! each shaft, and the resonance speeds of a (coarser) sweep.
+//! 0.25 ... 10 (`shaft.stiffness_factor`) on any train: natural frequencies, mode kinds (the
+//! orders of Table 7 beside the paper's for the paper's layout), each shaft's static
+//! deflection maximum by name, the load difference between the first and the last bearing of
+//! each shaft with two or more, and the resonance speeds of a (coarser) sweep.
 
 use super::sweep::{self, AttributedPeak, SweepOptions, SweepResult};
 use crate::config::Config;
@@ -27,7 +28,9 @@ pub struct StiffnessCase {
     pub kinds: Vec<String>,
     /// Maximum static deflection per shaft (m) and global node.
     pub max_deflection: Vec<(String, f64, usize)>,
-    /// Radial bearing loads at the two ends of each shaft (N).
+    /// The shafts with two or more bearings, whose end loads follow (names).
+    pub bearing_shafts: Vec<String>,
+    /// Radial loads of the first and the last bearing along each of those shafts (N).
     pub bearing_radial_n: Vec<[f64; 2]>,
     /// |difference| of the two end loads of each shaft (N).
     pub bearing_difference_n: Vec<f64>,
@@ -45,6 +48,8 @@ pub struct StiffnessStudy {
     pub configuration: String,
     /// Cases in factor order.
     pub cases: Vec<StiffnessCase>,
+    /// The paper's layout: Table 7 and the paper's first frequencies beside the model's.
+    pub paper: bool,
 }
 
 /// Runs the study on `base` for `factors`; with `sweep_opt` each case is swept.
@@ -66,6 +71,7 @@ pub fn study_reusing(
     progress: Option<&(dyn Fn(usize, usize) + Sync)>,
     reuse: Option<(f64, &SweepResult)>,
 ) -> Result<StiffnessStudy> {
+    let paper = Gearbox::new(base)?.is_paper_layout();
     let mut cases = Vec::new();
     for &f in factors {
         let mut c = base.clone();
@@ -73,9 +79,25 @@ pub fn study_reusing(
         let gb = Gearbox::new(&c)?;
         let m = gb.modes()?;
         let st = gb.statics()?;
-        let radial: Vec<[f64; 2]> = (0..st.bearings.len() / 2)
-            .map(|s| [st.bearings[2 * s].radial_n, st.bearings[2 * s + 1].radial_n])
-            .collect();
+        // per shaft with two or more bearings: the first and the last along it
+        let mut radial = Vec::new();
+        let mut bearing_shafts = Vec::new();
+        for (s, sh) in gb.system.shafts.iter().enumerate() {
+            let mut on: Vec<(f64, f64)> = gb
+                .system
+                .bearings
+                .iter()
+                .zip(&st.bearings)
+                .filter(|(b, _)| b.at.shaft == s)
+                .map(|(b, r)| (gb.system.axial_position_m(b.at), r.radial_n))
+                .collect();
+            if on.len() < 2 {
+                continue;
+            }
+            on.sort_by(|a, b| a.0.total_cmp(&b.0));
+            radial.push([on[0].1, on[on.len() - 1].1]);
+            bearing_shafts.push(sh.name.clone());
+        }
         let sw = match (sweep_opt, reuse) {
             (_, Some((rf, r))) if rf == f => Some(r.clone()),
             (Some(o), _) => Some(sweep::sweep(&c, o, progress)?),
@@ -96,6 +118,7 @@ pub fn study_reusing(
                 .map(|s| (s.name.clone(), s.max_deflection_m, s.node))
                 .collect(),
             bearing_difference_n: radial.iter().map(|r| (r[0] - r[1]).abs()).collect(),
+            bearing_shafts,
             bearing_radial_n: radial,
             resonances: sw.as_ref().map(|s| s.resonance_speeds()),
             sweep: sw,
@@ -104,6 +127,7 @@ pub fn study_reusing(
     Ok(StiffnessStudy {
         configuration: super::config_summary(base),
         cases,
+        paper,
     })
 }
 
@@ -131,6 +155,15 @@ pub fn table(s: &StiffnessStudy) -> String {
         }
         let _ = writeln!(o);
     }
+    if s.paper {
+        paper_lines(&mut o, s);
+    }
+    shaft_lines(&mut o, s);
+    o
+}
+
+/// The paper's first frequencies and Table 7's kinds beside the model's.
+fn paper_lines(o: &mut String, s: &StiffnessStudy) {
     let _ = writeln!(o, "\nfirst frequency: 0.25k {:.2} Hz (paper {}), 0.5k {:.2} Hz (paper {}), increase {:.1}% (paper 41%)",
         first(s, 0.25), paper::FIRST_FREQUENCY_AT_025K_HZ, first(s, 0.5), paper::FIRST_FREQUENCY_AT_05K_HZ,
         100.0 * (first(s, 0.5) / first(s, 0.25) - 1.0));
@@ -160,29 +193,31 @@ pub fn table(s: &StiffnessStudy) -> String {
         }
         let _ = writeln!(o);
     }
-    let _ = writeln!(
-        o,
-        "\n{:<8} {:>14} {:>14} {:>14} {:>14} {:>14} {:>14}",
-        "factor",
-        "in max (um)",
-        "int max (um)",
-        "out max (um)",
-        "in dF (N)",
-        "int dF (N)",
-        "out dF (N)"
-    );
+}
+
+/// Per factor each shaft's largest deflection and its bearings' end-load difference, by name,
+/// and the resonance speeds of the sweeps.
+fn shaft_lines(o: &mut String, s: &StiffnessStudy) {
+    let Some(first) = s.cases.first() else {
+        return;
+    };
+    let _ = write!(o, "\n{:<8}", "factor");
+    for (name, _, _) in &first.max_deflection {
+        let _ = write!(o, " {:>18}", format!("{name} max (um)"));
+    }
+    for name in &first.bearing_shafts {
+        let _ = write!(o, " {:>18}", format!("{name} dF (N)"));
+    }
+    let _ = writeln!(o);
     for c in &s.cases {
-        let _ = writeln!(
-            o,
-            "{:<8} {:>14.4} {:>14.4} {:>14.4} {:>14.2} {:>14.2} {:>14.2}",
-            c.factor,
-            c.max_deflection[0].1 * 1e6,
-            c.max_deflection[1].1 * 1e6,
-            c.max_deflection[2].1 * 1e6,
-            c.bearing_difference_n[0],
-            c.bearing_difference_n[1],
-            c.bearing_difference_n[2]
-        );
+        let _ = write!(o, "{:<8}", c.factor);
+        for (_, d, _) in &c.max_deflection {
+            let _ = write!(o, " {:>18.4}", d * 1e6);
+        }
+        for d in &c.bearing_difference_n {
+            let _ = write!(o, " {d:>18.2}");
+        }
+        let _ = writeln!(o);
     }
     if s.cases.iter().any(|c| c.resonances.is_some()) {
         let _ = writeln!(o, "\nresonance speeds (rpm) of the sweeps:");
@@ -200,7 +235,6 @@ pub fn table(s: &StiffnessStudy) -> String {
             }
         }
     }
-    o
 }
 
 fn first(s: &StiffnessStudy, f: f64) -> f64 {
@@ -247,7 +281,7 @@ pub fn plots(s: &StiffnessStudy, dir: &Path) -> Result<()> {
         "shaft stiffness factor (-)",
         "deflection (um)",
     );
-    for j in 0..3 {
+    for j in 0..s.cases.first().map_or(0, |k| k.max_deflection.len()) {
         let name = s
             .cases
             .first()

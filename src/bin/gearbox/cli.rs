@@ -272,12 +272,17 @@ pub(super) enum Command {
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },
-    /// Two-stage phase angle study (Table 8).
+    /// Phase angle study: the paper's two-stage angle (Table 8), or on a system file the
+    /// angle between two named meshes about the shaft they share (--meshes).
     Phase {
         #[command(flatten)]
         model: ModelArgs,
         #[command(flatten)]
         run: RunArgs,
+        /// Two meshes on one shaft, e.g. stage1,stage2: the second's other shaft is turned
+        /// about the shared one (a system file; default the paper's stage1,stage2).
+        #[arg(long, value_name = "A,B")]
+        meshes: Option<String>,
         /// Statics only (no dynamic runs).
         #[arg(long)]
         no_dynamics: bool,
@@ -285,10 +290,18 @@ pub(super) enum Command {
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },
-    /// Gear mounting position study, types 1 and 2 (Table 9, maximum frequency change).
+    /// Gear mounting position study: the paper's types 1 and 2 (Table 9, maximum frequency
+    /// change), or on a system file one named gear moved along its shaft (--gear).
     Mounting {
         #[command(flatten)]
         model: ModelArgs,
+        /// The gear to move along its shaft (a system file).
+        #[arg(long, value_name = "NAME")]
+        gear: Option<String>,
+        /// With --gear: its positions as fractions of the shaft's length (-)
+        /// [default: 0.125,0.25,...,0.875].
+        #[arg(long, value_name = "L1,L2,...", value_delimiter = ',')]
+        positions: Vec<f64>,
         /// Type 2: distance between the two intermediate gears (elements).
         #[arg(long, default_value_t = 2)]
         distance: usize,
