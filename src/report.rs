@@ -22,6 +22,17 @@ pub fn mesh_label(name: &str) -> String {
     }
 }
 
+/// A mesh in running text: "stage N" for the paper's names (`stageN`), "mesh NAME" for any
+/// other.
+pub fn mesh_words(name: &str) -> String {
+    let l = mesh_label(name);
+    if l == name {
+        format!("mesh {name}")
+    } else {
+        l
+    }
+}
+
 fn header(g: &Gearbox) -> String {
     let c = &g.config;
     format!(

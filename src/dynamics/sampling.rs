@@ -32,6 +32,8 @@ pub struct MeshHarmonics {
     cycles_per_rev: Vec<f64>,
     /// Highest transmission-error harmonic with a non-zero amplitude per mesh (>= 1).
     orders: Vec<usize>,
+    /// Mesh names, for messages.
+    names: Vec<String>,
 }
 
 impl MeshHarmonics {
@@ -47,6 +49,24 @@ impl MeshHarmonics {
         MeshHarmonics {
             cycles_per_rev: meshes.iter().map(|m| m.cycles_per_input_rev).collect(),
             orders: meshes.iter().map(|m| order(&m.settings)).collect(),
+            names: meshes.iter().map(|m| m.name.clone()).collect(),
+        }
+    }
+
+    /// "mesh harmonic K of stage N" / "... of mesh NAME", "the stage-N mesh frequency" /
+    /// "the mesh frequency of mesh NAME" for harmonic 1 of the mesh at position `stage`
+    /// (1-based).
+    fn harmonic_words(&self, stage: usize, order: usize) -> String {
+        let name = self
+            .names
+            .get(stage - 1)
+            .cloned()
+            .unwrap_or_else(|| format!("stage{stage}"));
+        let w = crate::report::mesh_words(&name);
+        match (order, w.strip_prefix("stage ")) {
+            (1, Some(n)) => format!("the stage-{n} mesh frequency"),
+            (1, None) => format!("the mesh frequency of {w}"),
+            _ => format!("mesh harmonic {order} of {w}"),
         }
     }
 
@@ -89,6 +109,7 @@ impl MeshHarmonics {
         MeshHarmonics {
             cycles_per_rev: self.cycles_per_rev.clone(),
             orders: te.iter().map(order).collect(),
+            names: self.names.clone(),
         }
     }
 
@@ -102,11 +123,7 @@ impl MeshHarmonics {
         }
         let steps = 1.0 / (f * dt);
         if steps < MIN_STEPS_PER_MESH_PERIOD {
-            let harmonic = if order == 1 {
-                format!("the stage-{stage} mesh frequency")
-            } else {
-                format!("mesh harmonic {order} of stage {stage}")
-            };
+            let harmonic = self.harmonic_words(stage, order);
             return Err(Error::invalid(
                 "simulation.time_step_s",
                 dt,
@@ -156,8 +173,15 @@ impl MeshHarmonics {
         if interval_s <= 0.5 / f * (1.0 + 1e-9) {
             return None;
         }
+        let mesh = crate::report::mesh_words(
+            &self
+                .names
+                .get(stage - 1)
+                .cloned()
+                .unwrap_or_else(|| format!("stage{stage}")),
+        );
         Some(format!(
-            "{what} {interval_s} s is longer than half the period of mesh harmonic {order} of stage {stage} ({f:.1} Hz at {:.1} rpm, half period {:.3e} s), the highest one the internal step of {dt} s resolves with {MIN_STEPS_PER_MESH_PERIOD} steps per period: the samples alias the mesh force, so their mean and maximum are not the signal's; {instead}",
+            "{what} {interval_s} s is longer than half the period of mesh harmonic {order} of {mesh} ({f:.1} Hz at {:.1} rpm, half period {:.3e} s), the highest one the internal step of {dt} s resolves with {MIN_STEPS_PER_MESH_PERIOD} steps per period: the samples alias the mesh force, so their mean and maximum are not the signal's; {instead}",
             rpm.abs(),
             0.5 / f,
         ))
@@ -241,5 +265,25 @@ mod tests {
             "{w}"
         );
         assert!(aliasing_warning(&gb, 0.0, 1.0, "step", "x").is_none());
+    }
+
+    /// A system file's meshes are named in the step check and the warning (the idler
+    /// train: meshes "in" and "out", 25 cycles per input revolution each).
+    #[test]
+    fn messages_name_the_meshes_of_a_system_file() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("systems/idler.toml");
+        let mut c = Config::load(&path).unwrap();
+        c.simulation.time_step_s = 1e-5;
+        let gb = Gearbox::new(&c).unwrap();
+        let e = MeshHarmonics::of(&gb)
+            .check_time_step(1e-3, 500.0)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("the mesh frequency of mesh in") && !e.contains("stage"),
+            "{e}"
+        );
+        let w = aliasing_warning(&gb, 500.0, 1.0e-3, "step", "x").unwrap();
+        assert!(w.contains("of mesh in (") && !w.contains("stage"), "{w}");
     }
 }

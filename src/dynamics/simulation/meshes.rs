@@ -42,6 +42,8 @@ pub(super) struct MeshRuntime {
     pub(super) pinion_shaft: usize,
     /// configuration key prefix of its settings ("mesh.stage1"), for error messages
     pub(super) key: String,
+    /// the mesh's name, for messages
+    pub(super) name: String,
     /// mesh damping ratio as built (-)
     pub(super) damping_ratio: f64,
 }
@@ -156,6 +158,7 @@ pub(super) fn build_meshes(
             phase_cycles: st.phase_cycles,
             pinion_shaft: p.at.shaft,
             key: run.key.clone(),
+            name: run.name.clone(),
             damping_ratio: st.damping_ratio,
         });
         springs.push(u);

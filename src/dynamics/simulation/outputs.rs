@@ -222,7 +222,10 @@ impl Simulation {
         for (i, &d) in o.transmission_error_m.iter().enumerate() {
             if d.abs() > ABSURD_MESH_DEFLECTION_M {
                 return bad(
-                    format!("mesh deflection of stage {} (m)", i + 1),
+                    format!(
+                        "mesh deflection of {} (m)",
+                        crate::report::mesh_words(&self.meshes[i].name)
+                    ),
                     d,
                     &format!(
                         "|deflection| > {ABSURD_MESH_DEFLECTION_M} m is absurd for gear teeth"

@@ -179,8 +179,8 @@ impl Simulation {
             .map(|x| format!("{x:.3e}"))
             .collect();
         Error::Unbounded(format!(
-            "stage {} mesh force grew without bound at t = {:.4} s, input speed {:.1} rpm (window maxima {} N over {} ms windows, static force {:.1} N; contact model {}){}",
-            a.stage + 1,
+            "{} mesh force grew without bound at t = {:.4} s, input speed {:.1} rpm (window maxima {} N over {} ms windows, static force {:.1} N; contact model {}){}",
+            crate::report::mesh_label(&self.meshes[a.stage].name),
             a.time_s,
             rpm,
             maxima.join(", "),

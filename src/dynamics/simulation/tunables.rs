@@ -150,10 +150,12 @@ impl Tunables {
             }
             let n = n as usize;
             let body = x.get(at + 3..at + 3 + 2 * n).ok_or_else(short)?;
-            te.push(
-                TransmissionError::new(&body[..n], &body[n..])
-                    .map_err(|e| format!("stage {} transmission error: {e}", i + 1))?,
-            );
+            te.push(TransmissionError::new(&body[..n], &body[n..]).map_err(|e| {
+                format!(
+                    "transmission error of mesh {} (in the train's order): {e}",
+                    i + 1
+                )
+            })?);
             zeta.push(head[0]);
             backlash.push(head[1]);
             at += 3 + 2 * n;
