@@ -2,7 +2,7 @@
 //!
 //! Layers, from the answers down to the data: a module uses only the modules of the layers
 //! below its own (the arrows point downward only), and the FMI framework crate [`fmi`]
-//! (workspace crate `fmi2/`) from any layer.
+//! (workspace crate `fmi-cs/`) from any layer.
 //!
 //! ```text
 //! fmu                          the gearbox as an FMI 2.0 / 3.0 Co-Simulation model
@@ -45,9 +45,9 @@ pub mod dynamics;
 pub mod error;
 pub mod excitation;
 pub mod files;
-/// The generic FMI 2.0 Co-Simulation layer (workspace crate `fmi2/`).
-pub use fmi2 as fmi;
-pub use fmi2::{export_fmi2, export_fmi3};
+/// The generic FMI 2.0 and 3.0 Co-Simulation layer (workspace crate `fmi-cs/`).
+pub use fmi_cs as fmi;
+pub use fmi_cs::{export_fmi2, export_fmi3};
 pub mod fmu;
 pub mod gearbox;
 pub mod model;

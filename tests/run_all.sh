@@ -32,7 +32,7 @@ cargo build --lib --bin gearbox 2>&1
 cargo build -p dc-motor-drive --lib --bin drive-simulate 2>&1
 GEARBOX_FMU="$fmu" GEARBOX_FMU3="$fmu3" cargo test --all-targets 2>&1
 # the workspace's other packages: the FMI layer and the drive FMU
-DRIVE_FMU="$drive_fmu" DRIVE_FMU3="$drive_fmu3" cargo test -p fmi2 -p dc-motor-drive --all-targets 2>&1
+DRIVE_FMU="$drive_fmu" DRIVE_FMU3="$drive_fmu3" cargo test -p fmi-cs -p dc-motor-drive --all-targets 2>&1
 
 # the cross-check with ROSS (its own venv, pinned): the single-stage reducer's first ten natural
 # frequencies built there from the same elements

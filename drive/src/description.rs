@@ -1,7 +1,7 @@
 //! Generated documents, all from the one variable table [`crate::table::VARS`]:
 //! `modelDescription.xml` (FMI 2.0), `documentation/index.html` and the README's variable table.
 
-use fmi2::description::{ModelInfo, UnitDef};
+use fmi_cs::description::{ModelInfo, UnitDef};
 
 use crate::fmu::{GUID, MODEL_IDENTIFIER};
 use crate::table::{counts, SPECS};
@@ -35,7 +35,10 @@ const UNITS: [UnitDef; 12] = [
 pub static INFO: ModelInfo = ModelInfo::new(MODEL_IDENTIFIER, GUID, MODEL_SUMMARY, &SPECS)
     .units(&UNITS)
     .default_experiment([DEFAULT_START_S, DEFAULT_STOP_S, DEFAULT_STEP_S])
-    .generated_by(fmi2::generated_by!("dc-motor-drive", "drive/src/table.rs"));
+    .generated_by(fmi_cs::generated_by!(
+        "dc-motor-drive",
+        "drive/src/table.rs"
+    ));
 
 /// One-paragraph description of the model.
 pub const MODEL_SUMMARY: &str = "DC motor (armature resistance and inductance, torque constant, \
@@ -44,7 +47,7 @@ controller with resistive and back-emf feed-forward (supply-voltage limit). Shaf
 TwoStageGearbox torque drive: output shaft.torque -> input.torque, input shaft.speed <- \
 shaft.input.speed. The rotor inertia is counted in the gearbox (boundary.motorInertia).";
 
-fmi2::model_documents!(INFO);
+fmi_cs::model_documents!(INFO);
 
 fn esc(s: &str) -> String {
     quick_xml::escape::escape(s).into_owned()
@@ -66,7 +69,7 @@ pub fn documentation_html() -> String {
          equal sub-steps, each solved exactly (exponentials) for its current/voltage regime. Default experiment \
          {DEFAULT_START_S} to {DEFAULT_STOP_S} s, step {DEFAULT_STEP_S} s.</p>\n"
     ));
-    s.push_str(&fmi2::description::html_variable_table(INFO.variables));
+    s.push_str(&fmi_cs::description::html_variable_table(INFO.variables));
     s.push_str("</body>\n</html>\n");
     s
 }

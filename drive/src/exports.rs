@@ -2,5 +2,5 @@
 //! and the FMI 3.0 Co-Simulation functions, `#[no_mangle]` items, the only symbols the cdylib
 //! exports. One library serves both archives.
 
-fmi2::export_fmi2!(crate::fmu::DriveFmu);
-fmi2::export_fmi3!(crate::fmu::DriveFmu);
+fmi_cs::export_fmi2!(crate::fmu::DriveFmu);
+fmi_cs::export_fmi3!(crate::fmu::DriveFmu);

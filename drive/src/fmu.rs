@@ -1,4 +1,4 @@
-//! The drive as an FMI 2.0 Co-Simulation model on the generic layer [`fmi2`].
+//! The drive as an FMI 2.0 Co-Simulation model on the generic layer [`fmi_cs`].
 //!
 //! Parameters (all fixed) are stored as set and turned into [`Params`] (validated, errors
 //! naming the variable, its value and the rule) in `fmi2ExitInitializationMode`; the drive then
@@ -7,9 +7,9 @@
 
 use std::path::Path;
 
-use fmi2::table::{entry, get_boolean, get_real, real_of, settable, start_values};
-use fmi2::variables::Value;
-use fmi2::{CoSimModel, ModelError, Phase, ValueRef, VarType, VariableSpec};
+use fmi_cs::table::{entry, get_boolean, get_real, real_of, settable, start_values};
+use fmi_cs::variables::Value;
+use fmi_cs::{CoSimModel, ModelError, Phase, ValueRef, VarType, VariableSpec};
 
 use crate::motor::{Drive, Params, State};
 use crate::table::{self, Bind, Input, Output, Param, VARS};
@@ -25,9 +25,9 @@ pub const GUID: &str = "{3f6a9d02-7c1e-4b85-a9d3-e2b40c7f5a18}";
 /// for which [`GUID`] was made.
 pub const TABLE_FINGERPRINT: u64 = 0xf7d6_2dc7_79b0_3223;
 
-/// The fingerprint of the variable table (the framework's [`fmi2::variables::table_fingerprint`]).
+/// The fingerprint of the variable table (the framework's [`fmi_cs::variables::table_fingerprint`]).
 pub fn table_fingerprint() -> u64 {
-    fmi2::variables::table_fingerprint(VARS.iter().map(|v| &v.spec))
+    fmi_cs::variables::table_fingerprint(VARS.iter().map(|v| &v.spec))
 }
 
 const STATE_MAGIC: &[u8; 8] = b"DCDRV002";

@@ -1,5 +1,5 @@
 //! DC motor drive with a PI speed controller, as an FMI 2.0 Co-Simulation FMU
-//! (`DcMotorDrive.fmu`) on the workspace's generic FMI layer [`fmi2`].
+//! (`DcMotorDrive.fmu`) on the workspace's generic FMI layer [`fmi_cs`].
 //!
 //! ```text
 //! motor.rs        the physics: DC motor, speed PI with anti-windup and torque limit, current

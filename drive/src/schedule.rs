@@ -24,8 +24,8 @@ impl Signal {
     }
 }
 
-pub use fmi2::input_table::BadInput;
-use fmi2::input_table::{Columns, InputTable};
+pub use fmi_cs::input_table::BadInput;
+use fmi_cs::input_table::{Columns, InputTable};
 
 /// The columns a drive input table may have.
 const COLUMNS: Columns<Signal> = Columns {

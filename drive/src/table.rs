@@ -3,8 +3,8 @@
 //! output). Value references are the table positions; get/set, the XML, the HTML
 //! documentation and the README table are generated from [`VARS`].
 
-use fmi2::table::{numbered, specs, Binding, TableVar};
-use fmi2::{Causality, VariableSpec};
+use fmi_cs::table::{numbered, specs, Binding, TableVar};
+use fmi_cs::{Causality, VariableSpec};
 
 /// The parameters (fields of [`crate::motor::Params`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -142,17 +142,17 @@ const ALL: [Var; N] = numbered([
 /// The table. Value reference of `VARS[i]` = `i`.
 pub static VARS: [Var; N] = ALL;
 
-/// The specs alone, in table order (what [`fmi2::CoSimModel::variables`] returns).
+/// The specs alone, in table order (what [`fmi_cs::CoSimModel::variables`] returns).
 pub static SPECS: [VariableSpec; N] = specs(ALL);
 
 /// The entry with value reference `vr`.
 pub fn by_vr(vr: u32) -> Option<&'static Var> {
-    fmi2::table::by_vr(&VARS, vr)
+    fmi_cs::table::by_vr(&VARS, vr)
 }
 
 /// The entry named `name`.
 pub fn by_name(name: &str) -> Option<&'static Var> {
-    fmi2::table::by_name(&VARS, name)
+    fmi_cs::table::by_name(&VARS, name)
 }
 
 /// The table entry bound to `b`.
@@ -164,7 +164,7 @@ pub fn vr_of(b: Bind) -> u32 {
 
 /// Counts by causality: (parameters, inputs, outputs).
 pub fn counts() -> (usize, usize, usize) {
-    fmi2::table::counts(&VARS)
+    fmi_cs::table::counts(&VARS)
 }
 
 #[cfg(test)]
@@ -173,7 +173,7 @@ mod tests {
 
     #[test]
     fn table_is_valid_and_numbered() {
-        fmi2::table::check_rows(&VARS, &SPECS, |b| matches!(b, Bind::Output(_))).unwrap();
+        fmi_cs::table::check_rows(&VARS, &SPECS, |b| matches!(b, Bind::Output(_))).unwrap();
         assert_eq!(counts(), (13, 2, 13));
     }
 }

@@ -13,7 +13,7 @@ fn committed_model_descriptions_are_the_generated_ones() {
         description::model_description(),
         description::model_description_fmi3(),
     );
-    fmi2::description::check_committed_descriptions(
+    fmi_cs::description::check_committed_descriptions(
         &PathBuf::from(env!("CARGO_MANIFEST_DIR")),
         &fmi2,
         &fmi3,
@@ -25,7 +25,7 @@ fn committed_model_descriptions_are_the_generated_ones() {
 
 #[test]
 fn readme_variable_table_is_the_generated_one() {
-    fmi2::description::check_committed_section(
+    fmi_cs::description::check_committed_section(
         &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/cosimulation.md"),
         "drive-variables",
         &description::markdown_table(),

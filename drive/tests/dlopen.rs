@@ -11,9 +11,9 @@ use std::path::PathBuf;
 
 use dc_motor_drive::fmu::{GUID, MODEL_IDENTIFIER};
 use dc_motor_drive::table::by_name;
-use fmi2::description::Standard;
-use fmi2::host::{test_library, Api};
-use fmi2::types::Status;
+use fmi_cs::description::Standard;
+use fmi_cs::host::{test_library, Api};
+use fmi_cs::types::Status;
 
 fn library(standard: Standard) -> PathBuf {
     let (var, want) = match standard {
@@ -38,7 +38,7 @@ fn library(standard: Standard) -> PathBuf {
 #[test]
 fn exports_exactly_the_functions_of_both_standards() {
     for standard in [Standard::Fmi2, Standard::Fmi3] {
-        fmi2::host::assert_exports_both_standards(&library(standard));
+        fmi_cs::host::assert_exports_both_standards(&library(standard));
     }
 }
 

@@ -7,7 +7,7 @@
 use dc_motor_drive::fmu::params_of;
 use dc_motor_drive::motor::{Drive, Params};
 use dc_motor_drive::table::{by_name, VARS};
-use fmi2::variables::Value;
+use fmi_cs::variables::Value;
 
 /// Runs drive + rotor for `t_end` with steps `h`; returns the speed history (w at k h).
 fn run_rotor(d: &mut Drive, j: f64, load: f64, setpoint: f64, h: f64, t_end: f64) -> Vec<f64> {
@@ -271,8 +271,8 @@ fn bad_parameters_name_variable_value_and_rule() {
     let mut values: Vec<Value> = VARS
         .iter()
         .map(|v| match v.spec.start {
-            Some(fmi2::Start::Real(x)) => Value::Real(x),
-            Some(fmi2::Start::Boolean(b)) => Value::Boolean(b),
+            Some(fmi_cs::Start::Real(x)) => Value::Real(x),
+            Some(fmi_cs::Start::Boolean(b)) => Value::Boolean(b),
             _ => Value::Real(0.0),
         })
         .collect();
@@ -287,8 +287,8 @@ fn negative_speed_filter_time_constant_is_named() {
     let mut values: Vec<Value> = VARS
         .iter()
         .map(|v| match v.spec.start {
-            Some(fmi2::Start::Real(x)) => Value::Real(x),
-            Some(fmi2::Start::Boolean(b)) => Value::Boolean(b),
+            Some(fmi_cs::Start::Real(x)) => Value::Real(x),
+            Some(fmi_cs::Start::Boolean(b)) => Value::Boolean(b),
             _ => Value::Real(0.0),
         })
         .collect();

@@ -543,6 +543,12 @@ fn run(cli: Cli) -> Result<()> {
                 ));
             }
             let cfg = load(&model)?;
+            // the plot folder before the sweeps (tens of seconds): an unwritable one fails first
+            let dir = out_dir(&plot, "relief_dlf");
+            std::fs::create_dir_all(&dir).map_err(|e| gearbox::error::Error::Io {
+                path: dir.display().to_string(),
+                message: e.to_string(),
+            })?;
             let r = relief_dlf::relief_dlf(
                 &cfg,
                 &relief_dlf::ReliefDlfOptions {
@@ -550,11 +556,6 @@ fn run(cli: Cli) -> Result<()> {
                     ..Default::default()
                 },
             )?;
-            let dir = out_dir(&plot, "relief_dlf");
-            std::fs::create_dir_all(&dir).map_err(|e| gearbox::error::Error::Io {
-                path: dir.display().to_string(),
-                message: e.to_string(),
-            })?;
             relief_dlf::plot(&r, &dir)?;
             if model.json {
                 print_json(&r)

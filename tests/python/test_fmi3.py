@@ -2,7 +2,7 @@
 which exports the functions of both standards):
 
 - the FMI 3 model descriptions are valid against the FMI 3.0 schema kept in the repository
-  (fmi2/schema/fmi3, v3.0.2), and `fmpy validate` finds nothing in any of the four archives;
+  (fmi-cs/schema/fmi3, v3.0.2), and `fmpy validate` finds nothing in any of the four archives;
 - the same table: names, value references, causalities, variabilities, units and start values
   of the FMI 3 description are those of the FMI 2 one (Real -> Float64, Integer -> Int32), plus
   the independent variable `time`;
@@ -27,7 +27,7 @@ TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
 sys.path.insert(0, str(ROOT / "examples" / "cosim"))
 import drivetrain as dt  # noqa: E402
 
-SCHEMA = ROOT / "fmi2" / "schema" / "fmi3" / "fmi3ModelDescription.xsd"
+SCHEMA = ROOT / "fmi-cs" / "schema" / "fmi3" / "fmi3ModelDescription.xsd"
 
 
 def _fmu3(var, name):

@@ -2,12 +2,12 @@
 //! (`libdc_motor_drive.so` next to this executable unless `--lib`) and the documents
 //! generated from its variable table. Options: `--lib PATH`, `--binary PLATFORM=PATH`
 //! (libraries of other platforms, merged), `--out PATH`.
-//! Archive layout: [`fmi2::archive`].
+//! Archive layout: [`fmi_cs::archive`].
 
 use std::process::ExitCode;
 
 use dc_motor_drive::description::{documentation_html, INFO};
-use fmi2::archive::Package;
+use fmi_cs::archive::Package;
 
 /// The library packed unless `--lib` is given (next to this executable), and how to build it.
 const LIB: &str = "libdc_motor_drive.so";

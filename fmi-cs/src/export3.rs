@@ -106,7 +106,7 @@ macro_rules! export_fmi3 {
 macro_rules! __export_fmi3_items {
     ($model:ty; $mode:ident) => {
         // SAFETY (all functions below): the arguments come from the importer, bound by the FMI
-        // 3.0 calling contract; the generic functions in `fmi2::ffi3` check NULL pointers,
+        // 3.0 calling contract; the generic functions in `fmi_cs::ffi3` check NULL pointers,
         // counts and the state machine before using anything.
 
         $crate::__fmi2_fn! { $mode;

@@ -1,5 +1,5 @@
-//! The workspace's FMI framework, for **both FMI 2.0 and FMI 3.0 Co-Simulation** (the crate
-//! keeps its first name, `fmi2`): a model implements one trait, [`CoSimModel`] (its variables
+//! The workspace's FMI framework, for **both FMI 2.0 and FMI 3.0 Co-Simulation** (hence its
+//! name, `fmi-cs`): a model implements one trait, [`CoSimModel`] (its variables
 //! from one declarative table, `exit_initialization`, `do_step`, state save/restore; reset is a
 //! new model), and the framework makes everything else for either standard: the C functions
 //! (`export_fmi2!` 34, `export_fmi3!` 75; one shared library may export both, the workspace's
@@ -39,8 +39,8 @@
 //! Usage, in the crate that builds the FMU's shared library:
 //!
 //! ```ignore
-//! fmi2::export_fmi2!(MyModel);
-//! fmi2::export_fmi3!(MyModel);
+//! fmi_cs::export_fmi2!(MyModel);
+//! fmi_cs::export_fmi3!(MyModel);
 //! ```
 //!
 //! Behaviour that importers rely on (tested as docs/reliability.md lists):
@@ -176,7 +176,7 @@ macro_rules! __export_fmi2_items {
 
     ($model:ty; $mode:ident) => {
         // SAFETY (all functions below): the arguments come from the importer, bound by the FMI
-        // 2.0 calling contract; the generic functions in `fmi2::ffi` check NULL
+        // 2.0 calling contract; the generic functions in `fmi_cs::ffi` check NULL
         // pointers, counts and the state machine before using anything.
 
         $crate::__fmi2_fn! { $mode;
