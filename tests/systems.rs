@@ -6,13 +6,17 @@ use gearbox::excitation::MeshStiffnessModel;
 use gearbox::gearbox::Gearbox;
 use std::path::Path;
 
+/// The configuration of a system file (its own keys `name` and `description` set aside).
 fn load(name: &str) -> Config {
-    Config::load(
-        &Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("systems")
-            .join(name),
-    )
-    .unwrap_or_else(|e| panic!("{name}: {e}"))
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("systems")
+        .join(name);
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{name}: {e}"));
+    system_file(&text, name).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+fn system_file(text: &str, origin: &str) -> gearbox::error::Result<Config> {
+    gearbox::fmu::system::parse(text, origin).map(|f| f.config)
 }
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -500,7 +504,7 @@ fn bad_items_beside_the_paper_layout() {
     let text =
         std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("systems/reducer.toml"))
             .unwrap();
-    let e = Config::from_toml_str(&format!("{text}\n[gear.pinion1]\nteeth = 30\n"), "f")
+    let e = system_file(&format!("{text}\n[gear.pinion1]\nteeth = 30\n"), "f")
         .unwrap_err()
         .to_string();
     assert!(
@@ -694,7 +698,7 @@ fn anisotropic_damped_bearing_in_k_and_c() {
         "position_m = 0.01\nk_yy_n_per_m = 4e8\nk_zz_n_per_m = 6e8\nk_yz_n_per_m = 1e8\nc_yy_n_s_per_m = 300.0\nc_zz_n_s_per_m = 500.0\nc_yz_n_s_per_m = 100.0",
         1,
     );
-    let g = Gearbox::new(&Config::from_toml_str(&text, "anisotropic").unwrap()).unwrap();
+    let g = Gearbox::new(&system_file(&text, "anisotropic").unwrap()).unwrap();
     let a = &g.assembly;
     let b = &a.bearings[0];
     let [v, w] = b.full;

@@ -472,7 +472,7 @@ fn run(cli: Cli) -> Result<()> {
                 memory_durations_s: [memory_durations[0], memory_durations[1]],
             };
             let train = match &config {
-                Some(p) => Some((p.display().to_string(), Gearbox::new(&Config::load(p)?)?)),
+                Some(p) => Some((p.display().to_string(), Gearbox::new(&load_file(p)?)?)),
                 None => None,
             };
             let r = bench::run(opts, command, train)?;

@@ -14,7 +14,7 @@ use std::path::Path;
 /// The entry of `table` bound to configuration key `key` (first array element for arrays).
 pub fn var_for_key<'t>(table: &'t Table, key: &str) -> Option<&'t Var> {
     table.vars.iter().find(|v| match v.bind {
-        Bind::Config(k) | Bind::ConfigArray(k, _) => k == key,
+        Bind::Config(k) | Bind::ConfigDerived(k) | Bind::ConfigArray(k, _) => k == key,
         Bind::Boundary => key == "boundary.torsion",
         _ => false,
     })
@@ -98,7 +98,9 @@ pub fn build_config(
     let mut boundary = "auto".to_string();
     for (var, value) in table.vars.iter().zip(values) {
         match var.bind {
-            Bind::Config(key) => {
+            // left for the build to derive unless set
+            Bind::ConfigDerived(_) if value.same_bits(&start_value(&var.spec)) => {}
+            Bind::Config(key) | Bind::ConfigDerived(key) => {
                 let text = match value {
                     Value::String(s) if key.ends_with(".table_file") && !s.is_empty() => {
                         let p = Path::new(s);

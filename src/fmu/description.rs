@@ -19,7 +19,7 @@ pub const DEFAULT_STEP_S: f64 = 1e-3;
 pub const RPM_PER_RAD_S: f64 = 9.549296585513721;
 
 /// Every unit the table may use: SI base exponents `[kg, m, s, A, rad]`.
-pub const UNITS: [UnitDef; 18] = [
+pub const UNITS: [UnitDef; 20] = [
     UnitDef::si("rad/s", [0, 0, -1, 0, 1]).display("rpm", RPM_PER_RAD_S),
     UnitDef::si("N.m", [1, 2, -2, 0, 0]),
     UnitDef::si("N", [1, 1, -2, 0, 0]),
@@ -38,6 +38,8 @@ pub const UNITS: [UnitDef; 18] = [
     UnitDef::si("J", [1, 2, -2, 0, 0]),
     UnitDef::si("W", [1, 2, -3, 0, 0]),
     UnitDef::si("1", [0, 0, 0, 0, 0]),
+    UnitDef::si("N.s/m", [1, 0, -1, 0, 0]),
+    UnitDef::si("N.m/rad", [1, 2, -2, 0, -1]),
 ];
 
 /// What the model descriptions of the paper's gearbox are written from.
@@ -134,21 +136,25 @@ fn documentation_sections(sys: &'static FmuSystem) -> String {
         .map(|(n, _)| n.clone())
         .collect();
     let mut s = String::new();
-    s.push_str("<h2>The system</h2>\n<figure>\n");
-    s.push_str(&super::schematic::svg(t));
-    s.push_str(&format!(
-        "<figcaption>The system's configuration, drawn to scale: {} shafts, {} gears, {} meshes ({}), {} \
-         bearings (bearing[1] to bearing[{}], in the order of the shafts, from each shaft's first end); overall \
-         ratio {ratio:.4}. The inputs act at the input end and the output end; bearing outputs \
-         (bearing[i].force, bearing[i].acceleration) are taken at the bearing nodes, mesh outputs along each \
-         mesh's line of action.</figcaption>\n</figure>\n",
-        sys.items[0],
-        sys.items[1],
-        sys.items[2],
-        sys.meshes.join(", "),
-        sys.items[3],
-        sys.items[3],
-    ));
+    if sys.config.has_items() {
+        s.push_str(&super::item_words::items_section(sys));
+    } else {
+        s.push_str("<h2>The system</h2>\n<figure>\n");
+        s.push_str(&super::schematic::svg(t));
+        s.push_str(&format!(
+            "<figcaption>The system's configuration, drawn to scale: {} shafts, {} gears, {} meshes ({}), {} \
+             bearings (bearing[1] to bearing[{}], in the order of the shafts, from each shaft's first end); overall \
+             ratio {ratio:.4}. The inputs act at the input end and the output end; bearing outputs \
+             (bearing[i].force, bearing[i].acceleration) are taken at the bearing nodes, mesh outputs along each \
+             mesh's line of action.</figcaption>\n</figure>\n",
+            sys.items[0],
+            sys.items[1],
+            sys.items[2],
+            sys.meshes.join(", "),
+            sys.items[3],
+            sys.items[3],
+        ));
+    }
     s.push_str(&format!(
         "<h2>Sign conventions</h2>\n<ul>\n\
          <li><b>Mesh force</b> ({}, and their step statistics): along the \
@@ -224,7 +230,9 @@ fn documentation_sections(sys: &'static FmuSystem) -> String {
              2 ms.</p>\n",
         );
     }
-    s.push_str(&format!(
+    // the ltca model needs the paper's layout (a system file's meshes refuse it)
+    if !sys.config.has_items() {
+        s.push_str(&format!(
         "<h2>Tooth contact analysis mesh model: relief and errors</h2>\n\
          <p>With {} = ltca the mesh's stiffness and \
          transmission error come from a loaded tooth contact analysis at the static load of \
@@ -243,6 +251,7 @@ fn documentation_sections(sys: &'static FmuSystem) -> String {
          tooth is a configuration key only.</p>\n",
         each("mesh.model").join(" or ")
     ));
+    }
     let freqs: Vec<String> = sys
         .meshes
         .iter()

@@ -10,6 +10,7 @@
 //! configure.rs    the configuration the values describe, errors naming the variable
 //! state_bytes.rs  the bytes of an FMU state's model part (writer and reader)
 //! description.rs  modelDescription.xml, documentation/index.html, README table (from the table)
+//! item_words.rs   the documentation page's words for a system file's items
 //! schematic.rs    the SVG schematic of the documentation (the system's start values, to scale)
 //! step_resolution.rs  the warnings when the input speed rises above what solver.timeStep resolves
 //!                 and when the communication step samples a mesh less than twice per period
@@ -42,6 +43,7 @@ pub mod system;
 pub mod table;
 
 mod configure;
+mod item_words;
 mod state_bytes;
 mod step_resolution;
 
@@ -288,8 +290,13 @@ impl GearboxFmu {
             run.init,
             self.resources.as_deref(),
         )?;
-        let t = Tunables::from_config(&config)
+        let mut t = Tunables::from_config(&config)
             .map_err(|e| model_error(table, e, "tunable parameters", &self.values))?;
+        if config.has_items() {
+            // a system file's bearings carry their own ball-pass law, fixed in the FMU (the
+            // shared tunable amplitude is the paper layout's [bearing] key): keep it as built
+            t.bearing_fluctuation_n_per_m = run.sim.tunables().bearing_fluctuation_n_per_m;
+        }
         run.sim
             .check_tunables(&t)
             .map_err(|e| model_error(table, e, "tunable parameters", &self.values))?;

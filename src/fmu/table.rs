@@ -7,13 +7,21 @@
 //!
 //! Naming rule: a variable of an item carries the item's name from the system: each mesh's
 //! variables are `MESH.*` (`stage1.meshForce`, `stage1.mesh.backlash`), each shaft's
-//! `shaft.SHAFT.*` (`shaft.input.speed`), each gear's `gear.GEAR.*`, and each bearing's
-//! `bearing[i].*` with i its 1-based place in the system's bearings (`bearing[1].force.y`);
-//! the rows common to the system (inputs, drive, solver, damping, energy) are as they are for
-//! every system. The paper's gearbox gets the names its FMU always had.
+//! `shaft.SHAFT.*` (`shaft.input.speed`), each gear's `gear.GEAR.*`; in the paper's layout
+//! each bearing's are `bearing[i].*` with i its 1-based place in the system's bearings
+//! (`bearing[1].force.y`), in a system file of named items `bearing.BEARING.*`
+//! (`bearing.input_a.force.y`), and each coupling's `coupling.COUPLING.*`. The rows common to
+//! the system (inputs, drive, solver, damping, energy) are as they are for every system. The
+//! paper's layout (its `[shaft]`, `[gear]`, `[mesh]`, `[bearing]` sections) gets the rows and
+//! names its FMU always had; a system file's items get theirs, bound to the item keys as
+//! `--set` addresses them (`shafts.NAME.sections[0].length_m`); the paper layout's rows that
+//! belong to no item of a system file (the shared material and tooth system, `mesh.phaseAngle`,
+//! the relief and errors of the `ltca` model, which needs that layout) are left out.
 //!
-//! Here: the order of the rows and the lookups; `items`: the groups of rows per item;
-//! `rows`: the row builders; `bind`: the bindings; `intern`: the stored texts.
+//! Here: the order of the rows and the lookups; `items`: the groups of rows per item (the
+//! paper's layout, the meshes of both); `system_items`: the groups of a system file's shafts,
+//! gears, bearings and couplings; `rows`: the row builders; `bind`: the bindings; `intern`:
+//! the stored texts.
 
 use crate::fmi::VariableSpec;
 
@@ -21,6 +29,7 @@ mod bind;
 mod intern;
 mod items;
 mod rows;
+mod system_items;
 
 use crate::error::{Error, Result};
 use crate::gearbox::Gearbox;
@@ -58,7 +67,7 @@ pub struct Table {
 
 /// `x` to 6 significant digits (a start value derived from others, shown as a user would
 /// type it).
-fn six_digits(x: f64) -> f64 {
+pub(super) fn six_digits(x: f64) -> f64 {
     format!("{x:.5e}").parse().unwrap_or(x)
 }
 
@@ -78,6 +87,8 @@ impl Table {
             .map_err(|e| Error::Config(format!("configuration not serialised: {e}")))?;
         let train = &gearbox.train;
         let system = &gearbox.system;
+        // a system file's items, or the paper's layout (whose table is the paper FMU's)
+        let file_items = config.has_items();
         let mut r = Rows::new(&tree);
 
         let speed = config.load.input_speed_rpm * std::f64::consts::PI / 30.0;
@@ -168,33 +179,35 @@ impl Table {
             "shaft.formulation",
             "Shaft element: paper (v, w, theta per node, shear and torsion) or timoshenko",
         )?);
-        r.push(
-            r.real(
-                "shaft.youngsModulus",
-                "shaft.youngs_modulus_pa",
-                "Pa",
-                "Young's modulus of the shafts (Timoshenko bending)",
-            )?
-            .min(0.0),
-        );
-        r.push(
-            r.real(
-                "shaft.shearModulus",
-                "shaft.shear_modulus_pa",
-                "Pa",
-                "Shear modulus of the shafts",
-            )?
-            .min(0.0),
-        );
-        r.push(
-            r.real(
-                "shaft.density",
-                "shaft.density_kg_m3",
-                "kg/m3",
-                "Density of the shafts",
-            )?
-            .min(0.0),
-        );
+        if !file_items {
+            r.push(
+                r.real(
+                    "shaft.youngsModulus",
+                    "shaft.youngs_modulus_pa",
+                    "Pa",
+                    "Young's modulus of the shafts (Timoshenko bending)",
+                )?
+                .min(0.0),
+            );
+            r.push(
+                r.real(
+                    "shaft.shearModulus",
+                    "shaft.shear_modulus_pa",
+                    "Pa",
+                    "Shear modulus of the shafts",
+                )?
+                .min(0.0),
+            );
+            r.push(
+                r.real(
+                    "shaft.density",
+                    "shaft.density_kg_m3",
+                    "kg/m3",
+                    "Density of the shafts",
+                )?
+                .min(0.0),
+            );
+        }
         r.push(
             r.ratio(
                 "shaft.shearCoefficient",
@@ -224,70 +237,19 @@ impl Table {
             )?
             .min(1.0),
         );
-        for s in &system.shafts {
-            shaft_parameters(&mut r, &s.name, &format!("shaft.{}", s.name))?;
+        if file_items {
+            for s in &config.shafts {
+                system_items::shaft(&mut r, s)?;
+            }
+        } else {
+            for s in &system.shafts {
+                shaft_parameters(&mut r, &s.name, &format!("shaft.{}", s.name))?;
+            }
         }
-        // the gears' tooth system and material (one for all gears)
-        r.push(
-            r.real("gear.module", "gear.module_m", "m", "Gear module")?
-                .min(0.0),
-        );
-        r.push(
-            r.real(
-                "gear.pressureAngle",
-                "gear.pressure_angle_deg",
-                "deg",
-                "Pressure angle",
-            )?
-            .min(0.0)
-            .max(45.0),
-        );
-        r.push(
-            r.real("gear.faceWidth", "gear.face_width_m", "m", "Face width")?
-                .min(0.0),
-        );
-        r.push(
-            r.ratio(
-                "gear.addendumCoefficient",
-                "gear.addendum_coefficient",
-                "Addendum coefficient h_a*",
-            )?
-            .min(0.0),
-        );
-        r.push(
-            r.ratio(
-                "gear.dedendumCoefficient",
-                "gear.dedendum_coefficient",
-                "Dedendum coefficient h_f*",
-            )?
-            .min(0.0),
-        );
-        r.push(
-            r.ratio(
-                "gear.rootFilletCoefficient",
-                "gear.root_fillet_coefficient",
-                "Root fillet radius coefficient rho_f* of the basic rack",
-            )?
-            .min(0.0),
-        );
-        r.push(
-            r.real(
-                "gear.youngsModulus",
-                "gear.youngs_modulus_pa",
-                "Pa",
-                "Young's modulus of the gears (potential-energy mesh stiffness)",
-            )?
-            .min(0.0),
-        );
-        r.push(
-            r.ratio(
-                "gear.poissonRatio",
-                "gear.poisson_ratio",
-                "Poisson's ratio of the gears (potential-energy mesh stiffness)",
-            )?
-            .min(0.0)
-            .max(0.5),
-        );
+        // the gears' tooth system and material (one for all gears in the paper's layout)
+        if !file_items {
+            paper_gear_rows(&mut r)?;
+        }
         let gear_words: Vec<String> = system
             .gears
             .iter()
@@ -305,9 +267,12 @@ impl Table {
         for (g, gear) in system.gears.iter().enumerate() {
             let shaft = &system.shafts[gear.at.shaft].name;
             let what = format!("{} ({shaft} shaft)", gear_words[g]);
-            gear_parameters(&mut r, &gear.name, &format!("gear.{}", gear.name), &what)?;
+            match config.gears.iter().find(|i| i.name == gear.name) {
+                Some(item) if file_items => system_items::gear(&mut r, item, &gear.body, &what)?,
+                _ => gear_parameters(&mut r, &gear.name, &format!("gear.{}", gear.name), &what)?,
+            }
         }
-        if train.meshes.len() == 2 {
+        if train.meshes.len() == 2 && !file_items {
             r.push(
                 r.real(
                     "mesh.phaseAngle",
@@ -321,135 +286,33 @@ impl Table {
         }
         for (i, m) in train.meshes.iter().enumerate() {
             let harmonics = TE_HARMONICS.max(m.settings.te_amplitudes_m.len());
-            mesh_parameters(&mut r, i, &m.name, &m.key, harmonics)?;
+            let backlash = m.settings.backlash_m;
+            mesh_parameters(&mut r, i, (&m.name, &m.key), harmonics, backlash)?;
         }
-        // the bearing law: once when the bearings share one, else per bearing
-        let shared = train.bearings.windows(2).all(|w| w[0].key == w[1].key);
-        for (b, bearing) in train.bearings.iter().enumerate() {
-            if shared && b > 0 {
-                break;
+        if file_items {
+            for b in &config.bearings {
+                system_items::bearing(&mut r, b)?;
             }
-            let (n, each) = if shared {
-                ("bearing".to_string(), " of each ball bearing")
-            } else {
-                (format!("bearing[{}]", b + 1), "")
-            };
-            let k = |f: &str| format!("{}.{f}", bearing.key);
-            r.push(
-                r.real(
-                    &format!("{n}.stiffness"),
-                    &k("stiffness_n_per_m"),
-                    "N/m",
-                    &format!("Static radial stiffness{each}"),
-                )?
-                .min(0.0),
-            );
-            r.push(r.real(&format!("{n}.fluctuation"), &k("fluctuation_n_per_m"), "N/m",
-                &format!("Bearing stiffness fluctuation amplitude (ball passage), below {n}.stiffness; tunable"))?
-                .min(0.0).tunable());
-            r.push(
-                r.count(
-                    &format!("{n}.balls"),
-                    &k("balls"),
-                    "Number of balls per bearing",
-                )?
-                .min(1.0),
-            );
-            r.push(
-                r.real(
-                    &format!("{n}.ballDiameter"),
-                    &k("ball_diameter_m"),
-                    "m",
-                    "Ball diameter",
-                )?
-                .min(0.0),
-            );
-            r.push(
-                r.real(
-                    &format!("{n}.pitchDiameter"),
-                    &k("pitch_diameter_m"),
-                    "m",
-                    "Pitch diameter",
-                )?
-                .min(0.0),
-            );
-            r.push(r.real(
-                &format!("{n}.phase"),
-                &k("phase_deg"),
-                "deg",
-                "Initial phase of the bearing stiffness fluctuation",
-            )?);
+            for c in &config.couplings {
+                system_items::coupling(&mut r, c)?;
+            }
+        } else {
+            paper_bearing_rows(&mut r, train)?;
         }
-        r.push(r.choice("damping.mode", "damping.mode",
-            "Rayleigh damping given as coefficients (damping.alpha, damping.beta) or ratios (two frequency / ratio pairs)")?);
-        r.push(
-            r.real(
-                "damping.alpha",
-                "damping.alpha_per_s",
-                "1/s",
-                "Rayleigh alpha (mode coefficients); tunable (a change refactorises once)",
-            )?
-            .min(0.0)
-            .tunable(),
-        );
-        r.push(
-            r.real(
-                "damping.beta",
-                "damping.beta_s",
-                "s",
-                "Rayleigh beta (mode coefficients); tunable (a change refactorises once)",
-            )?
-            .min(0.0)
-            .tunable(),
-        );
-        r.push(
-            r.real(
-                "damping.f1",
-                "damping.f1_hz",
-                "Hz",
-                "First frequency (mode ratios); tunable",
-            )?
-            .min(0.0)
-            .tunable(),
-        );
-        r.push(
-            r.ratio(
-                "damping.zeta1",
-                "damping.zeta1",
-                "Damping ratio at damping.f1 (mode ratios); tunable",
-            )?
-            .min(0.0)
-            .max(1.0)
-            .tunable(),
-        );
-        r.push(
-            r.real(
-                "damping.f2",
-                "damping.f2_hz",
-                "Hz",
-                "Second frequency (mode ratios); tunable",
-            )?
-            .min(0.0)
-            .tunable(),
-        );
-        r.push(
-            r.ratio(
-                "damping.zeta2",
-                "damping.zeta2",
-                "Damping ratio at damping.f2 (mode ratios); tunable",
-            )?
-            .min(0.0)
-            .max(1.0)
-            .tunable(),
-        );
+        damping_rows(&mut r)?;
 
         for (i, m) in train.meshes.iter().enumerate() {
             for v in mesh_outputs(i, &m.name) {
                 r.push(v);
             }
         }
-        for b in 0..train.bearings.len() {
-            for v in bearing_outputs(b) {
+        for (b, bearing) in train.bearings.iter().enumerate() {
+            let (prefix, label) = if file_items {
+                (format!("bearing.{}", bearing.name), bearing.name.clone())
+            } else {
+                (format!("bearing[{}]", b + 1), (b + 1).to_string())
+            };
+            for v in bearing_outputs(b, &prefix, &label) {
                 r.push(v);
             }
         }
@@ -496,8 +359,9 @@ impl Table {
                 .start_boolean(false),
             bind: Bind::EnergyAccounting,
         });
-        // relief and errors last, so that the value references before them stay
-        for (g, gear) in system.gears.iter().enumerate() {
+        // relief and errors last, so that the value references before them stay (the paper's
+        // layout: the ltca model they serve needs it)
+        for (g, gear) in system.gears.iter().enumerate().filter(|_| !file_items) {
             gear_flanks(
                 &mut r,
                 &gear.name,
@@ -563,6 +427,199 @@ impl Table {
     pub fn fingerprint(&self) -> u64 {
         crate::fmi::variables::table_fingerprint(self.vars.iter().map(|v| &v.spec))
     }
+}
+
+/// The paper layout's gear rows common to its four gears: tooth system and material.
+fn paper_gear_rows(r: &mut Rows) -> Result<()> {
+    r.push(
+        r.real("gear.module", "gear.module_m", "m", "Gear module")?
+            .min(0.0),
+    );
+    r.push(
+        r.real(
+            "gear.pressureAngle",
+            "gear.pressure_angle_deg",
+            "deg",
+            "Pressure angle",
+        )?
+        .min(0.0)
+        .max(45.0),
+    );
+    r.push(
+        r.real("gear.faceWidth", "gear.face_width_m", "m", "Face width")?
+            .min(0.0),
+    );
+    r.push(
+        r.ratio(
+            "gear.addendumCoefficient",
+            "gear.addendum_coefficient",
+            "Addendum coefficient h_a*",
+        )?
+        .min(0.0),
+    );
+    r.push(
+        r.ratio(
+            "gear.dedendumCoefficient",
+            "gear.dedendum_coefficient",
+            "Dedendum coefficient h_f*",
+        )?
+        .min(0.0),
+    );
+    r.push(
+        r.ratio(
+            "gear.rootFilletCoefficient",
+            "gear.root_fillet_coefficient",
+            "Root fillet radius coefficient rho_f* of the basic rack",
+        )?
+        .min(0.0),
+    );
+    r.push(
+        r.real(
+            "gear.youngsModulus",
+            "gear.youngs_modulus_pa",
+            "Pa",
+            "Young's modulus of the gears (potential-energy mesh stiffness)",
+        )?
+        .min(0.0),
+    );
+    r.push(
+        r.ratio(
+            "gear.poissonRatio",
+            "gear.poisson_ratio",
+            "Poisson's ratio of the gears (potential-energy mesh stiffness)",
+        )?
+        .min(0.0)
+        .max(0.5),
+    );
+    Ok(())
+}
+
+/// The paper layout's bearing law: once when the bearings share one, else per bearing.
+fn paper_bearing_rows(r: &mut Rows, train: &crate::train::Train) -> Result<()> {
+    let shared = train.bearings.windows(2).all(|w| w[0].key == w[1].key);
+    for (b, bearing) in train.bearings.iter().enumerate() {
+        if shared && b > 0 {
+            break;
+        }
+        let (n, each) = if shared {
+            ("bearing".to_string(), " of each ball bearing")
+        } else {
+            (format!("bearing[{}]", b + 1), "")
+        };
+        let k = |f: &str| format!("{}.{f}", bearing.key);
+        r.push(
+            r.real(
+                &format!("{n}.stiffness"),
+                &k("stiffness_n_per_m"),
+                "N/m",
+                &format!("Static radial stiffness{each}"),
+            )?
+            .min(0.0),
+        );
+        r.push(r.real(&format!("{n}.fluctuation"), &k("fluctuation_n_per_m"), "N/m",
+            &format!("Bearing stiffness fluctuation amplitude (ball passage), below {n}.stiffness; tunable"))?
+            .min(0.0).tunable());
+        r.push(
+            r.count(
+                &format!("{n}.balls"),
+                &k("balls"),
+                "Number of balls per bearing",
+            )?
+            .min(1.0),
+        );
+        r.push(
+            r.real(
+                &format!("{n}.ballDiameter"),
+                &k("ball_diameter_m"),
+                "m",
+                "Ball diameter",
+            )?
+            .min(0.0),
+        );
+        r.push(
+            r.real(
+                &format!("{n}.pitchDiameter"),
+                &k("pitch_diameter_m"),
+                "m",
+                "Pitch diameter",
+            )?
+            .min(0.0),
+        );
+        r.push(r.real(
+            &format!("{n}.phase"),
+            &k("phase_deg"),
+            "deg",
+            "Initial phase of the bearing stiffness fluctuation",
+        )?);
+    }
+    Ok(())
+}
+
+/// The Rayleigh damping rows, common to every system.
+fn damping_rows(r: &mut Rows) -> Result<()> {
+    r.push(r.choice("damping.mode", "damping.mode",
+        "Rayleigh damping given as coefficients (damping.alpha, damping.beta) or ratios (two frequency / ratio pairs)")?);
+    r.push(
+        r.real(
+            "damping.alpha",
+            "damping.alpha_per_s",
+            "1/s",
+            "Rayleigh alpha (mode coefficients); tunable (a change refactorises once)",
+        )?
+        .min(0.0)
+        .tunable(),
+    );
+    r.push(
+        r.real(
+            "damping.beta",
+            "damping.beta_s",
+            "s",
+            "Rayleigh beta (mode coefficients); tunable (a change refactorises once)",
+        )?
+        .min(0.0)
+        .tunable(),
+    );
+    r.push(
+        r.real(
+            "damping.f1",
+            "damping.f1_hz",
+            "Hz",
+            "First frequency (mode ratios); tunable",
+        )?
+        .min(0.0)
+        .tunable(),
+    );
+    r.push(
+        r.ratio(
+            "damping.zeta1",
+            "damping.zeta1",
+            "Damping ratio at damping.f1 (mode ratios); tunable",
+        )?
+        .min(0.0)
+        .max(1.0)
+        .tunable(),
+    );
+    r.push(
+        r.real(
+            "damping.f2",
+            "damping.f2_hz",
+            "Hz",
+            "Second frequency (mode ratios); tunable",
+        )?
+        .min(0.0)
+        .tunable(),
+    );
+    r.push(
+        r.ratio(
+            "damping.zeta2",
+            "damping.zeta2",
+            "Damping ratio at damping.f2 (mode ratios); tunable",
+        )?
+        .min(0.0)
+        .max(1.0)
+        .tunable(),
+    );
+    Ok(())
 }
 
 /// `text` as a `&'static str`, stored once per process (see `intern`).

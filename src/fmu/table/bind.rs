@@ -9,6 +9,11 @@ pub enum Bind {
     /// A parameter written to this dotted configuration key (`Config::with_overrides`), in
     /// the key's own unit.
     Config(&'static str),
+    /// A parameter at a configuration key the system file leaves out for the build to derive
+    /// (a gear's mass and inertias from its disc, the ISO/TR 10064-2 backlash of a pair): its
+    /// start value is the derived one, and it is written onto the key only when set to another
+    /// value, so that a changed tooth count still derives the mass.
+    ConfigDerived(&'static str),
     /// Element `i` (0-based) of the array at this configuration key. Transmission-error
     /// harmonics with zero amplitude after the last non-zero one are dropped.
     ConfigArray(&'static str, usize),

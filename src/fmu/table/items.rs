@@ -140,13 +140,14 @@ pub(super) fn gear_parameters(r: &mut Rows, name: &str, key: &str, what: &str) -
 }
 
 /// The parameters of mesh `i` of name `name`: `NAME.mesh.*` and `NAME.te.*`, keys under
-/// `key`, with `harmonics` transmission-error harmonics (at least three).
+/// `key`, with `harmonics` transmission-error harmonics (at least three); `backlash_m` the
+/// backlash as built (the start value when the file leaves it to the ISO/TR 10064-2 rule).
 pub(super) fn mesh_parameters(
     r: &mut Rows,
     i: usize,
-    name: &str,
-    key: &str,
+    (name, key): (&str, &str),
     harmonics: usize,
+    backlash_m: f64,
 ) -> Result<()> {
     let l = mesh_label(i, name);
     let k = |field: &str| format!("{key}.{field}");
@@ -239,10 +240,11 @@ pub(super) fn mesh_parameters(
         &format!("Tooth contact of {l}: backlash (drive flank, free flight inside the backlash, back flank beyond it), single_flank (the teeth separate, no back flank) or linear (the linear spring that also pulls)"),
     )?);
     r.push(
-        r.real(
+        r.derived(
             &format!("{name}.mesh.backlash"),
             &k("backlash_m"),
             "m",
+            backlash_m,
             &format!("Normal backlash of {l} along the line of action (default: the ISO/TR 10064-2 minimum for these gears; j_n = j_t cos(alpha) from a circumferential backlash j_t); tunable"),
         )?
         .min(0.0)
@@ -334,26 +336,26 @@ pub(super) fn mesh_contact_outputs(i: usize, name: &str) -> [Var; 3] {
     ]
 }
 
-/// The outputs of bearing `i` (0-based): `bearing[i+1].*`.
-pub(super) fn bearing_outputs(i: usize) -> [Var; 4] {
-    let n = i + 1;
+/// The outputs of bearing `i` (0-based), named `prefix.*` (`bearing[i+1]` in the paper's
+/// layout, `bearing.NAME` in a system file), the text naming it "bearing `label`".
+pub(super) fn bearing_outputs(i: usize, prefix: &str, label: &str) -> [Var; 4] {
     let mut out = Vec::with_capacity(4);
     for (a, axis) in ["y (v)", "z (w)"].iter().enumerate() {
         let c = &axis[..1];
         out.push(output(
-            &format!("bearing[{n}].force.{c}"),
+            &format!("{prefix}.force.{c}"),
             Output::BearingForce(i, a),
             "N",
-            &format!("Force of bearing {n} on its shaft, {axis} component"),
+            &format!("Force of bearing {label} on its shaft, {axis} component"),
         ));
     }
     for (a, axis) in ["y (v)", "z (w)"].iter().enumerate() {
         let c = &axis[..1];
         out.push(output(
-            &format!("bearing[{n}].acceleration.{c}"),
+            &format!("{prefix}.acceleration.{c}"),
             Output::BearingAcceleration(i, a),
             "m/s2",
-            &format!("Acceleration of the shaft node at bearing {n}, {axis} component"),
+            &format!("Acceleration of the shaft node at bearing {label}, {axis} component"),
         ));
     }
     out.try_into().expect("four rows")

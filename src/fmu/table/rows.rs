@@ -31,23 +31,41 @@ impl<'t> Rows<'t> {
     }
 
     /// The value at dotted `key` of the configuration; a part of the key may name an item of
-    /// an array of tables by its `name` (`meshes.NAME.field`).
+    /// an array of tables by its `name` (`meshes.NAME.field`) or an element of an array by its
+    /// 0-based index (`shafts.NAME.sections[0].length_m`), as `--set` addresses them.
     fn at(&self, key: &str) -> Result<&'t Value> {
+        self.find(key).ok_or_else(|| {
+            Error::Config(format!(
+                "the FMU's variable table binds {key}, which the configuration does not have"
+            ))
+        })
+    }
+
+    /// The value at `key` ([`Self::at`]), `None` where the configuration does not write it.
+    fn find(&self, key: &str) -> Option<&'t Value> {
         let mut v = self.tree;
         for part in key.split('.') {
+            let (field, index) = match part.strip_suffix(']').and_then(|p| p.split_once('[')) {
+                Some((f, i)) => (f, Some(i.parse::<usize>().ok()?)),
+                None => (part, None),
+            };
             let item = match v {
                 Value::Array(items) => items
                     .iter()
-                    .find(|i| i.get("name").and_then(Value::as_str) == Some(part)),
+                    .find(|i| i.get("name").and_then(Value::as_str) == Some(field)),
                 _ => None,
             };
-            v = item.or_else(|| v.get(part)).ok_or_else(|| {
-                Error::Config(format!(
-                    "the FMU's variable table binds {key}, which the configuration does not have"
-                ))
-            })?;
+            v = item.or_else(|| v.get(field))?;
+            if let Some(i) = index {
+                v = v.as_array()?.get(i)?;
+            }
         }
-        Ok(v)
+        Some(v)
+    }
+
+    /// Whether the configuration writes `key`.
+    pub(super) fn has(&self, key: &str) -> bool {
+        self.find(key).is_some()
     }
 
     fn number(&self, key: &str, v: &Value) -> Result<f64> {
@@ -98,6 +116,69 @@ impl<'t> Rows<'t> {
             self.real_start(key)?,
             intern(d),
             Bind::Config(intern(key)),
+        ))
+    }
+
+    /// Fixed Real parameter with a unit at a key the file may leave out, whose value is then
+    /// `default` (a zero the file does not write: a profile shift, an inner diameter).
+    pub(super) fn real_or(
+        &self,
+        name: &str,
+        key: &str,
+        unit: &str,
+        default: f64,
+        d: &str,
+    ) -> Result<Var> {
+        let start = match self.find(key) {
+            Some(v) => self.number(key, v)?,
+            None => default,
+        };
+        Ok(Var::real(
+            Causality::Parameter,
+            intern(name),
+            intern(unit),
+            start,
+            intern(d),
+            Bind::Config(intern(key)),
+        ))
+    }
+
+    /// Fixed dimensionless Real parameter at a key the file may leave out ([`Self::real_or`]).
+    pub(super) fn ratio_or(&self, name: &str, key: &str, default: f64, d: &str) -> Result<Var> {
+        let start = match self.find(key) {
+            Some(v) => self.number(key, v)?,
+            None => default,
+        };
+        Ok(Var {
+            spec: VariableSpec::real(0, intern(name), intern(d))
+                .parameter()
+                .start_real(start),
+            bind: Bind::Config(intern(key)),
+        })
+    }
+
+    /// Fixed Real parameter with a unit at a key the file may leave out for the build to
+    /// derive (a gear's mass from its disc, the ISO backlash of a pair): the file's value when
+    /// written, else `derived`, then bound with [`Bind::ConfigDerived`] (written onto the key
+    /// only when set to another value).
+    pub(super) fn derived(
+        &self,
+        name: &str,
+        key: &str,
+        unit: &str,
+        derived: f64,
+        d: &str,
+    ) -> Result<Var> {
+        if self.has(key) {
+            return self.real(name, key, unit, d);
+        }
+        Ok(Var::real(
+            Causality::Parameter,
+            intern(name),
+            intern(unit),
+            derived,
+            intern(d),
+            Bind::ConfigDerived(intern(key)),
         ))
     }
 
@@ -245,5 +326,20 @@ mod tests {
         assert_eq!(r.real_start("meshes.b.k").unwrap(), 3.0);
         let e = r.real_start("meshes.c.k").unwrap_err().to_string();
         assert!(e.contains("meshes.c.k"), "{e}");
+        let tree: Value =
+            toml::from_str("[[shafts]]\nname = \"s\"\nsections = [{ l = 1.0 }, { l = 2.5 }]\n")
+                .unwrap();
+        let r = Rows::new(&tree);
+        assert_eq!(r.real_start("shafts.s.sections[1].l").unwrap(), 2.5);
+        assert!(!r.has("shafts.s.sections[2].l") && !r.has("shafts.s.sections[x].l"));
+        let v = r
+            .derived("a", "shafts.s.sections[0].m", "kg", 3.0, "")
+            .unwrap();
+        assert_eq!(v.bind, Bind::ConfigDerived("shafts.s.sections[0].m"));
+        let v = r
+            .derived("a", "shafts.s.sections[0].l", "m", 3.0, "")
+            .unwrap();
+        assert_eq!(v.bind, Bind::Config("shafts.s.sections[0].l"));
+        assert_eq!(v.spec.start, Some(crate::fmi::Start::Real(1.0)));
     }
 }

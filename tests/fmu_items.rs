@@ -1,0 +1,230 @@
+//! FMUs of system files of named items (`systems/reducer.toml`, `systems/three_stage.toml`,
+//! `systems/coupled.toml`) through the FMU's exported functions in process, both standards:
+//! the variables named after the items and bound to their keys, the operating point against
+//! the torque balance (step-mean mesh force = torque / base radius, from the file's numbers),
+//! parameters written onto the item keys at initialisation (derived values derived again),
+//! refusals in one line naming the variable, its value and the rule, and what the time
+//! simulation does not take yet refused at initialisation.
+
+use std::path::PathBuf;
+
+use gearbox::fmi::description::Standard;
+use gearbox::fmi::host::Session;
+use gearbox::fmi::types::Status;
+use gearbox::fmu::system::{self, FmuSystem};
+
+#[path = "support/in_process.rs"]
+mod in_process;
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+fn text_of(file: &str) -> String {
+    std::fs::read_to_string(format!("{ROOT}/systems/{file}")).unwrap()
+}
+
+fn system_of(text: &str, origin: &str) -> &'static FmuSystem {
+    system::from_text(text, origin, "x").unwrap_or_else(|e| panic!("{origin}: {e}"))
+}
+
+/// A folder holding `sys`'s file as an archive's `resources/system.toml`, as the resource
+/// location of `standard` (FMI 2: a file URI, FMI 3: the path).
+fn resources(sys: &FmuSystem, standard: Standard) -> String {
+    let dir: PathBuf = std::env::temp_dir().join(format!(
+        "gearbox_items_{}_{}",
+        std::process::id(),
+        sys.guid.trim_matches(|c| c == '{' || c == '}')
+    ));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join(system::SYSTEM_FILE), sys.text).unwrap();
+    match standard {
+        Standard::Fmi2 => format!("file://{}", dir.display()),
+        Standard::Fmi3 => dir.display().to_string(),
+    }
+}
+
+fn instance(sys: &'static FmuSystem, standard: Standard) -> Session<'static> {
+    let api = in_process::api(standard);
+    api.try_instantiate("items", sys.guid, Some(&resources(sys, standard)))
+        .unwrap_or_else(|l| panic!("{standard:?}: {l:?}"))
+}
+
+fn vr(sys: &FmuSystem, name: &str) -> u32 {
+    sys.table
+        .by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .spec
+        .vr
+}
+
+fn get(s: &mut Session, sys: &FmuSystem, name: &str) -> f64 {
+    let mut x = [f64::NAN];
+    assert_eq!(
+        s.get_reals(&[vr(sys, name)], &mut x),
+        Status::OK,
+        "{name}: {}",
+        s.last_log()
+    );
+    x[0]
+}
+
+/// The file's value of `gears.<gear>.<field>` (a number).
+fn gear_value(text: &str, gear: &str, field: &str) -> f64 {
+    let t: toml::Table = text.parse().unwrap();
+    let g = t["gears"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|g| g["name"].as_str() == Some(gear))
+        .unwrap();
+    g.get(field)
+        .map(|v| v.as_float().or(v.as_integer().map(|i| i as f64)).unwrap())
+        .unwrap_or(20.0) // the default pressure angle, the one field read that may be absent
+}
+
+/// Base radius r_b = m z cos(alpha) / 2 of a gear of the file (m).
+fn base_radius(text: &str, gear: &str) -> f64 {
+    let (m, z, a) = (
+        gear_value(text, gear, "module_m"),
+        gear_value(text, gear, "teeth"),
+        gear_value(text, gear, "pressure_angle_deg"),
+    );
+    0.5 * m * z * a.to_radians().cos()
+}
+
+/// The mean over the last `window` of `steps` communication steps of 1 ms of each mesh's
+/// `MESH.meshForceStepMean`, at the file's operating point.
+fn step_mean_forces(
+    sys: &'static FmuSystem,
+    standard: Standard,
+    steps: usize,
+    window: usize,
+) -> Vec<f64> {
+    let mut s = instance(sys, standard);
+    assert_eq!(s.enter_initialization(0.0, None), Status::OK);
+    assert_eq!(s.exit_initialization(), Status::OK, "{}", s.last_log());
+    let mut sum = vec![0.0; sys.meshes.len()];
+    for k in 0..steps {
+        assert_eq!(
+            s.do_step(k as f64 * 1e-3, 1e-3),
+            Status::OK,
+            "{}",
+            s.last_log()
+        );
+        if k >= steps - window {
+            for (i, m) in sys.meshes.iter().enumerate() {
+                sum[i] += get(&mut s, sys, &format!("{m}.meshForceStepMean"));
+            }
+        }
+    }
+    sum.iter().map(|x| x / window as f64).collect()
+}
+
+#[test]
+fn the_reducer_fmu_has_the_items_variables_and_no_paper_rows() {
+    let sys = system_of(&text_of("reducer.toml"), "systems/reducer.toml");
+    assert_eq!(sys.model_identifier, "SingleStageReducer");
+    let names: Vec<&str> = sys.table.vars.iter().map(|v| v.spec.name).collect();
+    for n in [
+        "shaft.input.section[2].outerDiameter",
+        "shaft.output.maxElementLength",
+        "gear.pinion.teeth",
+        "gear.wheel.mass",
+        "stage.mesh.backlash",
+        "stage.te.amplitude[1]",
+        "bearing.output_b.stiffness",
+        "bearing.input_a.force.y",
+        "shaft.output.speed",
+        "stage.meshForceStepMean",
+    ] {
+        assert!(names.contains(&n), "{n}");
+    }
+    for n in [
+        "mesh.phaseAngle",
+        "gear.module",
+        "shaft.density",
+        "bearing.balls",
+        "bearing[1].force.y",
+        "gear.pinion.tipRelief.amount",
+    ] {
+        assert!(!names.contains(&n), "{n} belongs to the paper's layout");
+    }
+    let key = |n: &str| match sys.table.by_name(n).unwrap().bind {
+        gearbox::fmu::table::Bind::Config(k) | gearbox::fmu::table::Bind::ConfigDerived(k) => k,
+        other => panic!("{n}: {other:?}"),
+    };
+    assert_eq!(
+        key("shaft.input.section[2].outerDiameter"),
+        "shafts.input.sections[1].outer_diameter_m"
+    );
+    assert_eq!(key("gear.wheel.mass"), "gears.wheel.mass_kg");
+    assert_eq!(
+        key("bearing.input_b.position"),
+        "bearings.input_b.position_m"
+    );
+    // start values: the file's, and the derived mass of the disc
+    let start = |n: &str| match sys.table.by_name(n).unwrap().spec.start {
+        Some(gearbox::fmi::Start::Real(x)) => x,
+        Some(gearbox::fmi::Start::Integer(i)) => f64::from(i),
+        other => panic!("{n}: {other:?}"),
+    };
+    assert_eq!(start("shaft.input.section[2].outerDiameter"), 0.025);
+    assert_eq!(start("gear.wheel.teeth"), 67.0);
+    // m = rho pi (r^2 - r_i^2) b, r = 67 mm, r_i = 17.5 mm (the output shaft), b = 20 mm
+    let disc = 7850.0 * std::f64::consts::PI * (0.067f64.powi(2) - 0.0175f64.powi(2)) * 0.02;
+    assert!((start("gear.wheel.mass") / disc - 1.0).abs() < 1e-12);
+    // the paper's FMU is untouched by it
+    assert_eq!(system::paper().table.vars.len(), gearbox::fmu::table::N);
+}
+
+/// At 500 rpm and 100 N m the step-mean mesh force of the reducer is the output torque over
+/// the wheel's base radius, and the three-stage train's three forces follow the torque down
+/// the train (each stage's gear torque over its base radius), to 1 %.
+#[test]
+fn step_mean_mesh_forces_balance_the_torques() {
+    let reducer = text_of("reducer.toml");
+    let sys = system_of(&reducer, "systems/reducer.toml");
+    let want = 100.0 / base_radius(&reducer, "wheel");
+    for standard in [Standard::Fmi2, Standard::Fmi3] {
+        let f = step_mean_forces(sys, standard, 120, 100);
+        let e = f[0] / want - 1.0;
+        eprintln!(
+            "reducer {standard:?}: {:.2} N against {want:.2} N ({:+.3} %)",
+            f[0],
+            100.0 * e
+        );
+        assert!(e.abs() < 0.01, "{} N against {want} N", f[0]);
+    }
+    let three = text_of("three_stage.toml");
+    let sys = system_of(&three, "systems/three_stage.toml");
+    let mut torque = 100.0;
+    let mut want = vec![0.0; 3];
+    for (k, (pinion, gear)) in [
+        ("pinion3", "gear3"),
+        ("pinion2", "gear2"),
+        ("pinion1", "gear1"),
+    ]
+    .iter()
+    .enumerate()
+    {
+        want[2 - k] = torque / base_radius(&three, gear);
+        torque *= base_radius(&three, pinion) / base_radius(&three, gear);
+    }
+    let f = step_mean_forces(sys, Standard::Fmi2, 120, 100);
+    for i in 0..3 {
+        let e = f[i] / want[i] - 1.0;
+        eprintln!(
+            "three-stage mesh {}: {:.2} N against {:.2} N ({:+.3} %)",
+            i + 1,
+            f[i],
+            want[i],
+            100.0 * e
+        );
+        assert!(
+            e.abs() < 0.01,
+            "mesh {}: {} N against {} N",
+            i + 1,
+            f[i],
+            want[i]
+        );
+    }
+}
