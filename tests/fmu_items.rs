@@ -228,3 +228,171 @@ fn step_mean_mesh_forces_balance_the_torques() {
         );
     }
 }
+
+/// The configuration the start values describe with `changes` (name, value) made.
+fn config_with(
+    sys: &FmuSystem,
+    changes: &[(&str, gearbox::fmi::variables::Value)],
+) -> gearbox::config::Config {
+    let mut values = gearbox::fmi::table::start_values(&sys.table.vars);
+    for (name, v) in changes {
+        values[vr(sys, name) as usize] = v.clone();
+    }
+    let init = gearbox::fmu::InitialInputs {
+        speed: 500.0 * std::f64::consts::PI / 30.0,
+        torque: 0.0,
+        load_torque: 100.0,
+    };
+    gearbox::fmu::build_config(&sys.table, &sys.config, &values, init, None)
+        .unwrap_or_else(|e| panic!("{changes:?}: {e:?}"))
+}
+
+/// Parameters reach the item keys: a section diameter, a bearing position; a derived mass
+/// left at its start value is derived again (more teeth, a heavier disc), a set one is the
+/// file's from then on.
+#[test]
+fn parameters_are_written_onto_the_item_keys() {
+    use gearbox::fmi::variables::Value;
+    let sys = system_of(&text_of("reducer.toml"), "systems/reducer.toml");
+    let c = config_with(sys, &[]);
+    assert_eq!(c.shafts, sys.config.shafts);
+    assert_eq!(c.gears, sys.config.gears, "derived values stay derived");
+    let c = config_with(
+        sys,
+        &[
+            ("shaft.input.section[2].outerDiameter", Value::Real(0.027)),
+            ("bearing.input_b.position", Value::Real(0.1)),
+            ("gear.pinion.teeth", Value::Integer(24)),
+            ("gear.wheel.mass", Value::Real(2.5)),
+        ],
+    );
+    assert_eq!(c.shafts[0].sections[1].outer_diameter_m, 0.027);
+    assert_eq!(c.bearings[1].position_m, 0.1);
+    assert_eq!((c.gears[0].teeth, c.gears[0].mass_kg), (24, None));
+    assert_eq!(c.gears[1].mass_kg, Some(2.5));
+    let g = gearbox::gearbox::Gearbox::new(&c).unwrap();
+    let base = gearbox::gearbox::Gearbox::new(&sys.config).unwrap();
+    let ratio = g.system.gears[0].body.mass_kg / base.system.gears[0].body.mass_kg;
+    // the pinion's disc: pitch radius 24 / 23 times, the bore the same
+    let r = |z: f64| (0.001 * z).powi(2) - 0.015f64.powi(2);
+    assert!((ratio - r(24.0) / r(23.0)).abs() < 1e-12, "{ratio}");
+}
+
+/// A value the build refuses fails initialisation with one line naming the FMU variable, the
+/// value, the rule and the configuration key; the instance can be reset and run.
+#[test]
+fn bad_values_fail_initialisation_in_one_line() {
+    let sys = system_of(&text_of("reducer.toml"), "systems/reducer.toml");
+    for standard in [Standard::Fmi2, Standard::Fmi3] {
+        let mut s = instance(sys, standard);
+        assert_eq!(s.enter_initialization(0.0, None), Status::OK);
+        assert_eq!(
+            s.set_reals(&[vr(sys, "bearing.input_b.position")], &[0.5]),
+            Status::OK
+        );
+        assert_eq!(s.exit_initialization(), Status::Error);
+        let line = s.last_log();
+        assert!(
+            line.contains("bearing.input_b.position")
+                && line.contains("0.5")
+                && line.contains("bearings.input_b.position_m")
+                && !line.contains('\n'),
+            "{standard:?}: {line}"
+        );
+        assert_eq!(s.reset(), Status::OK, "{}", s.last_log());
+        assert_eq!(s.enter_initialization(0.0, None), Status::OK);
+        assert_eq!(s.exit_initialization(), Status::OK, "{}", s.last_log());
+        assert_eq!(s.do_step(0.0, 1e-3), Status::OK);
+    }
+}
+
+/// What the time simulation does not take yet (a coupling, a bearing with unequal stiffness)
+/// is an FMU all the same, refused at initialisation with the dynamics' one line.
+#[test]
+fn couplings_and_anisotropic_bearings_are_refused_at_initialisation() {
+    let anisotropic = text_of("reducer.toml").replacen(
+        "position_m = 0.01\nstiffness_n_per_m = 5e8",
+        "position_m = 0.01\nk_yy_n_per_m = 4e8\nk_zz_n_per_m = 6e8",
+        1,
+    );
+    for (text, origin, says) in [
+        (text_of("coupled.toml"), "systems/coupled.toml", "coupling"),
+        (anisotropic, "anisotropic", "input_a"),
+    ] {
+        let sys = system_of(&text, origin);
+        for standard in [Standard::Fmi2, Standard::Fmi3] {
+            let mut s = instance(sys, standard);
+            assert_eq!(s.enter_initialization(0.0, None), Status::OK);
+            assert_eq!(s.exit_initialization(), Status::Error, "{origin}");
+            let line = s.last_log();
+            assert!(
+                line.contains(says) && !line.contains('\n'),
+                "{origin}: {line}"
+            );
+        }
+    }
+    let anisotropic = system_of(
+        &text_of("reducer.toml").replacen(
+            "position_m = 0.01\nstiffness_n_per_m = 5e8",
+            "position_m = 0.01\nk_yy_n_per_m = 4e8\nk_zz_n_per_m = 6e8",
+            1,
+        ),
+        "anisotropic",
+    );
+    for n in [
+        "bearing.input_a.stiffness.y",
+        "bearing.input_a.stiffness.yz",
+    ] {
+        assert!(anisotropic.table.by_name(n).is_some(), "{n}");
+    }
+    assert!(anisotropic
+        .table
+        .by_name("bearing.input_a.stiffness")
+        .is_none());
+}
+
+/// This profile's gearbox cdylib (`cargo test` leaves it in `deps/` beside the test
+/// executables, `cargo build --lib` in the profile's folder).
+fn host_lib() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let deps = exe.parent().unwrap();
+    [
+        deps.join("libgearbox.so"),
+        deps.parent().unwrap().join("libgearbox.so"),
+    ]
+    .into_iter()
+    .find(|p| p.exists())
+    .expect("libgearbox.so beside the test executable")
+}
+
+/// The three-stage FMU through `dlopen` of the shared library, both ABIs: the same bits as in
+/// process after five steps.
+#[test]
+fn dlopen_gives_the_in_process_bits() {
+    let sys = system_of(&text_of("three_stage.toml"), "systems/three_stage.toml");
+    let forces: Vec<u32> = sys
+        .meshes
+        .iter()
+        .map(|m| vr(sys, &format!("{m}.meshForce")))
+        .collect();
+    let run = |s: &mut Session| {
+        assert_eq!(s.enter_initialization(0.0, None), Status::OK);
+        assert_eq!(s.exit_initialization(), Status::OK, "{}", s.last_log());
+        for k in 0..5 {
+            assert_eq!(s.do_step(k as f64 * 1e-3, 1e-3), Status::OK);
+        }
+        let mut x = vec![f64::NAN; forces.len()];
+        assert_eq!(s.get_reals(&forces, &mut x), Status::OK);
+        x.iter().map(|f| f.to_bits()).collect::<Vec<u64>>()
+    };
+    for standard in [Standard::Fmi2, Standard::Fmi3] {
+        let api = gearbox::fmi::host::Api::load(&host_lib(), standard).unwrap();
+        let mut s = api
+            .try_instantiate("dl", sys.guid, Some(&resources(sys, standard)))
+            .unwrap_or_else(|l| panic!("{l:?}"));
+        let loaded = run(&mut s);
+        drop(s);
+        let mut s = instance(sys, standard);
+        assert_eq!(loaded, run(&mut s), "{standard:?}");
+    }
+}
