@@ -23,6 +23,14 @@ drive_fmu3="$(echo "$fmus" | tail -3 | head -1)"
 # references (the Rust tests build and run the dev-profile ones)
 cli="$(echo "$fmus" | head -1)"
 drive_cli="$(echo "$fmus" | head -2 | tail -1)"
+# the FMUs of the two example system files of named items, packed by the same release CLI from
+# the release library beside it (the Python FMU tests run on them too)
+system_fmus="" system_fmus3=""
+for f in reducer three_stage; do
+    paths="$("$cli" fmu --config "systems/$f.toml" --out "$target_dir/fmu/systems")"
+    system_fmus="$system_fmus${system_fmus:+:}$(echo "$paths" | sed -n 1p)"
+    system_fmus3="$system_fmus3${system_fmus3:+:}$(echo "$paths" | sed -n 2p)"
+done
 # Zig (from build/fmu.sh's venv) makes the foreign-platform libraries of the packer test
 export ZIG="$target_dir/zig-venv/bin/python-zig"
 
@@ -31,6 +39,10 @@ export ZIG="$target_dir/zig-venv/bin/python-zig"
 cargo build --lib --bin gearbox 2>&1
 cargo build -p dc-motor-drive --lib --bin drive-simulate 2>&1
 GEARBOX_FMU="$fmu" GEARBOX_FMU3="$fmu3" cargo test --all-targets 2>&1
+# the state tables of both standards on the FMUs of those two system files
+for f in reducer three_stage; do
+    GEARBOX_SYSTEM="systems/$f.toml" cargo test --test fmi_state_table 2>&1
+done
 # the workspace's other packages: the FMI layer and the drive FMU
 DRIVE_FMU="$drive_fmu" DRIVE_FMU3="$drive_fmu3" cargo test -p fmi2 -p dc-motor-drive --all-targets 2>&1
 
@@ -41,7 +53,8 @@ bash tests/ross/run.sh "$cli"
 bash tests/python/venv.sh
 set +e
 GEARBOX_FMU="$fmu" DRIVE_FMU="$drive_fmu" GEARBOX_FMU3="$fmu3" DRIVE_FMU3="$drive_fmu3" GEARBOX_CLI="$cli" \
-    DRIVE_CLI="$drive_cli" .venv/bin/python -m pytest tests/python -q -p no:cacheprovider
+    DRIVE_CLI="$drive_cli" GEARBOX_SYSTEM_FMUS="$system_fmus" GEARBOX_SYSTEM_FMUS3="$system_fmus3" \
+    .venv/bin/python -m pytest tests/python -q -p no:cacheprovider
 rc=$?
 set -e
 if [ "$rc" -eq 5 ]; then

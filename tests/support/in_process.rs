@@ -93,14 +93,28 @@ pub fn initialised(standard: Standard, name: &str) -> Session<'static> {
     s
 }
 
-/// The value reference of the FMU variable `name` (its XML name).
+/// The value reference of the FMU variable `name` (its XML name). In the FMU of a system
+/// file of named items, the paper's names the generic tests use stand for the same kind of
+/// row: `stage1.meshForce` for the first mesh's force, `bearing.balls` for the first Integer
+/// parameter.
 pub fn vr(name: &str) -> u32 {
-    system()
-        .table
-        .by_name(name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .spec
-        .vr
+    let t = &system().table;
+    let row = t.by_name(name).or_else(|| match name {
+        "stage1.meshForce" => t.by_name(&format!("{}.meshForce", system().meshes[0])),
+        "bearing.balls" => t.vars.iter().find(|v| {
+            v.spec.causality == Causality::Parameter && v.spec.var_type == VarType::Integer
+        }),
+        _ => None,
+    });
+    row.unwrap_or_else(|| panic!("no variable {name}")).spec.vr
+}
+
+/// The start value of Integer variable `name` of the system's table.
+pub fn start_integer(name: &str) -> i32 {
+    match system().table.by_vr(vr(name)).and_then(|v| v.spec.start) {
+        Some(gearbox::fmi::Start::Integer(i)) => i,
+        other => panic!("{name}: start {other:?}"),
+    }
 }
 
 /// The value references of the outputs of type `ty`, in table order.

@@ -80,7 +80,8 @@ pub fn call(f: &mut Inst, func: &str) -> Status {
                 let r = vr("shaft.input.elements");
                 let mut i = -1;
                 let st = fmi2GetInteger(c, &r, 1, &mut i);
-                assert!(st != Status::OK || i > 0, "value {i}");
+                let start = super::in_process::start_integer("shaft.input.elements");
+                assert!(st != Status::OK || i == start, "value {i}");
                 st
             }
             "fmi2GetBoolean" => {

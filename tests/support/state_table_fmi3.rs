@@ -146,7 +146,8 @@ pub fn call(f: &mut Inst, func: &str) -> Status {
             "fmi3GetInt32" => {
                 let mut i = -1;
                 let st = fmi3GetInt32(c, &vr("shaft.input.elements"), 1, &mut i, 1);
-                assert!(st != Status::OK || i > 0, "value {i}");
+                let start = super::in_process::start_integer("shaft.input.elements");
+                assert!(st != Status::OK || i == start, "value {i}");
                 st
             }
             "fmi3SetInt32" => fmi3SetInt32(c, &vr("bearing.balls"), 1, &8, 1),
