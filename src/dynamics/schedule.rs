@@ -163,7 +163,14 @@ impl ParameterChange {
 
 /// The tunable values from each change on: the changes in time order (stable), each applied
 /// on top of the ones before. Errors name the `--set-at` argument and the rule.
-fn change_points(cfg: &Config, changes: &[ParameterChange]) -> Result<Vec<(f64, Tunables)>> {
+/// A system file's bearings carry their own ball-pass law, which no tunable key reaches (the
+/// shared amplitude `bearing.fluctuation_n_per_m` is the paper layout's): the tunable values
+/// `cfg` describes keep `as_built`'s amplitude there (the FMU keeps it the same way).
+fn change_points(
+    cfg: &Config,
+    as_built: f64,
+    changes: &[ParameterChange],
+) -> Result<Vec<(f64, Tunables)>> {
     let mut sorted: Vec<&ParameterChange> = changes.iter().collect();
     sorted.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
     let mut now = cfg.clone();
@@ -173,8 +180,11 @@ fn change_points(cfg: &Config, changes: &[ParameterChange]) -> Result<Vec<(f64, 
         now = now
             .with_overrides(&[c.set.as_str()])
             .map_err(|e| Error::invalid("--set-at", &arg, e.to_string()))?;
-        let t = Tunables::from_config(&now)
+        let mut t = Tunables::from_config(&now)
             .map_err(|e| Error::invalid("--set-at", &arg, e.to_string()))?;
+        if now.has_items() {
+            t.bearing_fluctuation_n_per_m = as_built;
+        }
         out.push((c.time_s, t));
     }
     Ok(out)
@@ -248,7 +258,11 @@ pub fn run_scheduled_with(
         }
     }
     let mut sim = Simulation::new(gb)?;
-    let points = change_points(&gb.config, changes)?;
+    let points = change_points(
+        &gb.config,
+        sim.tunables().bearing_fluctuation_n_per_m,
+        changes,
+    )?;
     for (t, p) in &points {
         sim.check_tunables(p)
             .map_err(|e| Error::invalid("--set-at", t, e.to_string()))?;

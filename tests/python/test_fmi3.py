@@ -8,6 +8,7 @@ which exports the functions of both standards):
   the independent variable `time`;
 - FMPy simulates the operating point (the default experiment) through both standards, and the
   results are the same bits;
+- the three above for the generated gearbox FMUs too (GEARBOX_SYSTEM_FMUS, GEARBOX_SYSTEM_FMUS3);
 - the run-up co-simulation (drive -> gearbox, torque drive, 500 rpm against 100 N m, Jacobi
   steps of 1 ms, host loop below, the same for both standards) gives the same bits through
   FMI 2 (FMPy's FMU2Slave) and FMI 3 (FMU3Slave) for every recorded variable.
@@ -26,6 +27,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
 sys.path.insert(0, str(ROOT / "examples" / "cosim"))
 import drivetrain as dt  # noqa: E402
+from conftest import SYSTEM_FMUS, SYSTEM_FMUS3  # noqa: E402
 
 SCHEMA = ROOT / "fmi2" / "schema" / "fmi3" / "fmi3ModelDescription.xsd"
 
@@ -48,7 +50,10 @@ def drive_fmu3_path():
 
 @pytest.fixture(scope="session")
 def pairs(fmu_path, fmu3_path, drive_fmu_path, drive_fmu3_path):
-    return [(fmu_path, fmu3_path), (drive_fmu_path, drive_fmu3_path)]
+    """The (FMI 2.0, FMI 3.0) archives: the paper's gearbox, the drive, and the generated
+    gearbox FMUs of GEARBOX_SYSTEM_FMUS / GEARBOX_SYSTEM_FMUS3 (conftest)."""
+    assert len(SYSTEM_FMUS) == len(SYSTEM_FMUS3), "one FMI 3.0 archive per generated FMI 2.0 one"
+    return [(fmu_path, fmu3_path), (drive_fmu_path, drive_fmu3_path)] + list(zip(SYSTEM_FMUS, SYSTEM_FMUS3))
 
 
 def test_fmi3_descriptions_are_schema_valid_and_fmpy_validates_all_four(pairs):

@@ -1,5 +1,10 @@
 """The packaged FMU in FMPy (validation, simulate_fmu against the Rust CLI, exact call
-sequences with FMU2Slave) and in libcosim (libcosimpy, stepping from a worker thread)."""
+sequences with FMU2Slave) and in libcosim (libcosimpy, stepping from a worker thread).
+
+Every test runs on the paper's FMU and on each generated FMU of conftest.gearbox_fmus (the
+FMUs of systems/reducer.toml and systems/three_stage.toml in tests/run_all.sh): the variables
+watched are found in the model description (each mesh's force, a bearing's force and
+acceleration, the last shaft's angle), so nothing but the paper's counts is the paper's."""
 import csv
 import math
 import pathlib
@@ -14,10 +19,35 @@ from fmpy.fmi2 import FMU2Slave
 from fmpy.util import read_csv
 from fmpy.validation import validate_fmu
 
+from conftest import fmu_id, gearbox_fmus, is_paper, meshes
+
 SPEED = 500.0 * math.pi / 30.0  # rad/s
-FORCES = ["stage1.meshForce", "stage2.meshForce"]
-WATCH = FORCES + ["stage1.transmissionError", "drive.inputTorque", "bearing[3].force.y",
-                  "bearing[6].acceleration.z", "shaft.output.angle"]
+
+
+@pytest.fixture(scope="module", params=gearbox_fmus(), ids=fmu_id)
+def fmu_path(request):
+    p = pathlib.Path(request.param)
+    assert p.exists(), f"{p} missing: build it with bash build/fmu.sh"
+    return str(p)
+
+
+@pytest.fixture(scope="module")
+def forces(md):
+    """Each mesh's force (paper: stage1.meshForce, stage2.meshForce)."""
+    return [f"{m}.meshForce" for m in meshes(md)]
+
+
+@pytest.fixture(scope="module")
+def watch(md, forces):
+    """Outputs of every kind: the mesh forces, the first mesh's transmission error, the input
+    torque, a bearing's force and the last bearing's acceleration (paper: bearing[3].force.y,
+    bearing[6].acceleration.z), the last shaft's angle (paper: shaft.output.angle)."""
+    names = [v.name for v in md.modelVariables]
+    force_y = [n for n in names if n.startswith("bearing") and n.endswith(".force.y")]
+    accel_z = [n for n in names if n.startswith("bearing") and n.endswith(".acceleration.z")]
+    angle = [n for n in names if n.startswith("shaft.") and n.endswith(".angle")]
+    return forces + [f"{meshes(md)[0]}.transmissionError", "drive.inputTorque",
+                     force_y[min(2, len(force_y) - 1)], accel_z[-1], angle[-1]]
 
 
 def test_validate_fmu_reports_no_problem(fmu_path):
@@ -38,6 +68,12 @@ def test_model_description_basics(md, unzipdir):
     counts = (causality.count("parameter"), causality.count("input"), causality.count("output"))
     if ident == "TwoStageGearbox":
         assert counts == (165, 3, 56)
+    else:
+        # per mesh 8 outputs, per bearing 4, per shaft 2, and 10 of the system (input torque,
+        # contact loss, energies and powers), as in the paper's 2 x 8 + 6 x 4 + 3 x 2 + 10 = 56
+        shafts = [v for v in md.modelVariables if v.name.startswith("shaft.") and v.name.endswith(".angle")]
+        bearings = [v for v in md.modelVariables if v.name.endswith(".acceleration.z")]
+        assert counts[1:] == (3, 10 + 8 * len(meshes(md)) + 4 * len(bearings) + 2 * len(shafts))
     # the documentation page states the table's counts
     page = (pathlib.Path(unzipdir) / "documentation" / "index.html").read_text()
     assert f"{counts[0]} parameters" in page and f"{counts[2]} outputs" in page
@@ -54,10 +90,10 @@ def input_csv(path, stop):
     return read_csv(str(path))
 
 
-def test_simulate_fmu_matches_the_cli(fmu_path, cli_path, system_config, tmp_path):
+def test_simulate_fmu_matches_the_cli(fmu_path, md, forces, cli_path, system_config, tmp_path):
     stop = 0.05
     inputs = input_csv(tmp_path / "in.csv", stop)
-    r = simulate_fmu(fmu_path, stop_time=stop, output_interval=1e-3, input=inputs, output=FORCES)
+    r = simulate_fmu(fmu_path, stop_time=stop, output_interval=1e-3, input=inputs, output=forces)
     out = tmp_path / "cli.csv"
     subprocess.run([cli_path, "simulate", *system_config, "--set", "boundary.torsion=input_held", "--speed-rpm", "500",
                     "--output-torque", "100", "--duration", str(stop), "--discard", "0",
@@ -68,30 +104,30 @@ def test_simulate_fmu_matches_the_cli(fmu_path, cli_path, system_config, tmp_pat
             t = float(row["time_s"])
             k = round(t * 1000)
             if abs(t - k * 1e-3) < 1e-9:
-                cli[k] = (float(row["stage1_mesh_force_n"]), float(row["stage2_mesh_force_n"]))
+                cli[k] = [float(row[f"{m}_mesh_force_n"]) for m in meshes(md)]
     compared = 0
-    for t, f1, f2 in zip(r["time"], r["stage1.meshForce"], r["stage2.meshForce"]):
+    for i, t in enumerate(r["time"]):
         k = round(t * 1000)
         if k in cli:
-            c1, c2 = cli[k]
-            assert f1 == pytest.approx(c1, rel=1e-6, abs=1e-6), f"stage 1 at t = {t}"
-            assert f2 == pytest.approx(c2, rel=1e-6, abs=1e-6), f"stage 2 at t = {t}"
+            for m, f, c in zip(meshes(md), (r[n][i] for n in forces), cli[k]):
+                assert f == pytest.approx(c, rel=1e-6, abs=1e-6), f"{m} at t = {t}"
             compared += 1
     assert compared >= 45, f"only {compared} common samples"
 
 
-def test_steps_h_and_h_over_2_agree(fmu_path):
-    a = simulate_fmu(fmu_path, stop_time=0.02, output_interval=1e-3, output=FORCES)
-    b = simulate_fmu(fmu_path, stop_time=0.02, output_interval=5e-4, output=FORCES)
-    for name in FORCES:
+def test_steps_h_and_h_over_2_agree(fmu_path, forces):
+    a = simulate_fmu(fmu_path, stop_time=0.02, output_interval=1e-3, output=forces)
+    b = simulate_fmu(fmu_path, stop_time=0.02, output_interval=5e-4, output=forces)
+    for name in forces:
         np.testing.assert_allclose(b[name][::2], a[name], rtol=1e-8, atol=1e-6)
 
 
 class Slave:
     """FMU2Slave with the set-up every test needs."""
 
-    def __init__(self, md, unzipdir, vr, name="gb", guid=None):
+    def __init__(self, md, unzipdir, vr, watch, name="gb", guid=None):
         self.vr = vr
+        self.watch = watch
         self.f = FMU2Slave(guid=guid or md.guid, unzipDirectory=unzipdir,
                            modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         self.f.instantiate()
@@ -103,7 +139,7 @@ class Slave:
 
     def run(self, t0, n, h=1e-3):
         rows = []
-        refs = [self.vr[x] for x in WATCH]
+        refs = [self.vr[x] for x in self.watch]
         for i in range(n):
             t = t0 + i * h
             self.f.setReal([self.vr["output.loadTorque"]], [100.0 + 200.0 * t])
@@ -116,8 +152,8 @@ class Slave:
         self.f.freeInstance()
 
 
-def test_two_instances_in_one_process_agree(md, unzipdir, vr):
-    a, b = Slave(md, unzipdir, vr, "a"), Slave(md, unzipdir, vr, "b")
+def test_two_instances_in_one_process_agree(md, unzipdir, vr, watch):
+    a, b = Slave(md, unzipdir, vr, watch, "a"), Slave(md, unzipdir, vr, watch, "b")
     a.init()
     b.init()
     ra, rb = [], []
@@ -129,8 +165,8 @@ def test_two_instances_in_one_process_agree(md, unzipdir, vr):
     b.close()
 
 
-def test_get_set_state_and_serialisation_replay(md, unzipdir, vr):
-    a = Slave(md, unzipdir, vr, "a")
+def test_get_set_state_and_serialisation_replay(md, unzipdir, vr, watch):
+    a = Slave(md, unzipdir, vr, watch, "a")
     a.init()
     a.run(0.0, 5)
     s = a.f.getFMUstate()
@@ -139,7 +175,7 @@ def test_get_set_state_and_serialisation_replay(md, unzipdir, vr):
     assert a.run(5e-3, 10) == first
     blob = a.f.serializeFMUstate(s)
     a.f.freeFMUstate(s)
-    fresh = Slave(md, unzipdir, vr, "fresh")
+    fresh = Slave(md, unzipdir, vr, watch, "fresh")
     s2 = fresh.f.deSerializeFMUstate(blob)
     fresh.f.setFMUstate(s2)
     fresh.f.freeFMUstate(s2)
@@ -148,8 +184,8 @@ def test_get_set_state_and_serialisation_replay(md, unzipdir, vr):
     fresh.close()
 
 
-def test_reset_repeats_the_run(md, unzipdir, vr):
-    a = Slave(md, unzipdir, vr)
+def test_reset_repeats_the_run(md, unzipdir, vr, watch):
+    a = Slave(md, unzipdir, vr, watch)
     a.init()
     first = a.run(0.0, 10)
     a.f.reset()
@@ -158,30 +194,40 @@ def test_reset_repeats_the_run(md, unzipdir, vr):
     a.close()
 
 
-def test_fixed_parameter_after_initialisation_is_refused(md, unzipdir, vr):
-    a = Slave(md, unzipdir, vr)
-    a.f.setReal([vr["stage1.mesh.stiffness"]], [3e8])
+def test_fixed_parameter_after_initialisation_is_refused(md, unzipdir, vr, watch):
+    a = Slave(md, unzipdir, vr, watch)
+    stiffness = vr[f"{meshes(md)[0]}.mesh.stiffness"]
+    a.f.setReal([stiffness], [3e8])
     a.init()
     with pytest.raises(Exception):
-        a.f.setReal([vr["stage1.mesh.stiffness"]], [2e8])
-    assert a.f.getReal([vr["stage1.mesh.stiffness"]]) == [3e8]
+        a.f.setReal([stiffness], [2e8])
+    assert a.f.getReal([stiffness]) == [3e8]
     a.close()
 
 
-TUNED_AT = [("stage1.te.amplitude[1]", 5e-6), ("damping.zeta2", 0.05), ("stage2.mesh.dampingRatio", 0.03)]
+def tuned_at(md):
+    """The tunable changes of the test below. The paper's: a transmission-error amplitude, a
+    Rayleigh ratio and a mesh damping ratio. A generated FMU's: the Rayleigh ratio alone, as the
+    CLI's --set-at takes a mesh's tunable keys in the paper's layout only (mesh.<mesh>.*; the
+    FMU's tunable mesh rows of a system file are checked in tests/fmu_items.rs)."""
+    if is_paper(md):
+        return [("stage1.te.amplitude[1]", 5e-6), ("damping.zeta2", 0.05), ("stage2.mesh.dampingRatio", 0.03)]
+    return [("damping.zeta2", 0.05)]
 
 
-def test_tunable_change_in_fmpy_equals_the_cli_set_at_run(md, unzipdir, vr, cli_path, system_config, tmp_path):
+def test_tunable_change_in_fmpy_equals_the_cli_set_at_run(md, unzipdir, vr, watch, cli_path, system_config,
+                                                          tmp_path):
     """Parameters set at t1 = 20 ms between steps in FMPy, and the same change given to the CLI
     with --set-at: every printed column of every CSV row (mesh forces to 1e-6 N, transmission
     errors and stiffnesses to 7 significant digits, bearing forces, speeds, input torque) is
     the FMU's value printed the same way; the run without the change differs."""
     h, n, k1 = 1e-3, 40, 20
-    a = Slave(md, unzipdir, vr)
+    TUNED_AT = tuned_at(md)
+    a = Slave(md, unzipdir, vr, watch)
     a.init()
-    names = ["stage1.meshForce", "stage2.meshForce", "stage1.transmissionError",
-             "stage2.transmissionError", "stage1.meshStiffness", "stage2.meshStiffness",
-             "drive.inputTorque"]
+    ms = meshes(md)
+    names = [f"{m}.{x}" for x in ("meshForce", "transmissionError", "meshStiffness") for m in ms] + \
+        ["drive.inputTorque"]
     refs = [vr[x] for x in names]
     rows = [a.f.getReal(refs)]
     for k in range(n):
@@ -208,21 +254,22 @@ def test_tunable_change_in_fmpy_equals_the_cli_set_at_run(md, unzipdir, vr, cli_
 
     changed, plain = cli(TUNED_AT), cli([])
     assert len(changed) == n + 1
-    columns = [("stage1_mesh_force_n", 0, "{:.6f}"), ("stage2_mesh_force_n", 1, "{:.6f}"),
-               ("stage1_dte_m", 2, "{:.6e}"), ("stage2_dte_m", 3, "{:.6e}"),
-               ("stage1_stiffness_n_per_m", 4, "{:.6e}"), ("stage2_stiffness_n_per_m", 5, "{:.6e}")]
+    columns = [(f"{m}_{col}", j * len(ms) + i, fmt)
+               for j, (col, fmt) in enumerate([("mesh_force_n", "{:.6f}"), ("dte_m", "{:.6e}"),
+                                                ("stiffness_n_per_m", "{:.6e}")])
+               for i, m in enumerate(ms)]
     for k, (row, fmu) in enumerate(zip(changed, rows)):
         for col, i, fmt in columns:
             assert row[col] == fmt.format(fmu[i]).replace("e-0", "e-").replace("e+0", "e").replace("e+", "e"), \
                 f"{col} at t = {k * h} s: CLI {row[col]}, FMU {fmu[i]!r}"
     # the change acts from the step after t1 on
-    assert [r["stage1_mesh_force_n"] for r in plain[:k1 + 1]] == \
-        [r["stage1_mesh_force_n"] for r in changed[:k1 + 1]]
-    assert plain[k1 + 2]["stage1_mesh_force_n"] != changed[k1 + 2]["stage1_mesh_force_n"]
+    first = f"{ms[0]}_mesh_force_n"
+    assert [r[first] for r in plain[:k1 + 1]] == [r[first] for r in changed[:k1 + 1]]
+    assert plain[k1 + 2][first] != changed[k1 + 2][first]
 
 
-def test_wrong_communication_point_is_refused(md, unzipdir, vr):
-    a = Slave(md, unzipdir, vr)
+def test_wrong_communication_point_is_refused(md, unzipdir, vr, watch):
+    a = Slave(md, unzipdir, vr, watch)
     a.init()
     a.run(0.0, 2)
     with pytest.raises(Exception):
@@ -231,12 +278,12 @@ def test_wrong_communication_point_is_refused(md, unzipdir, vr):
     a.close()
 
 
-def test_wrong_guid_fails_instantiation(md, unzipdir, vr):
+def test_wrong_guid_fails_instantiation(md, unzipdir, vr, watch):
     with pytest.raises(Exception):
-        Slave(md, unzipdir, vr, guid="{00000000-0000-0000-0000-000000000000}")
+        Slave(md, unzipdir, vr, watch, guid="{00000000-0000-0000-0000-000000000000}")
 
 
-def test_libcosim_runs_it_with_the_same_results(md, fmu_path, unzipdir, vr):
+def test_libcosim_runs_it_with_the_same_results(md, fmu_path, unzipdir, vr, watch, forces):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
@@ -247,12 +294,12 @@ def test_libcosim_runs_it_with_the_same_results(md, fmu_path, unzipdir, vr):
     obs = CosimObserver.create_last_value()
     ex.add_observer(observer=obs)
     assert ex.step(step_count=n)
-    got = obs.last_real_values(slave_index=idx, variable_references=[vr[x] for x in FORCES])
+    got = obs.last_real_values(slave_index=idx, variable_references=[vr[x] for x in forces])
 
-    ref = Slave(md, unzipdir, vr)
+    ref = Slave(md, unzipdir, vr, watch)
     ref.init()
     for i in range(n):
         ref.f.doStep(currentCommunicationPoint=i * 1e-3, communicationStepSize=1e-3)
-    want = ref.f.getReal([vr[x] for x in FORCES])
+    want = ref.f.getReal([vr[x] for x in forces])
     ref.close()
     assert got == pytest.approx(want, rel=1e-9)
