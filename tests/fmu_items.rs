@@ -396,3 +396,46 @@ fn dlopen_gives_the_in_process_bits() {
         assert_eq!(loaded, run(&mut s), "{standard:?}");
     }
 }
+
+/// The tunable rows of a system file's mesh act between steps: a transmission-error amplitude
+/// set at 15 ms changes the mesh force from the next step on (not before), a negative backlash
+/// is refused at the set in one line and changes nothing.
+#[test]
+fn tunable_mesh_rows_of_a_system_file_act_between_steps() {
+    let sys = system_of(&text_of("reducer.toml"), "systems/reducer.toml");
+    let run = |changes: &[(&str, f64)]| -> (Vec<u64>, Vec<Status>) {
+        let mut s = instance(sys, Standard::Fmi2);
+        assert_eq!(s.enter_initialization(0.0, None), Status::OK);
+        assert_eq!(s.exit_initialization(), Status::OK);
+        let mut forces = Vec::new();
+        let mut statuses = Vec::new();
+        for k in 0..30 {
+            if k == 15 {
+                for (name, x) in changes {
+                    let st = s.set_reals(&[vr(sys, name)], &[*x]);
+                    if st != Status::OK {
+                        let line = s.last_log();
+                        assert!(line.contains(name) && !line.contains('\n'), "{line}");
+                    }
+                    statuses.push(st);
+                }
+            }
+            assert_eq!(
+                s.do_step(k as f64 * 1e-3, 1e-3),
+                Status::OK,
+                "{}",
+                s.last_log()
+            );
+            forces.push(get(&mut s, sys, "stage.meshForce").to_bits());
+        }
+        (forces, statuses)
+    };
+    let (plain, _) = run(&[]);
+    let (changed, st) = run(&[("stage.te.amplitude[1]", 5e-6)]);
+    assert_eq!(st, [Status::OK]);
+    assert_eq!(plain[..15], changed[..15]);
+    assert_ne!(plain[16], changed[16]);
+    let (refused, st) = run(&[("stage.mesh.backlash", -1e-4)]);
+    assert_eq!(st, [Status::Error]);
+    assert_eq!(refused, plain);
+}
