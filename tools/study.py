@@ -1,8 +1,10 @@
-"""Parameter study of the gearbox FMU on Dask: a grid of input speed (rpm) x load torque (N m)
-x mesh phase angle (`mesh.phaseAngle`, deg) x any other FMU parameter by name, each point a
-transient plus a window of whole second-stage mesh cycles, reduced to the statistics an
-engineer looks at (mesh force max / min / mean / RMS per stage, dynamic load factor, contact
-loss, the largest radial bearing force). Runs on a `distributed.LocalCluster` (n worker
+"""Parameter study of any gearbox FMU (the paper's or one generated from a system file) on Dask:
+a grid of input speed (rpm) x load torque (N m) x mesh phase angle (`mesh.phaseAngle`, deg, the
+paper's layout only) x any other FMU parameter by name, each point a transient plus a window of
+whole cycles of the slowest mesh, reduced to the statistics an engineer looks at (mesh force
+max / min / mean / RMS per mesh, dynamic load factor, contact loss, the largest radial bearing
+force). The meshes, bearings and the train's gears come from the FMU itself: its model
+description's variables and the system file it holds (resources/system.toml). Runs on a `distributed.LocalCluster` (n worker
 processes, one thread each) or on any scheduler (`--scheduler tcp://host:port`), or in this
 process (`--serial`). Each worker extracts the FMU once and keeps one FMPy `FMU2Slave`,
 reused between points with fmi2Reset (parameters are set after the reset, before
@@ -10,6 +12,7 @@ fmi2EnterInitializationMode). Writes <out>/study.csv (always), study.parquet (wh
 installed) and study_max_mesh_force.png, and prints progress on stderr.
 
     python tools/study.py --speeds 500,1000,2000 --loads 50,100 --phases 90,180 --workers 2
+    python tools/study.py --fmu target/fmu/systems/SingleStageReducer.fmu --speeds 500,1000
 """
 import argparse
 import hashlib
@@ -22,6 +25,7 @@ import sys
 import tempfile
 import threading
 import time
+import tomllib
 import zipfile
 import xml.etree.ElementTree as ET
 
@@ -37,12 +41,13 @@ RESERVED = {"drive": "the study prescribes the input speed (speed drive)",
 # The library's automatic internal step (simulation.time_step_s = 0), which the FMU cannot take
 # (it does not know its speeds to come) but the study can (each point has one speed), with the
 # input end held (the FMU's speed drive allows no other boundary): 5e-6 s, halved until mesh
-# harmonic 4 of the faster stage has 30 steps per period (docs/model.md).
+# harmonic 4 of the fastest mesh has 30 steps per period (docs/model.md).
 AUTO_TIME_STEP_MAX_S = 5e-6
 AUTO_STEPS_PER_PERIOD = 30.0
 AUTO_HARMONIC = 4.0
 # The meshes and bearings are the FMU's own: read from its model description (items()).
 MESH_FORCE = ".meshForce"
+BEARING_FORCE_Y = ".force.y"
 
 
 class StudyError(ValueError):
@@ -65,16 +70,41 @@ def parameters(fmu):
 
 
 def items(fmu):
-    """(mesh names, number of bearings) of the FMU, from the outputs of its modelDescription.xml:
-    each `MESH.meshForce` names a mesh (table order), each `bearing[i].force.y` a bearing."""
+    """(mesh names, bearing names) of the FMU, from the outputs of its modelDescription.xml:
+    each `MESH.meshForce` names a mesh, each `BEARING.force.y` a bearing (`bearing[1]` ... in
+    the paper's layout, `bearing.NAME` in a system file's FMU), in table order."""
     with zipfile.ZipFile(fmu) as z:
         root = ET.fromstring(z.read("modelDescription.xml"))
     outs = [v.get("name") for v in root.iter("ScalarVariable") if v.get("causality") == "output"]
     meshes = [n[: -len(MESH_FORCE)] for n in outs if n.endswith(MESH_FORCE)]
-    bearings = sum(1 for n in outs if n.startswith("bearing[") and n.endswith("].force.y"))
+    bearings = [n[: -len(BEARING_FORCE_Y)] for n in outs
+                if n.startswith("bearing") and n.endswith(BEARING_FORCE_Y)]
     if not meshes:
         raise StudyError(f"{fmu}: no output MESH{MESH_FORCE} in its model description: not a gearbox FMU")
     return meshes, bearings
+
+
+# The paper's layout (a system file without [[gears]]): its gears' shafts and its two meshes.
+PAPER_GEARS = {"pinion1": "input", "gear1": "intermediate", "pinion2": "intermediate", "gear2": "output"}
+PAPER_MESHES = [("stage1", "pinion1", "gear1"), ("stage2", "pinion2", "gear2")]
+
+
+def train(fmu):
+    """The FMU's train as the mesh frequencies need it, from the system file it holds
+    (resources/system.toml; the paper's gearbox when there is none or it has no [[gears]]):
+    {"meshes": [(name, pinion, gear)], "shaft": {gear: shaft}, "input": driven shaft,
+    "couplings": [(shaft, shaft)] of the torsional couplings}."""
+    with zipfile.ZipFile(fmu) as z:
+        text = z.read("resources/system.toml").decode() if "resources/system.toml" in z.namelist() else ""
+    f = tomllib.loads(text)
+    if not f.get("gears"):
+        return {"meshes": PAPER_MESHES, "shaft": PAPER_GEARS, "input": "input", "couplings": []}
+    shafts = [s["name"] for s in f.get("shafts", [])]
+    return {"meshes": [(m["name"], m["pinion"], m["gear"]) for m in f.get("meshes", [])],
+            "shaft": {g["name"]: g["shaft"] for g in f["gears"]},
+            "input": f.get("drive", {}).get("input_shaft", shafts[0] if shafts else ""),
+            "couplings": [(c["shaft_a"], c["shaft_b"]) for c in f.get("couplings", [])
+                          if c.get("torsional_stiffness_n_m_per_rad", 0.0) > 0.0]}
 
 
 def convert(name, kind, text):
@@ -148,27 +178,46 @@ def build_grid(fmu, speeds_rpm, loads_n_m, phases_deg=None, grid=None, fixed=Non
     return points, {n: params[n][1] for n in axes}
 
 
-def _teeth(params, defaults):
-    missing = [f"gear.{g}.teeth" for g in ("pinion1", "gear1", "pinion2") if f"gear.{g}.teeth" not in defaults]
-    if missing:
-        raise StudyError(f"{', '.join(missing)}: not a parameter of the FMU (the study's mesh frequencies "
-                         "come from the teeth of the paper's layout)")
-    return {g: float(params.get(f"gear.{g}.teeth", defaults[f"gear.{g}.teeth"][2]))
-            for g in ("pinion1", "gear1", "pinion2")}
+def _teeth(gear, params, defaults):
+    name = f"gear.{gear}.teeth"
+    if name not in defaults:
+        raise StudyError(f"{name}: not a parameter of the FMU (the study's mesh frequencies come from "
+                         "the teeth of the gears of its system file)")
+    return float(params.get(name, defaults[name][2]))
 
 
-def stage2_mesh_frequency_hz(speed_rpm, params, defaults):
-    """f_m2 = n / 60 * z_p1 / z_g1 * z_p2 (Hz) with the point's teeth numbers."""
-    z = _teeth(params, defaults)
-    return speed_rpm / 60.0 * z["pinion1"] / z["gear1"] * z["pinion2"]
+def mesh_frequencies_hz(speed_rpm, params, defaults, gears):
+    """{mesh: f_m (Hz)} at input speed n (rpm) with the point's teeth numbers: each shaft's speed
+    from the driven one through the meshes (ratio z_p / z_g) and the torsional couplings
+    (ratio 1), f_m = n / 60 * (shaft speed ratio of its pinion) * z_p. `gears` is train(fmu)."""
+    ratio = {gears["input"]: 1.0}
+    for _ in range(len(gears["meshes"]) + len(gears["couplings"]) + 1):
+        for _, p, g in gears["meshes"]:
+            sp, sg = gears["shaft"][p], gears["shaft"][g]
+            zp, zg = _teeth(p, params, defaults), _teeth(g, params, defaults)
+            if sp in ratio and sg not in ratio:
+                ratio[sg] = ratio[sp] * zp / zg
+            elif sg in ratio and sp not in ratio:
+                ratio[sp] = ratio[sg] * zg / zp
+        for a, b in gears["couplings"]:
+            if a in ratio and b not in ratio:
+                ratio[b] = ratio[a]
+            elif b in ratio and a not in ratio:
+                ratio[a] = ratio[b]
+    out = {}
+    for m, p, _ in gears["meshes"]:
+        if gears["shaft"][p] not in ratio:
+            raise StudyError(f"mesh {m}: its pinion's shaft {gears['shaft'][p]} is not reached from the "
+                             f"driven shaft {gears['input']}")
+        out[m] = speed_rpm / 60.0 * ratio[gears["shaft"][p]] * _teeth(p, params, defaults)
+    return out
 
 
-def auto_time_step_s(speed_rpm, params, defaults):
+def auto_time_step_s(speed_rpm, params, defaults, gears):
     """The automatic internal step (s) at the point's speed: the largest 5e-6 s / 2^k with at
-    least 30 steps per period of mesh harmonic 4 of the faster stage (f_m1 = n / 60 * z_p1,
-    f_m2 with the point's teeth numbers)."""
-    fm = max(speed_rpm / 60.0 * _teeth(params, defaults)["pinion1"],
-             stage2_mesh_frequency_hz(speed_rpm, params, defaults))
+    least 30 steps per period of mesh harmonic 4 of the fastest mesh (mesh_frequencies_hz with
+    the point's teeth numbers)."""
+    fm = max(mesh_frequencies_hz(speed_rpm, params, defaults, gears).values())
     limit = 1.0 / (AUTO_STEPS_PER_PERIOD * AUTO_HARMONIC * fm) if fm > 0 else math.inf
     dt = AUTO_TIME_STEP_MAX_S
     for _ in range(40):
@@ -196,6 +245,7 @@ class Instance:
         self.kind = {v.name: v.type for v in self.md.modelVariables}
         self.defaults = parameters(path)
         self.meshes, self.bearings = items(path)
+        self.gears = train(path)
         self.messages = []
         self.callbacks = self._callbacks()
         self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=str(pathlib.Path(self.dir) / "x"),
@@ -307,20 +357,21 @@ def _run(inst, point, setup):
     h = setup["step_s"]
     for name, value in point["params"].items():
         inst.set(name, value)
-    dt = setup["time_step_s"] or auto_time_step_s(point["input_speed_rpm"], point["params"], inst.defaults)
+    dt = setup["time_step_s"] or auto_time_step_s(point["input_speed_rpm"], point["params"], inst.defaults,
+                                                  inst.gears)
     inst.set("solver.timeStep", dt)
     speed = point["input_speed_rpm"] * math.pi / 30.0
     f.setupExperiment(startTime=0.0)
     f.setReal([vr["input.speed"], vr["output.loadTorque"]], [speed, point["load_torque_n_m"]])
     f.enterInitializationMode()
     f.exitInitializationMode()
-    fm2 = stage2_mesh_frequency_hz(point["input_speed_rpm"], point["params"], inst.defaults)
+    freqs = mesh_frequencies_hz(point["input_speed_rpm"], point["params"], inst.defaults, inst.gears)
+    slowest = min(freqs.values())
     n_tr = int(round(setup["transient_s"] / h))
-    window = setup["cycles"] / fm2 if fm2 > 0 else setup["transient_s"]
+    window = setup["cycles"] / slowest if slowest > 0 else setup["transient_s"]
     n_rec = max(1, int(math.ceil(window / h - 1e-9)))
     meshes = inst.meshes
-    names = [f"{s}{MESH_FORCE}" for s in meshes] + [
-        f"bearing[{b}].force.{c}" for b in range(1, inst.bearings + 1) for c in "yz"]
+    names = [f"{s}{MESH_FORCE}" for s in meshes] + [f"{b}.force.{c}" for b in inst.bearings for c in "yz"]
     refs = [vr[n] for n in names]
     loss_ref = [vr["mesh.contactLoss"]]
     rec = np.empty((n_rec, len(refs)))
@@ -335,7 +386,8 @@ def _run(inst, point, setup):
     row = {"input_speed_rpm": point["input_speed_rpm"], "load_torque_n_m": point["load_torque_n_m"]}
     for name, value in point["params"].items():
         row[f"{name} [{setup['units'].get(name, '')}]".replace(" []", "")] = value
-    row["stage2_mesh_frequency_hz"] = fm2
+    for s in meshes:
+        row[f"{s}_mesh_frequency_hz"] = freqs[s]
     row["window_start_s"] = n_tr * h
     row["window_s"] = n_rec * h
     row["samples"] = n_rec
@@ -356,6 +408,7 @@ def _run(inst, point, setup):
     peak = radial.max(axis=0)
     row["bearing_radial_force_max_n"] = float(peak.max())
     row["bearing_radial_force_max_bearing"] = int(np.argmax(peak)) + 1
+    row["bearing_radial_force_max_name"] = inst.bearings[int(np.argmax(peak))]
     return row
 
 
@@ -364,7 +417,7 @@ def _run(inst, point, setup):
 def _setup(units, transient_s, cycles, step_s, time_step_s=0.0):
     """The run settings; `time_step_s` 0 (the default) is the automatic step of each point."""
     for name, x, ok, rule in [("--transient", transient_s, transient_s >= 0, ">= 0 (s)"),
-                              ("--cycles", cycles, cycles > 0, "> 0 (stage-2 mesh cycles)"),
+                              ("--cycles", cycles, cycles > 0, "> 0 (cycles of the slowest mesh)"),
                               ("--step", step_s, step_s > 0, "> 0 (s)"),
                               ("--time-step", time_step_s, time_step_s == 0 or 0 < time_step_s <= step_s,
                                "0 (automatic) or > 0 and <= --step (s)")]:
@@ -501,12 +554,12 @@ def plot(df, path):
     return path
 
 
-RESULT_COLUMNS = {"stage2_mesh_frequency_hz", "window_start_s", "window_s", "samples", "contact_loss",
-                  "bearing_radial_force_max_n", "bearing_radial_force_max_bearing", "wall_s",
-                  "worker", "instance_run"}
+RESULT_COLUMNS = {"window_start_s", "window_s", "samples", "contact_loss", "time_step_s",
+                  "bearing_radial_force_max_n", "bearing_radial_force_max_bearing",
+                  "bearing_radial_force_max_name", "wall_s", "worker", "instance_run"}
 # per mesh: MESH_<suffix>
-MESH_RESULTS = ("mesh_force_max_n", "mesh_force_min_n", "mesh_force_mean_n", "mesh_force_rms_n",
-                "dynamic_load_factor", "contact_loss_fraction")
+MESH_RESULTS = ("mesh_frequency_hz", "mesh_force_max_n", "mesh_force_min_n", "mesh_force_mean_n",
+                "mesh_force_rms_n", "dynamic_load_factor", "contact_loss_fraction")
 
 
 def mesh_columns(columns):
@@ -534,18 +587,20 @@ def main(argv=None):
     p.add_argument("--fmu", default=str(DEFAULT_FMU), help="the gearbox FMU (default: %(default)s)")
     p.add_argument("--speeds", default="500,1000,1500,2000", help="input speeds (rpm), comma-separated")
     p.add_argument("--loads", default="100", help="load (output) torques (N m), comma-separated")
-    p.add_argument("--phases", default="180", help=f"mesh phase angles {PHASE} (deg), comma-separated")
+    p.add_argument("--phases", default="",
+                   help=f"mesh phase angles {PHASE} (deg), comma-separated (a two-stage FMU in the paper's layout; "
+                        "default: the FMU's own)")
     p.add_argument("--grid", action="append", default=[], metavar="NAME=V1,V2,...",
                    help="one more grid axis: any FMU parameter by name (repeatable)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="a fixed FMU parameter value for every point (repeatable)")
     p.add_argument("--transient", type=float, default=0.2, help="transient before the window (s)")
-    p.add_argument("--cycles", type=float, default=20.0, help="window length (stage-2 mesh cycles)")
+    p.add_argument("--cycles", type=float, default=20.0, help="window length (cycles of the slowest mesh)")
     p.add_argument("--step", type=float, default=1e-4,
                    help="communication step (s): outputs sampled for the statistics at this interval")
     p.add_argument("--time-step", type=float, default=0.0,
                    help="FMU internal Newmark step solver.timeStep (s); default 0: the automatic step at "
-                        "each point's speed, 5e-6 s halved until mesh harmonic 4 of the faster stage has "
+                        "each point's speed, 5e-6 s halved until mesh harmonic 4 of the fastest mesh has "
                         "30 steps per period (5e-6 s up to 2777 rpm in the default gearbox, 2.5e-6 s up "
                         "to 5555 rpm); give a step to fix it for every point")
     p.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes")

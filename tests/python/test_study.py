@@ -2,12 +2,18 @@
 phase angle) on a LocalCluster of two worker processes equals the serial loop in this process
 bit for bit (the same FMU binary and the same call sequence on every point, fmi2Reset between
 points); instances are reused; the table, Parquet file and plot are written; bad parameter
-names and values give errors that name them."""
+names and values give errors that name them. The same driver on the FMU generated from
+systems/reducer.toml (GEARBOX_SYSTEM_FMUS, conftest): its mesh and bearings by their names, its
+mean mesh force the output torque over the wheel's base radius."""
 import math
 import pathlib
 import sys
+import tomllib
+import zipfile
 
 import pytest
+
+from conftest import SYSTEM_FMUS
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "tools"))
 import study  # noqa: E402
@@ -111,7 +117,8 @@ def test_default_time_step_is_the_automatic_step_of_each_point(fmu_path, capsys)
     # The library's rule: 5e-6 s, halved until mesh harmonic 4 of stage 1 (36 teeth: 2.4 Hz per
     # rpm) has 30 steps per period, i.e. 5e-6 s up to 2777 rpm.
     defaults = study.parameters(fmu_path)
-    at = lambda rpm, params={}: study.auto_time_step_s(rpm, params, defaults)  # noqa: E731
+    gears = study.train(fmu_path)
+    at = lambda rpm, params={}: study.auto_time_step_s(rpm, params, defaults, gears)  # noqa: E731
     assert [at(n) for n in (0.0, 500.0, 2700.0, 2800.0, 5500.0, 5600.0, 10000.0)] == [
         5e-6, 5e-6, 5e-6, 2.5e-6, 2.5e-6, 1.25e-6, 1.25e-6]
     # the faster stage with the point's teeth: 60 pinion teeth move the limit to 1666 rpm
@@ -128,3 +135,34 @@ def test_default_time_step_is_the_automatic_step_of_each_point(fmu_path, capsys)
     assert row["stage1_mesh_force_mean_n"] > 0
     with pytest.raises(study.StudyError, match=r"--time-step = -1e-05: must be 0 \(automatic\) or > 0"):
         study._setup(units, 0.02, 5.0, 1e-4, -1e-5)
+
+
+def test_the_study_runs_the_reducer_fmu(tmp_path):
+    """The command line on the single-stage reducer's FMU (its own names: mesh "stage", bearings
+    bearing.input_a ...; no phase angle axis): 500 and 1000 rpm at 50 N m, 0.05 s + 20 mesh cycles.
+    The window is whole cycles of its one mesh (f_m = n / 60 * 23), the mean mesh force the load
+    over the wheel's base radius (m z cos(alpha) / 2 from the archive's system file) to 1 %."""
+    import pandas as pd
+    fmu = next((p for p in SYSTEM_FMUS if pathlib.Path(p).stem == "SingleStageReducer"), None)
+    if fmu is None:
+        pytest.skip("GEARBOX_SYSTEM_FMUS holds no SingleStageReducer.fmu (tests/run_all.sh packs it)")
+    meshes, bearings = study.items(fmu)
+    assert meshes == ["stage"]
+    assert bearings == [f"bearing.{b}" for b in ("input_a", "input_b", "output_a", "output_b")]
+    with zipfile.ZipFile(fmu) as z:
+        system = tomllib.loads(z.read("resources/system.toml").decode())
+    wheel = next(g for g in system["gears"] if g["name"] == "wheel")
+    rb = 0.5 * wheel["module_m"] * wheel["teeth"] * math.cos(math.radians(wheel.get("pressure_angle_deg", 20.0)))
+    rc = study.main(["--fmu", fmu, "--serial", "--speeds", "500,1000", "--loads", "50", "--transient", "0.05",
+                     "--cycles", "20", "--time-step", "1e-5", "--out", str(tmp_path)])
+    assert rc == 0
+    rows = pd.read_csv(tmp_path / "study.csv")
+    assert len(rows) == 2 and "mesh.phaseAngle [deg]" not in rows.columns
+    for _, r in rows.iterrows():
+        f = r["input_speed_rpm"] / 60 * 23
+        assert r["stage_mesh_frequency_hz"] == pytest.approx(f)
+        assert r["window_s"] == pytest.approx(20 / f, abs=1e-4)
+        assert r["stage_mesh_force_mean_n"] == pytest.approx(50.0 / rb, rel=0.01)
+        assert r["stage_mesh_force_min_n"] < r["stage_mesh_force_mean_n"] < r["stage_mesh_force_max_n"]
+        assert r["bearing_radial_force_max_name"] in bearings
+    assert (tmp_path / "study_max_mesh_force.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
