@@ -50,6 +50,10 @@ MESH_FORCE = ".meshForce"
 BEARING_FORCE_Y = ".force.y"
 
 
+# The loggers of every instance made in this process (see Instance._callbacks).
+_LOGGERS = []
+
+
 class StudyError(ValueError):
     """Bad study input: names the parameter, the value and the rule."""
 
@@ -275,6 +279,10 @@ class Instance:
         except Exception:  # the proxy only formats printf arguments
             pass
         self._log = log
+        # FMPy's native logger proxy keeps the last logger it was given process-wide: a logger
+        # freed with its instance would be called by a later FMU's messages in this process
+        # (a segmentation fault at the first refused call), so every logger lives on
+        _LOGGERS.append((cb, log))
         return cb
 
     def set(self, name, value):
