@@ -439,3 +439,70 @@ fn tunable_mesh_rows_of_a_system_file_act_between_steps() {
     assert_eq!(st, [Status::Error]);
     assert_eq!(refused, plain);
 }
+
+/// The documentation page of a system file's FMU words every item by its name with its
+/// parameter count (counted here from the table), and leaves out the paper layout's sections.
+#[test]
+fn the_page_words_every_item_with_its_parameter_count() {
+    for file in ["reducer.toml", "three_stage.toml", "coupled.toml"] {
+        let sys = system_of(&text_of(file), file);
+        let html = gearbox::fmu::description::documentation_html_of(sys);
+        let count = |prefix: &str| {
+            sys.table
+                .vars
+                .iter()
+                .filter(|v| v.spec.causality == gearbox::fmi::Causality::Parameter)
+                .filter(|v| v.spec.name.starts_with(prefix))
+                .count()
+        };
+        let c = &sys.config;
+        let mut items: Vec<(String, String)> = Vec::new();
+        items.extend(
+            c.shafts
+                .iter()
+                .map(|s| (s.name.clone(), format!("shaft.{}.", s.name))),
+        );
+        items.extend(
+            c.gears
+                .iter()
+                .map(|g| (g.name.clone(), format!("gear.{}.", g.name))),
+        );
+        items.extend(
+            c.bearings
+                .iter()
+                .map(|b| (b.name.clone(), format!("bearing.{}.", b.name))),
+        );
+        items.extend(
+            c.couplings
+                .iter()
+                .map(|k| (k.name.clone(), format!("coupling.{}.", k.name))),
+        );
+        for (name, prefix) in &items {
+            let n = count(prefix);
+            assert!(n > 0, "{file}: {prefix}");
+            let line = html
+                .lines()
+                .find(|l| l.starts_with(&format!("<li><b>{name}</b>")) && l.contains(prefix))
+                .unwrap_or_else(|| panic!("{file}: no line for {name}"));
+            assert!(
+                line.contains(&format!("{n} parameters ({prefix}*)")),
+                "{file}: {line}"
+            );
+        }
+        for m in &c.meshes {
+            let n = count(&format!("{}.mesh.", m.name)) + count(&format!("{}.te.", m.name));
+            assert!(
+                html.contains(&format!("<li><b>{}</b>: {} (", m.name, m.pinion)),
+                "{file}"
+            );
+            assert!(
+                html.contains(&format!("{n} parameters ({}.mesh.*", m.name)),
+                "{file}"
+            );
+        }
+        assert!(
+            !html.contains("Tooth contact analysis"),
+            "{file}: the ltca section is the paper's"
+        );
+    }
+}

@@ -7,6 +7,15 @@ use super::system::FmuSystem;
 use super::table::Table;
 use crate::fmi::{Causality, Start};
 
+/// A value as the page writes it: the shortest form, in powers of ten beyond 1e5 (`5e8`).
+fn num(x: f64) -> String {
+    if x != 0.0 && x.abs() >= 1e5 {
+        format!("{x:e}")
+    } else {
+        doc_real(x)
+    }
+}
+
 fn esc(s: &str) -> String {
     quick_xml::escape::escape(s).into_owned()
 }
@@ -175,12 +184,10 @@ pub(super) fn items_section(sys: &FmuSystem) -> String {
     for b in &c.bearings {
         let n = format!("bearing.{}", b.name);
         let stiffness = match (b.stiffness_n_per_m, b.k_yy_n_per_m, b.k_zz_n_per_m) {
-            (Some(k), _, _) => format!("radial stiffness {} N/m", doc_real(k)),
-            (None, Some(y), Some(z)) => format!(
-                "stiffness {} N/m in y, {} N/m in z",
-                doc_real(y),
-                doc_real(z)
-            ),
+            (Some(k), _, _) => format!("radial stiffness {} N/m", num(k)),
+            (None, Some(y), Some(z)) => {
+                format!("stiffness {} N/m in y, {} N/m in z", num(y), num(z))
+            }
             _ => String::new(),
         };
         let pass = match &b.ball_pass {
@@ -207,8 +214,8 @@ pub(super) fn items_section(sys: &FmuSystem) -> String {
                 esc(&k.name),
                 esc(&k.shaft_a),
                 esc(&k.shaft_b),
-                doc_real(k.torsional_stiffness_n_m_per_rad),
-                doc_real(k.lateral_stiffness_n_per_m),
+                num(k.torsional_stiffness_n_m_per_rad),
+                num(k.lateral_stiffness_n_per_m),
                 parameters(parameters_under(t, &[format!("{n}.")])),
             ));
         }

@@ -74,9 +74,17 @@ def test_model_description_basics(md, unzipdir):
         shafts = [v for v in md.modelVariables if v.name.startswith("shaft.") and v.name.endswith(".angle")]
         bearings = [v for v in md.modelVariables if v.name.endswith(".acceleration.z")]
         assert counts[1:] == (3, 10 + 8 * len(meshes(md)) + 4 * len(bearings) + 2 * len(shafts))
-    # the documentation page states the table's counts
+    # the documentation page states the table's counts, is well-formed XML, and a system file's
+    # page names every item of the file
     page = (pathlib.Path(unzipdir) / "documentation" / "index.html").read_text()
     assert f"{counts[0]} parameters" in page and f"{counts[2]} outputs" in page
+    import xml.dom.minidom
+    xml.dom.minidom.parseString(page)
+    if system.exists():
+        items = tomllib.loads(system.read_text())
+        for kind in ("shafts", "gears", "meshes", "bearings", "couplings"):
+            for item in items.get(kind, []):
+                assert f"<b>{item['name']}</b>" in page, (kind, item["name"])
     speed = next(v for v in md.modelVariables if v.name == "input.speed")
     assert speed.unit == "rad/s" and speed.displayUnit == "rpm"
 
