@@ -203,9 +203,19 @@ fn generated_summary(gb: &Gearbox) -> String {
 }
 
 /// Builds the system of a file's text (not cached); `fallback_name` names it when the file
-/// has no `name`.
+/// has no `name`, and is then written as the first line of the text the archive packs
+/// (`name = "..."`), so that an instance, which reads only that text, builds the same model
+/// identifier and GUID.
 pub fn build(text: &str, origin: &str, fallback_name: &str) -> Result<FmuSystem> {
     let file = parse(text, origin)?;
+    let named;
+    let text = match file.name {
+        Some(_) => text,
+        None => {
+            named = with_name(text, fallback_name);
+            named.as_str()
+        }
+    };
     let model_identifier = identifier(file.name.as_deref().unwrap_or(fallback_name))?;
     let gearbox = Gearbox::new(&file.config)?;
     let table = Table::generate(&gearbox)?;
@@ -250,16 +260,24 @@ pub fn build(text: &str, origin: &str, fallback_name: &str) -> Result<FmuSystem>
     })
 }
 
+/// `text` with `name = "NAME"` as its first line.
+fn with_name(text: &str, name: &str) -> String {
+    format!("name = {}\n{text}", toml::Value::String(name.to_string()))
+}
+
 /// The systems built so far in this process, by the text of their file.
 static BUILT: Mutex<Vec<&'static FmuSystem>> = Mutex::new(Vec::new());
 
 /// The system of a file's text, built once per process and text.
 pub fn from_text(text: &str, origin: &str, fallback_name: &str) -> Result<&'static FmuSystem> {
+    // a file without `name` is kept with the fallback name written in (see `build`)
+    let named = with_name(text, fallback_name);
+    let text_of = |s: &FmuSystem| s.text == text || s.text == named;
     if let Some(s) = BUILT
         .lock()
         .unwrap_or_else(|p| p.into_inner())
         .iter()
-        .find(|s| s.text == text)
+        .find(|s| text_of(s))
     {
         return Ok(s);
     }
@@ -267,7 +285,7 @@ pub fn from_text(text: &str, origin: &str, fallback_name: &str) -> Result<&'stat
     // first (the other is dropped, nothing is left unreachable)
     let built = build(text, origin, fallback_name)?;
     let mut all = BUILT.lock().unwrap_or_else(|p| p.into_inner());
-    if let Some(s) = all.iter().find(|s| s.text == text) {
+    if let Some(s) = all.iter().find(|s| text_of(s)) {
         return Ok(s);
     }
     let built: &'static FmuSystem = Box::leak(Box::new(built));
@@ -354,5 +372,13 @@ mod tests {
         assert_eq!(a.guid.len(), 38);
         let c = build("[load]\noutput_torque_n_m = 80.0\n", "a", "B").unwrap();
         assert_ne!(c.guid, a.guid, "the name is part of the system");
+        // the fallback name is written into the text the archive packs: an instance, which
+        // has only that text (and another fallback), builds the same system
+        assert!(a.text.starts_with("name = \"A\"\n"), "{}", a.text);
+        let instance = build(a.text, "resources/system.toml", "Other").unwrap();
+        assert_eq!(
+            (instance.model_identifier, instance.guid),
+            (a.model_identifier, a.guid)
+        );
     }
 }
