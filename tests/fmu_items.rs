@@ -506,3 +506,38 @@ fn the_page_words_every_item_with_its_parameter_count() {
         );
     }
 }
+
+/// The FMU's names of a system file's items are accepted wherever its item keys are (`--set`,
+/// in the key's unit): the same configuration as the keys they are bound to.
+#[test]
+fn the_fmu_names_of_the_items_set_their_keys() {
+    let sys = system_of(&text_of("reducer.toml"), "systems/reducer.toml");
+    let by_name = sys
+        .config
+        .with_overrides(&[
+            "gear.pinion.teeth=24",
+            "shaft.input.section[2].outerDiameter=0.027",
+            "stage.te.amplitude[1]=1e-6",
+            "gear.wheel.mass=2.5",
+            "bearing.output_a.stiffness=4e8",
+        ])
+        .unwrap();
+    let by_key = sys
+        .config
+        .with_overrides(&[
+            "gears.pinion.teeth=24",
+            "shafts.input.sections[1].outer_diameter_m=0.027",
+            "meshes.stage.te_amplitudes_m[0]=1e-6",
+            "gears.wheel.mass_kg=2.5",
+            "bearings.output_a.stiffness_n_per_m=4e8",
+        ])
+        .unwrap();
+    assert_eq!(by_name, by_key);
+    assert_ne!(by_name, sys.config);
+    let e = sys
+        .config
+        .with_overrides(&["gear.pinion.teth=24"])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("gear.pinion.teth"), "{e}");
+}

@@ -3,7 +3,9 @@
 //! configuration key is (`--set`, the `--config` file), as the name of the key it is bound
 //! to, in that key's unit; the FMU input names `input.speed` (rad/s) and
 //! `output.loadTorque` (N m) name the operating point. Unknown names get the nearest known
-//! one ("did you mean"). [`mapping_markdown`] documents the mapping from the same table.
+//! one ("did you mean"). [`mapping_markdown`] documents the mapping from the same table. A
+//! system file of named items has its own table: its items' names (`gear.pinion.teeth`) are
+//! resolved against it where `--set` takes its keys (`Config::with_overrides`).
 
 use crate::fmu::table::{Bind, Input, VARS};
 

@@ -321,6 +321,8 @@ impl Config {
                 .split_once('=')
                 .ok_or_else(|| Error::Config(format!("--set {s}: expected key=value")))?;
             let (key, raw) = (key.trim(), raw.trim());
+            let resolved = self.item_variable_key(key);
+            let key = resolved.as_deref().unwrap_or(key);
             let value = format!("v = {raw}")
                 .parse::<toml::Table>()
                 .ok()
@@ -355,6 +357,31 @@ impl Config {
             })?;
         }
         finish(tree)
+    }
+}
+
+impl Config {
+    /// The item key that FMU variable name `name` of this system file's FMU is bound to
+    /// (`gear.pinion.teeth` -> `gears.pinion.teeth`, `stage.te.amplitude[1]` ->
+    /// `meshes.stage.te_amplitudes_m[0]`), in that key's unit: the FMU's names are accepted
+    /// wherever the item keys are. `None` for a paper-layout configuration, a name that is a
+    /// configuration key already or no variable of the system's table (and when the system does
+    /// not build: the key's own error then says why).
+    fn item_variable_key(&self, name: &str) -> Option<String> {
+        let head = name.split('.').next().unwrap_or("");
+        let item_head = ["shaft", "gear", "bearing", "coupling"].contains(&head)
+            || self.meshes.iter().any(|m| m.name == head);
+        if !self.has_items() || !item_head || super::items::LAYOUT_OPTIONS.contains(&name) {
+            return None;
+        }
+        let gearbox = crate::gearbox::Gearbox::new(self).ok()?;
+        let table = crate::fmu::table::Table::generate(&gearbox).ok()?;
+        use crate::fmu::table::Bind;
+        match table.by_name(name)?.bind {
+            Bind::Config(k) | Bind::ConfigDerived(k) => Some(k.to_string()),
+            Bind::ConfigArray(k, i) => Some(format!("{k}[{i}]")),
+            _ => None,
+        }
     }
 }
 
