@@ -10,7 +10,8 @@
 //! studies, report              the analyses behind the CLI, their tables, CSV files and plots
 //!  v                           (one layer: a report draws a study's spectral lines, a study
 //!  v                           writes a report's plots)
-//! shape_plots, record          mode-shape plots; a streamed run recorded in bounded memory
+//! shape_plots, record,         mode-shape plots; a streamed run recorded in bounded memory;
+//! schematic                    the drawing of a train (side and end view) from its built system
 //!  v
 //! dynamics                     time simulation: the stepper, whole runs, scheduled inputs
 //!  v
@@ -28,7 +29,7 @@
 //!  v                           System it describes)
 //! fmu::table, dynamics::contact,  the FMU's variable table (names, units, start values and
 //! plot                         configuration keys: data the configuration reads), the tooth
-//!  v                           contact laws, SVG / PNG charts
+//!  v                           contact laws, SVG / PNG charts and drawings
 //! model, files                 element kernels (shaft, gear, mesh, bearing) and the general
 //!  v                           system; atomic file output
 //! error                        the error type (key, value and rule of bad input)
@@ -55,6 +56,7 @@ pub mod paper;
 pub mod plot;
 pub mod record;
 pub mod report;
+pub mod schematic;
 pub mod shape_plots;
 pub mod solve;
 pub mod strength;

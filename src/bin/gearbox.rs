@@ -429,6 +429,27 @@ fn run(cli: Cli) -> Result<()> {
                 );
             }
         }
+        Command::Schematic { model, out } => {
+            let stem = model
+                .config
+                .as_ref()
+                .and_then(|p| p.file_stem())
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "paper".into());
+            let drawing = gearbox::schematic::Schematic::of_config(&load_any(&model)?)?;
+            let paths = drawing.write(&out, &stem)?;
+            if model.json {
+                print_json(&serde_json::json!({
+                    "svg": paths[0].display().to_string(),
+                    "png": paths[1].display().to_string(),
+                    "items": drawing.names(),
+                }));
+            } else {
+                for p in paths {
+                    println!("{}", p.display());
+                }
+            }
+        }
         Command::Fmu {
             config,
             out,

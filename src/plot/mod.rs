@@ -2,6 +2,7 @@
 //! markers, stacked panels, colour maps. Every chart is written as SVG and, beside it, as PNG
 //! with the same name.
 
+pub mod canvas;
 pub mod colormap;
 pub mod labels;
 pub mod panels;
@@ -18,7 +19,7 @@ pub use panels::Panels;
 
 /// The font of every chart (DejaVu Sans, shipped in `assets/fonts` with its licence), so that
 /// the PNG files look the same on every machine.
-static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+pub(crate) static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
 /// Registers the chart font once.
 fn register_font() {

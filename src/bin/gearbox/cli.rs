@@ -325,6 +325,17 @@ pub(super) enum Command {
         #[arg(long, value_name = "PLATFORM=PATH")]
         binary: Vec<String>,
     },
+    /// The schematic of the train: a side view (shafts in power-flow order with their sections,
+    /// gears, bearings, couplings and nodes, to scale) and an end view (axes, pitch circles,
+    /// lines of action, senses of rotation), as DIR/<name>.svg and DIR/<name>.png (<name>: the
+    /// --config file's stem, else paper).
+    Schematic {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Directory the drawing is written to.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
     /// Performance suite: Newmark steps/s, the whole simulate run beside the kernel, real-time factor, modal/static wall
     /// time, element scaling, the 951-speed sweep, modal-reduction error; medians of repeats.
     Bench {
