@@ -225,33 +225,38 @@ fn documentation_is_well_formed_with_the_schematic_and_the_conventions() {
     assert!(elements > 500, "{elements}");
     assert_eq!(svg, 1, "one SVG schematic");
     let svg_text = &html[html.find("<svg").unwrap()..html.find("</svg>").unwrap()];
+    // every item of the paper's train by its name, and the inputs at the driven and loaded end
+    let drawing =
+        gearbox::schematic::Schematic::of_config(&gearbox::config::Config::default()).unwrap();
+    let names = drawing.names();
+    assert_eq!(names.len(), 3 + 4 + 2 + 6);
+    for name in names {
+        assert!(
+            svg_text.contains(&format!(">{name}<")) || svg_text.contains(&format!(">{name} (")),
+            "schematic lacks {name:?}"
+        );
+    }
     for part in [
-        "pinion 1",
-        "gear 1",
-        "pinion 2",
-        "gear 2",
-        "stage 1 mesh",
-        "stage 2 mesh",
-        "input shaft",
-        "intermediate shaft",
-        "output shaft",
         "input.speed",
         "input.torque",
         "drive.inputTorque",
         "output.loadTorque",
-        "boundary.motorInertia",
-        "boundary.loadInertia",
     ] {
         assert!(svg_text.contains(part), "schematic lacks {part:?}");
     }
     for i in 1..=6 {
         assert!(
-            svg_text.contains(&format!("bearing[{i}]")),
-            "schematic lacks bearing {i}"
+            html.contains(&format!("bearing[{i}] = ")),
+            "caption lacks bearing {i}"
         );
     }
-    // 13 + 9 + 10 nodes of the default shafts
-    assert_eq!(svg_text.matches("<circle ").count(), 32);
+    // 13 + 9 + 10 nodes of the default shafts, one tick each
+    let ticks: usize = svg_text
+        .split("<path class=\"nodes\" d=\"")
+        .skip(1)
+        .map(|p| p[..p.find('"').unwrap()].matches('M').count())
+        .sum();
+    assert_eq!(ticks, 32);
     for heading in [
         "Sign conventions",
         "Speed drive",

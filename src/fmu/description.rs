@@ -135,19 +135,28 @@ fn documentation_sections(sys: &'static FmuSystem) -> String {
         .collect();
     let mut s = String::new();
     s.push_str("<h2>The system</h2>\n<figure>\n");
-    s.push_str(&super::schematic::svg(t));
+    s.push_str(&super::schematic::svg(sys));
+    let bearings: Vec<String> = sys
+        .config
+        .items()
+        .bearings
+        .iter()
+        .enumerate()
+        .map(|(i, b)| format!("bearing[{}] = {}", i + 1, esc(&b.name)))
+        .collect();
     s.push_str(&format!(
-        "<figcaption>The system's configuration, drawn to scale: {} shafts, {} gears, {} meshes ({}), {} \
-         bearings (bearing[1] to bearing[{}], in the order of the shafts, from each shaft's first end); overall \
-         ratio {ratio:.4}. The inputs act at the input end and the output end; bearing outputs \
-         (bearing[i].force, bearing[i].acceleration) are taken at the bearing nodes, mesh outputs along each \
-         mesh's line of action.</figcaption>\n</figure>\n",
+        "<figcaption>The system drawn from its system file, every item by its name, lengths and diameters to \
+         scale: {} shafts, {} gears, {} meshes ({}), {} bearings ({}); overall ratio {ratio:.4}. Left: the \
+         shafts in power-flow order with their sections, gears, bearings and finite-element nodes; right: the \
+         housing plane with each shaft's sense of rotation and each mesh's line of action. The inputs act at \
+         the driven and the loaded end; bearing outputs (bearing[i].force, bearing[i].acceleration) are taken \
+         at the bearing nodes, mesh outputs along each mesh's line of action.</figcaption>\n</figure>\n",
         sys.items[0],
         sys.items[1],
         sys.items[2],
-        sys.meshes.join(", "),
+        esc(&sys.meshes.join(", ")),
         sys.items[3],
-        sys.items[3],
+        bearings.join(", "),
     ));
     s.push_str(&format!(
         "<h2>Sign conventions</h2>\n<ul>\n\

@@ -281,7 +281,7 @@ pub fn draw(s: &Schematic) -> Canvas {
         "x (out of the page)",
         10.0,
         "#222",
-        spot(ax + 8.0, ay + 12.0, Align::Start),
+        spot(ax + 8.0, ay + 17.0, Align::Start),
     );
     let note_x = ax + 120.0;
     c.text(

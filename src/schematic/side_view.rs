@@ -331,7 +331,7 @@ pub fn draw(s: &Schematic) -> Canvas {
             .collect();
         c.draw(
             &format!(
-                "<path d=\"{}\" stroke=\"#222\" stroke-width=\"0.8\"/>",
+                "<path class=\"nodes\" d=\"{}\" stroke=\"#222\" stroke-width=\"0.8\"/>",
                 d.trim_end()
             ),
             Rect::new(px(i, 0.0), y - 3.0, px(i, sh.length_m), y + 3.0),
