@@ -2,8 +2,8 @@
 //! as `systems/<name>.svg` (and `.png` where the PNG is under 100 kB), regenerated here and
 //! compared, so that they cannot go stale (`GEARBOX_BLESS=1 cargo test --test schematic`
 //! writes them); each drawing names every item of its file, is well-formed XML and has no
-//! two texts on top of each other. `gearbox schematic` writes both files, and refuses an
-//! unwritable directory with one line and exit code 2.
+//! two texts on top of each other; docs/systems.md shows each. `gearbox schematic` writes both
+//! files, and refuses an unwritable directory with one line and exit code 2.
 
 use gearbox::config::Config;
 use gearbox::schematic::Schematic;
@@ -83,6 +83,18 @@ fn every_example_has_its_schematic_committed_and_current() {
                 png_path.display()
             );
         }
+    }
+}
+
+#[test]
+fn the_systems_page_shows_every_schematic() {
+    let page =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/systems.md"))
+            .unwrap();
+    for path in systems() {
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let picture = format!("![{name}](../systems/{})", name.replace(".toml", ".svg"));
+        assert!(page.contains(&picture), "docs/systems.md lacks {picture}");
     }
 }
 
