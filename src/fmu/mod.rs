@@ -10,7 +10,7 @@
 //! configure.rs    the configuration the values describe, errors naming the variable
 //! state_bytes.rs  the bytes of an FMU state's model part (writer and reader)
 //! description.rs  modelDescription.xml, documentation/index.html, README table (from the table)
-//! schematic.rs    the SVG schematic of the documentation (the system's start values, to scale)
+//! schematic.rs    the schematic of the documentation: the drawing of the FMU's own system
 //! step_resolution.rs  the warnings when the input speed rises above what solver.timeStep resolves
 //!                 and when the communication step samples a mesh less than twice per period
 //! package.rs      the archives of a system: documents, library, resources/system.toml
