@@ -460,3 +460,52 @@ pub fn draw(s: &Schematic) -> Canvas {
     );
     c
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::config::Config;
+    use crate::schematic::Schematic;
+
+    /// The numbers of attribute `name` of every `<rect>` whose fill is `fill`, in order.
+    fn rects(svg: &str, fill: &str, name: &str) -> Vec<f64> {
+        svg.split("<rect ")
+            .skip(1)
+            .filter(|r| r.contains(&format!("fill=\"{fill}\"")))
+            .map(|r| {
+                let k = format!(" {name}=\"");
+                let r = &r[r.find(&k).unwrap() + k.len()..];
+                r[..r.find('"').unwrap()].parse().unwrap()
+            })
+            .collect()
+    }
+
+    /// The paper's gears are drawn pitch diameter x face width at one scale (to the 0.1 px
+    /// the SVG is written with), their shafts' diameter at the same scale.
+    #[test]
+    fn gears_and_shafts_are_drawn_to_one_scale() {
+        let s = Schematic::of_config(&Config::default()).unwrap();
+        let c = super::draw(&s);
+        let svg = c.group(0.0, 0.0);
+        let scale = super::scale(&s);
+        let w = rects(&svg, super::GEAR_FILL, "width");
+        let h = rects(&svg, super::GEAR_FILL, "height");
+        assert_eq!(w.len(), s.gears.len());
+        for (g, (w, h)) in s.gears.iter().zip(w.iter().zip(&h)) {
+            assert!((w - g.face_width_m * scale).abs() <= 0.05, "{}", g.name);
+            assert!(
+                (h - 2.0 * g.pitch_radius_m * scale).abs() <= 0.05,
+                "{}",
+                g.name
+            );
+        }
+        let shafts = rects(&svg, super::SHAFT_FILL, "height");
+        assert_eq!(shafts.len(), 3);
+        for (sh, h) in s.shafts.iter().zip(&shafts) {
+            assert!(
+                (h - 2.0 * sh.max_radius() * scale).abs() <= 0.05,
+                "{}",
+                sh.name
+            );
+        }
+    }
+}
