@@ -222,6 +222,12 @@ fn the_command_writes_svg_and_png_and_refuses_an_unwritable_directory() {
         "{stderr}"
     );
     assert!(!bad.exists());
+    // the PNG's place taken by a directory: neither file is left
+    std::fs::create_dir_all(dir.join("taken").join("paper.png")).unwrap();
+    let (code, _, stderr) = gearbox(&["schematic", "--out", dir.join("taken").to_str().unwrap()]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("paper.png"), "{stderr}");
+    assert!(!dir.join("taken").join("paper.svg").exists());
     // bad input: the key, its value and the rule
     let (code, _, stderr) = gearbox(&[
         "schematic",

@@ -296,7 +296,8 @@ impl Schematic {
     }
 
     /// Writes `dir/<stem>.svg` and `dir/<stem>.png` (the SVG rasterised), each atomically,
-    /// both made before either is written. Returns the two paths.
+    /// both made before either is written, the SVG removed again when the PNG cannot be
+    /// written. Returns the two paths.
     pub fn write(&self, dir: &Path, stem: &str) -> Result<[PathBuf; 2]> {
         let svg = self.svg();
         let svg_path = dir.join(format!("{stem}.svg"));
@@ -306,7 +307,11 @@ impl Schematic {
             message: m,
         })?;
         crate::files::write_atomic(&svg_path, &svg)?;
-        crate::files::write_atomic_bytes(&png_path, &png)?;
+        if let Err(e) = crate::files::write_atomic_bytes(&png_path, &png) {
+            // both or neither
+            let _ = std::fs::remove_file(&svg_path);
+            return Err(e);
+        }
         Ok([svg_path, png_path])
     }
 }
