@@ -136,24 +136,45 @@ fn documentation_sections(sys: &'static FmuSystem) -> String {
         .map(|(n, _)| n.clone())
         .collect();
     let mut s = String::new();
-    if sys.config.has_items() {
-        s.push_str(&super::item_words::items_section(sys));
+    s.push_str("<h2>The system</h2>\n<figure>\n");
+    s.push_str(&super::schematic::svg(sys));
+    // the paper layout's bearing outputs go by position (bearing[i]), a system file's by name
+    let items = sys.config.has_items();
+    let bearings: Vec<String> = sys
+        .config
+        .items()
+        .bearings
+        .iter()
+        .enumerate()
+        .map(|(i, b)| {
+            if items {
+                esc(&b.name)
+            } else {
+                format!("bearing[{}] = {}", i + 1, esc(&b.name))
+            }
+        })
+        .collect();
+    let bearing_outputs = if items {
+        "bearing.NAME.force, bearing.NAME.acceleration"
     } else {
-        s.push_str("<h2>The system</h2>\n<figure>\n");
-        s.push_str(&super::schematic::svg(t));
-        s.push_str(&format!(
-            "<figcaption>The system's configuration, drawn to scale: {} shafts, {} gears, {} meshes ({}), {} \
-             bearings (bearing[1] to bearing[{}], in the order of the shafts, from each shaft's first end); overall \
-             ratio {ratio:.4}. The inputs act at the input end and the output end; bearing outputs \
-             (bearing[i].force, bearing[i].acceleration) are taken at the bearing nodes, mesh outputs along each \
-             mesh's line of action.</figcaption>\n</figure>\n",
-            sys.items[0],
-            sys.items[1],
-            sys.items[2],
-            sys.meshes.join(", "),
-            sys.items[3],
-            sys.items[3],
-        ));
+        "bearing[i].force, bearing[i].acceleration"
+    };
+    s.push_str(&format!(
+        "<figcaption>The system drawn from its system file, every item by its name, lengths and diameters to \
+         scale: {} shafts, {} gears, {} meshes ({}), {} bearings ({}); overall ratio {ratio:.4}. Left: the \
+         shafts in power-flow order with their sections, gears, bearings and finite-element nodes; right: the \
+         housing plane with each shaft's sense of rotation and each mesh's line of action. The inputs act at \
+         the driven and the loaded end; bearing outputs ({bearing_outputs}) are taken \
+         at the bearing nodes, mesh outputs along each mesh's line of action.</figcaption>\n</figure>\n",
+        sys.items[0],
+        sys.items[1],
+        sys.items[2],
+        esc(&sys.meshes.join(", ")),
+        sys.items[3],
+        bearings.join(", "),
+    ));
+    if items {
+        s.push_str(&super::item_words::items_section(sys));
     }
     s.push_str(&format!(
         "<h2>Sign conventions</h2>\n<ul>\n\
