@@ -14,6 +14,10 @@ other hosts skip): type "org.openmodelica", OMSimulator's simulation information
 the co-simulation master ("oms-ma", fixed step) and the communication step. OMSimulator's SSD
 reader refuses a system without it ("Unable to add System"): the standard leaves the master
 algorithm and its step to the host.
+
+Every value of the parameter set is a Real, an Integer or a Boolean (the gearbox's drive mode is
+its Integer parameter `drive`), the types that both hosts' readers apply: OMSimulator's reader
+applies no ssv:String or ssv:Enumeration value, FMPy 0.3.32's setter knows no String either.
 """
 import argparse
 import pathlib
@@ -36,6 +40,7 @@ MOTOR_INERTIA = 5e-3             # kg m^2: the rotor, counted once (in the gearb
 GEARBOX_TIME_STEP = 1e-5         # s: the gearbox's internal step, as in examples/cosim/drivetrain.py
 STOP = 0.75                      # s: default experiment
 STEP = 1e-3                      # s: communication step of the run-up
+TORQUE_DRIVE = 2                 # the gearbox's drive code (its Integer parameter drive: 1 = speed, 2 = torque)
 # relative tolerance that OMSimulator's master hands to fmi2SetupExperiment: the FMUs step with
 # fixed internal steps and do not use it, but refuse 0, what OMSimulator passes when the
 # annotation names none; 1e-4 is OMSimulator's own default
@@ -65,7 +70,7 @@ CONNECTIONS = [
 ]
 # (hierarchical name, type, value, unit): start values of the run-up.
 PARAMETERS = [
-    ("gearbox.drive", "String", "torque", None),
+    ("gearbox.drive", "Integer", TORQUE_DRIVE, None),
     ("gearbox.input.speed", "Real", 0.0, "rad/s"),
     ("gearbox.boundary.motorInertia", "Real", MOTOR_INERTIA, "kg.m2"),
     ("gearbox.energy.accounting", "Boolean", True, None),
@@ -91,6 +96,8 @@ def _value_text(ty, value):
         return "true" if value else "false"
     if ty == "Real":
         return repr(float(value))
+    if ty == "Integer":
+        return str(int(value))
     return str(value)
 
 

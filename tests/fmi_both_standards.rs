@@ -179,7 +179,7 @@ fn wrong_calls_and_bad_arguments_name_function_state_and_rule_in_both_standards(
         );
         assert_eq!(s.reset(), Status::OK);
         if fmi3 {
-            assert_eq!(s.get_strings(&[vr("drive")]).unwrap(), ["speed"]);
+            assert_eq!(s.get_strings(&[vr("boundary.torsion")]).unwrap(), ["auto"]);
         }
     }
 }

@@ -23,14 +23,14 @@
 //! Reconfiguration Mode (no structural parameters), Event Mode (`eventModeUsed = true` is
 //! refused at instantiation), Intermediate Update Mode (no callback is accepted), Step
 //! Discarded. The failure is reached as the framework defines it (a function failing for a
-//! model reason, not a refused call): `drive = "fast"` makes the exit of initialisation fail.
+//! model reason, not a refused call): `boundary.torsion = "fast"` makes the exit of initialisation fail.
 //!
 //! Valid arguments per function: setters write an input where the type has one (Real:
 //! `output.loadTorque`); the gearbox has no Integer/Boolean/String inputs, so those write a
-//! fixed parameter (`bearing.balls`, `shaft.rigid`, `drive`) with its start value, which is
+//! fixed parameter (`bearing.balls`, `shaft.rigid`, `boundary.torsion`) with its start value, which is
 //! legal but refused as "fixed parameter" after initialisation. Getters read an output where
 //! the type has one (`stage1.meshForce`, `mesh.contactLoss`), else a parameter
-//! (`shaft.input.elements`, `drive`). Setting an FMU state and serialisation use a state taken
+//! (`shaft.input.elements`, `boundary.torsion`). Setting an FMU state and serialisation use a state taken
 //! in S (for the failure state: taken in Instantiated before the failure). FMI 3 getters and
 //! setters of types the FMU does not use are called with one value reference (5), which is
 //! refused as "not a <type> variable" where the table allows the function.
@@ -212,8 +212,10 @@ impl Inst {
             St::Failed => {
                 // The state for setting / serialising FMU states is taken before the failure.
                 f.take_state();
-                let st = f.session().set_strings(&[vr("drive")], &["fast"]);
-                f.ok(st, "set drive");
+                let st = f
+                    .session()
+                    .set_strings(&[vr("boundary.torsion")], &["fast"]);
+                f.ok(st, "set boundary.torsion");
                 f.init();
                 let st = f.session().exit_initialization();
                 let now = format!("(instance is now in state {})", s.name_in(standard));

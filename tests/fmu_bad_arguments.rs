@@ -121,6 +121,7 @@ struct Numerical {
     name: &'static str,
     reals: &'static [(&'static str, f64)],
     strings: &'static [(&'static str, &'static str)],
+    integers: &'static [(&'static str, i32)],
     h: f64,
     fails_at_init: bool,
     needles: &'static [&'static str],
@@ -134,6 +135,7 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
             name: "a 1 ms time step: 3.3 steps per stage-1 mesh period",
             reals: &[("solver.timeStep", 1e-3)],
             strings: &[],
+            integers: &[],
             h: 1e-3,
             fails_at_init: true,
             needles: &["solver.timeStep = 0.001", "at least 20 steps per period"],
@@ -142,6 +144,7 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
             name: "Newmark beta = 0.05 (conditionally stable) with a 0.15 ms time step",
             reals: &[("solver.newmarkBeta", 0.05), ("solver.timeStep", 1.5e-4)],
             strings: &[],
+            integers: &[],
             h: 1e-3,
             fails_at_init: false,
             needles: &["unbounded response", "grew without bound"],
@@ -150,6 +153,7 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
             name: "Newmark beta = 0.1 with a 0.1 ms time step",
             reals: &[("solver.newmarkBeta", 0.1), ("solver.timeStep", 1e-4)],
             strings: &[],
+            integers: &[],
             h: 1e-3,
             fails_at_init: false,
             needles: &["unbounded response", "grew without bound"],
@@ -171,6 +175,7 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
                 ("solver.timeStep", 1e-5),
             ],
             strings: &[],
+            integers: &[],
             h: 1e-3,
             // the stepper's start-up solve for a0 (M a0 = f - C v0 - K q0) already sees it
             fails_at_init: true,
@@ -179,7 +184,8 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
         Numerical {
             name: "free torsion, torque drive, 1e9 N m input torque against 100 N m",
             reals: &[("input.torque", 1e9)],
-            strings: &[("drive", "torque"), ("boundary.torsion", "free")],
+            strings: &[("boundary.torsion", "free")],
+            integers: &[("drive", 2)],
             h: 1e-3,
             fails_at_init: false,
             needles: &["unbounded response", "grew without bound"],
@@ -188,6 +194,7 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
             name: "load torque 1e300 N m: the static start is absurd",
             reals: &[("output.loadTorque", 1e300)],
             strings: &[],
+            integers: &[],
             h: 1e-3,
             fails_at_init: true,
             needles: &["initial (static) state is not usable", "absurd"],
@@ -199,6 +206,7 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
                 ("stage1.mesh.stiffness", 1e300),
             ],
             strings: &[],
+            integers: &[],
             h: 1e-3,
             fails_at_init: true,
             needles: &["singular"],
@@ -214,6 +222,9 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
             let s = d.session();
             for (n, v) in case.strings {
                 assert_eq!(s.set_strings(&[vr(n)], &[*v]), Status::OK, "{n}");
+            }
+            for (n, i) in case.integers {
+                assert_eq!(s.set_integers(&[vr(n)], &[*i]), Status::OK, "{n}");
             }
             for (n, x) in case.reals {
                 assert_eq!(s.set_reals(&[vr(n)], &[*x]), Status::OK, "{n}");

@@ -65,7 +65,7 @@ fn parameters_are_fixed_after_initialisation_and_named_in_errors() {
         f.init();
         expect_error(f.set("stage1.mesh.stiffness", 2e8), &f, "fixed parameter");
         expect_error(f.set_int("shaft.input.elements", 10), &f, "fixed parameter");
-        expect_error(f.set_str("drive", "torque"), &f, "fixed parameter");
+        expect_error(f.set_int("drive", 2), &f, "fixed parameter");
         assert_eq!(f.get("stage1.mesh.stiffness"), 3e8, "unchanged");
         assert_eq!(
             f.set("output.loadTorque", 80.0),
@@ -100,10 +100,11 @@ fn invalid_configuration_fails_initialisation_naming_variable_value_and_rule() {
             "boundary.torsion = \"output_held\"",
         );
 
+        // the drive's Integer code outside 1 = speed, 2 = torque: refused by the setter
         let mut f = session(standard, "gearbox");
-        assert_eq!(f.set_str("drive", "fast"), Status::OK);
-        assert_eq!(f.enter_initialization(0.0, None), Status::OK);
-        expect_error(f.exit_initialization(), &f, "drive = \"fast\"");
+        expect_error(f.set_int("drive", 3), &f, "above max = 2");
+        expect_error(f.set_int("drive", 0), &f, "below min = 1");
+        assert_eq!(f.set_int("drive", 1), Status::OK);
     });
 }
 
@@ -263,7 +264,7 @@ fn communication_steps_h_and_h_over_2_agree() {
 fn torque_drive_integrates_the_input_speed() {
     through_both(|standard| {
         let mut f = session(standard, "gearbox");
-        assert_eq!(f.set_str("drive", "torque"), Status::OK);
+        assert_eq!(f.set_int("drive", 2), Status::OK);
         f.init();
         let w0 = f.get("input.speed");
         step_through(&mut f, 0..10, 1e-3);

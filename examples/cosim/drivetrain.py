@@ -2,7 +2,7 @@
 braking (set-point step down to 100 rpm: the torque reverses through the backlash).
 
 The DC motor drive (DcMotorDrive.fmu, speed PI -> current loop -> armature) feeds its shaft
-torque into the gearbox (TwoStageGearbox.fmu, drive = "torque": input.torque applied,
+torque into the gearbox (TwoStageGearbox.fmu, drive = 2, the torque drive: input.torque applied,
 output.loadTorque at the output, the rotation integrated) and reads back the gearbox's input
 shaft speed. The rotor inertia is counted once, in the gearbox: boundary.motorInertia is set to
 the drive's motor.inertia (the drive outputs air-gap torque minus viscous loss).
@@ -75,22 +75,27 @@ def load_torque(law, w_out):
 GEARBOX_TIME_STEP = 1e-5
 
 
+# the gearbox's drive mode is its Integer parameter `drive`: 1 = speed, 2 = torque
+TORQUE_DRIVE = 2
+
+
 def gearbox_start(motor_inertia):
     """Gearbox parameters of the scenario: torque drive, at rest, the rotor inertia of the
     drive, energy accounting on, the internal step GEARBOX_TIME_STEP."""
-    return {"drive": "torque", "input.speed": 0.0, "boundary.motorInertia": motor_inertia,
+    return {"drive": TORQUE_DRIVE, "input.speed": 0.0, "boundary.motorInertia": motor_inertia,
             "energy.accounting": True, "solver.timeStep": GEARBOX_TIME_STEP}
 
 
-def _set(setters, name, vr, x):
-    """Sets x with the setter of its type: setters = (real, string, boolean)."""
-    real, string, boolean = setters
-    if isinstance(x, bool):
-        boolean(vr, x)
-    elif isinstance(x, str):
-        string(vr, x)
-    else:
-        real(vr, x)
+def _set(setters, ty, vr, x):
+    """Sets x with the setter of the variable's FMI type `ty` ("Real", "Integer", "Boolean" or
+    "String"): setters = (real, integer, boolean, string)."""
+    real, integer, boolean, string = setters
+    {"Real": lambda: real(vr, float(x)), "Integer": lambda: integer(vr, int(x)),
+     "Boolean": lambda: boolean(vr, bool(x)), "String": lambda: string(vr, str(x))}[ty]()
+
+
+def _types(md):
+    return {v.name: v.type for v in md.modelVariables}
 
 
 def _vrs(md):
@@ -123,17 +128,18 @@ def run_libcosim(gearbox_fmu, drive_fmu, law="constant", step=1e-3, stop=0.5, mo
     from libcosimpy.CosimSlave import CosimLocalSlave
 
     log_output_level(CosimLogLevel.ERROR)
-    gv, dv = _vrs(read_model_description(gearbox_fmu)), _vrs(read_model_description(drive_fmu))
+    gmd = read_model_description(gearbox_fmu)
+    gv, gt, dv = _vrs(gmd), _types(gmd), _vrs(read_model_description(drive_fmu))
     n = round(stop / step)
     assert abs(n * step - stop) < 1e-12 * stop, "stop must be a multiple of step"
     step_ns = round(step * 1e9)
     ex = CosimExecution.from_step_size(step_size=step_ns)
     gb = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(gearbox_fmu), instance_name="gearbox"))
     dr = ex.add_local_slave(local_slave=CosimLocalSlave(fmu_path=str(drive_fmu), instance_name="drive"))
-    setters = (lambda vr, x: ex.real_initial_value(gb, vr, x), lambda vr, x: ex.string_initial_value(gb, vr, x),
-               lambda vr, x: ex.boolean_initial_value(gb, vr, x))
+    setters = (lambda vr, x: ex.real_initial_value(gb, vr, x), lambda vr, x: ex.integer_initial_value(gb, vr, x),
+               lambda vr, x: ex.boolean_initial_value(gb, vr, x), lambda vr, x: ex.string_initial_value(gb, vr, x))
     for k, x in {**gearbox_start(motor_inertia), **(gearbox_params or {})}.items():
-        _set(setters, k, gv[k], x)
+        _set(setters, gt[k], gv[k], x)
     ex.real_initial_value(gb, gv["output.loadTorque"], load_torque(law, 0.0))
     ex.real_initial_value(dr, dv["speed.setpoint"], setpoint(0.0))
     for k, x in (drive_params or {}).items():
@@ -218,10 +224,11 @@ def run_container(gearbox_fmu, drive_fmu, law="constant", step=1e-3, stop=0.5, m
     s.enterInitializationMode()
     start = {"twostagegearbox." + k: x for k, x in {**gearbox_start(motor_inertia), **(gearbox_params or {})}.items()
              if k != "input.speed"}
-    setters = (lambda v, x: s.setReal([v], [x]), lambda v, x: s.setString([v], [x]),
-               lambda v, x: s.setBoolean([v], [x]))
+    setters = (lambda v, x: s.setReal([v], [x]), lambda v, x: s.setInteger([v], [x]),
+               lambda v, x: s.setBoolean([v], [x]), lambda v, x: s.setString([v], [x]))
+    types = _types(md)
     for k, x in start.items():
-        _set(setters, k, vr[k], x)
+        _set(setters, types[k], vr[k], x)
     for k, x in (drive_params or {}).items():
         s.setReal([vr["dcmotordrive." + k]], [x])
     s.setReal([vr["gearbox.initialSpeed"], vr["speed.setpoint"], vr["output.loadTorque"]],
@@ -388,10 +395,11 @@ def initial_stored_energy(gearbox_fmu, law="constant", motor_inertia=5e-3):
     s.instantiate()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
-    setters = (lambda v, x: s.setReal([v], [x]), lambda v, x: s.setString([v], [x]),
-               lambda v, x: s.setBoolean([v], [x]))
+    setters = (lambda v, x: s.setReal([v], [x]), lambda v, x: s.setInteger([v], [x]),
+               lambda v, x: s.setBoolean([v], [x]), lambda v, x: s.setString([v], [x]))
+    types = _types(md)
     for k, x in gearbox_start(motor_inertia).items():
-        _set(setters, k, vr[k], x)
+        _set(setters, types[k], vr[k], x)
     s.setReal([vr["output.loadTorque"], vr["input.torque"]], [load_torque(law, 0.0), 0.0])
     s.exitInitializationMode()
     e = sum(s.getReal([vr["energy.kinetic"], vr["energy.potential"]]))

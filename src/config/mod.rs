@@ -481,6 +481,41 @@ pub enum Drive {
     Torque,
 }
 
+impl Drive {
+    /// Every drive, in the order of its code (the FMU's Integer parameter `drive`).
+    pub const ALL: [Drive; 2] = [Drive::Speed, Drive::Torque];
+
+    /// The name in the configuration file (`simulation.drive`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Drive::Speed => "speed",
+            Drive::Torque => "torque",
+        }
+    }
+
+    /// The code of the FMU's Integer parameter `drive`: 1 = speed, 2 = torque.
+    pub fn code(self) -> i32 {
+        match self {
+            Drive::Speed => 1,
+            Drive::Torque => 2,
+        }
+    }
+
+    /// The drive of FMU code `code`, if it is one.
+    pub fn from_code(code: i32) -> Option<Drive> {
+        Self::ALL.into_iter().find(|d| d.code() == code)
+    }
+
+    /// The codes and their drives in words, as the FMU documents them: `1 = speed, 2 = torque`.
+    pub fn codes_text() -> String {
+        Self::ALL
+            .iter()
+            .map(|d| format!("{} = {}", d.code(), d.name()))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
 /// Model reduction for time stepping.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]

@@ -16,6 +16,9 @@ pub enum Alias {
     Element(&'static str, usize),
     /// `input.speed` in rad/s, written as `load.input_speed_rpm` in rpm.
     InputSpeedRadS,
+    /// `drive`, the FMU's Integer code of the drive (1 = speed, 2 = torque), written as
+    /// `simulation.drive` by its name.
+    DriveCode,
 }
 
 /// The configuration meaning of FMU name `name`, if it has one.
@@ -25,6 +28,7 @@ pub fn resolve(name: &str) -> Option<Alias> {
         Bind::Config(k) => Some(Alias::Key(k)),
         Bind::ConfigArray(k, i) => Some(Alias::Element(k, i)),
         Bind::Boundary => Some(Alias::Key("boundary.torsion")),
+        Bind::Drive => Some(Alias::DriveCode),
         Bind::Input(Input::Speed) => Some(Alias::InputSpeedRadS),
         Bind::Input(Input::LoadTorque) => Some(Alias::Key("load.output_torque_n_m")),
         _ => None,
@@ -36,6 +40,7 @@ pub fn config_key_of(name: &str) -> Option<&'static str> {
     match resolve(name)? {
         Alias::Key(k) | Alias::Element(k, _) => Some(k),
         Alias::InputSpeedRadS => Some("load.input_speed_rpm"),
+        Alias::DriveCode => Some("simulation.drive"),
     }
 }
 
@@ -120,6 +125,10 @@ pub fn mapping_markdown() -> String {
             Alias::InputSpeedRadS => {
                 "load.input_speed_rpm (value in rad/s, converted to rpm)".into()
             }
+            Alias::DriveCode => format!(
+                "simulation.drive (value the code {}, written as the name)",
+                super::Drive::codes_text()
+            ),
         };
         s.push_str(&format!(
             "| `{}` | `{}` | {} |\n",
@@ -146,6 +155,30 @@ mod tests {
             Some(Alias::Element("mesh.stage2.te_amplitudes_m", 1))
         );
         assert_eq!(resolve("stage1.meshForce"), None);
+        assert_eq!(resolve("drive"), Some(Alias::DriveCode));
+        assert_eq!(config_key_of("drive"), Some("simulation.drive"));
+    }
+
+    /// `drive` takes the FMU's Integer code and writes `simulation.drive` by its name.
+    #[test]
+    fn the_drive_code_writes_the_drive_by_name() {
+        use crate::config::{Config, Drive};
+        for d in Drive::ALL {
+            let c = Config::default()
+                .with_overrides(&[format!("drive={}", d.code()).as_str()])
+                .unwrap();
+            assert_eq!(c.simulation.drive, d);
+        }
+        for bad in ["drive=3", "drive=0", "drive=\"torque\""] {
+            let e = Config::default()
+                .with_overrides(&[bad])
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains("drive = ") && e.contains("must be 1 = speed, 2 = torque"),
+                "{e}"
+            );
+        }
     }
 
     #[test]

@@ -107,8 +107,28 @@ fn assign(base: &mut Value, key: &str, new: Value, line: Option<usize>) -> Resul
         Some(l) => Error::Config(format!("line {l}: {msg}")),
         None => Error::Config(msg),
     };
+    use super::names::{resolve, unknown_key_message, Alias};
+    // the FMU's drive code (`names::resolve` maps "drive" to it; not looked up here, where
+    // the paper's own system file is read before the FMU's table exists)
+    if key == "drive" {
+        let drive = match new {
+            Value::Integer(c) => i32::try_from(c).ok().and_then(super::Drive::from_code),
+            _ => None,
+        };
+        return match drive {
+            Some(d) => assign(
+                base,
+                "simulation.drive",
+                Value::String(d.name().into()),
+                line,
+            ),
+            None => Err(at(format!(
+                "{key} = {new}: must be {} (the FMU's code; simulation.drive takes the names)",
+                super::Drive::codes_text()
+            ))),
+        };
+    }
     if !exists(base, key) {
-        use super::names::{resolve, unknown_key_message, Alias};
         return match resolve(key) {
             Some(Alias::Key(k)) => assign(base, k, new, line),
             Some(Alias::InputSpeedRadS) => {
@@ -172,7 +192,8 @@ fn assign(base: &mut Value, key: &str, new: Value, line: Option<usize>) -> Resul
                 }
                 Ok(())
             }
-            None => Err(at(unknown_key_message(key))),
+            // (the drive code is assigned above)
+            Some(Alias::DriveCode) | None => Err(at(unknown_key_message(key))),
         };
     }
     let mut slot = &mut *base;
@@ -331,7 +352,8 @@ impl Config {
                 assign_item(&mut tree, key, value)?;
                 continue;
             }
-            if head == "drive" {
+            // `drive.<field>`: the system file's [drive] item; `drive` alone: the FMU's drive code
+            if head == "drive" && key != "drive" {
                 assign_drive(&mut tree, key, value)?;
                 continue;
             }

@@ -4,7 +4,7 @@
 
 use super::table::{Bind, Input, Table, Var};
 use super::InitialInputs;
-use crate::config::Config;
+use crate::config::{Config, Drive};
 use crate::error::Error;
 use crate::fmi::table::{real_of, start_value};
 use crate::fmi::variables::Value;
@@ -16,6 +16,7 @@ pub fn var_for_key<'t>(table: &'t Table, key: &str) -> Option<&'t Var> {
     table.vars.iter().find(|v| match v.bind {
         Bind::Config(k) | Bind::ConfigArray(k, _) => k == key,
         Bind::Boundary => key == "boundary.torsion",
+        Bind::Drive => key == "simulation.drive",
         _ => false,
     })
 }
@@ -96,6 +97,8 @@ pub fn build_config(
     type Elements<'t, 'v> = Vec<(usize, &'t Var, &'v Value)>;
     let mut arrays: Vec<(&'static str, Elements)> = Vec::new();
     let mut boundary = "auto".to_string();
+    // the drive's Integer code (`drive`), its variable
+    let mut drive_code: Option<(i32, &Var)> = None;
     for (var, value) in table.vars.iter().zip(values) {
         match var.bind {
             Bind::Config(key) => {
@@ -117,6 +120,11 @@ pub fn build_config(
                 None => arrays.push((key, vec![(i, var, value)])),
             },
             Bind::Boundary => boundary = string_of(value).to_string(),
+            Bind::Drive => {
+                if let Value::Integer(code) = value {
+                    drive_code = Some((*code, var));
+                }
+            }
             Bind::Input(_) | Bind::Output(_) | Bind::EnergyAccounting => {}
         }
     }
@@ -171,36 +179,42 @@ pub fn build_config(
             format!("[{}]", shown.join(", ")),
         ));
     }
-    let drive = table
-        .vars
-        .iter()
-        .zip(values)
-        .find(|(v, _)| v.spec.name == "drive")
-        .map(|(_, x)| string_of(x).to_string())
-        .unwrap_or_default();
-    let torsion = match (drive.as_str(), boundary.as_str()) {
-        ("speed", "auto" | "input_held") => "input_held",
-        ("torque", "auto") => "inertias",
-        ("torque", b @ ("free" | "inertias")) => b,
-        ("speed" | "torque", b) => {
+    let drive = match drive_code {
+        Some((code, var)) => {
+            let d = Drive::from_code(code).ok_or_else(|| {
+                ModelError::invalid_value(
+                    var.spec.name,
+                    code,
+                    &format!("must be {}", Drive::codes_text()),
+                )
+            })?;
+            sets.push((
+                format!("simulation.drive=\"{}\"", d.name()),
+                var,
+                code.to_string(),
+            ));
+            d
+        }
+        None => base.simulation.drive,
+    };
+    let torsion = match (drive, boundary.as_str()) {
+        (Drive::Speed, "auto" | "input_held") => "input_held",
+        (Drive::Torque, "auto") => "inertias",
+        (Drive::Torque, b @ ("free" | "inertias")) => b,
+        (_, b) => {
             return Err(ModelError::invalid_value(
                 "boundary.torsion",
                 format!("{b:?}"),
                 &format!(
-                    "must be auto or, with drive = {drive:?}, {}",
-                    if drive == "speed" {
+                    "must be auto or, with drive = {} ({}), {}",
+                    drive.code(),
+                    drive.name(),
+                    if drive == Drive::Speed {
                         "input_held (the input follows the prescribed speed, the load torque acts at the output)"
                     } else {
                         "free or inertias (the rigid rotation is integrated)"
                     }
                 ),
-            ))
-        }
-        (d, _) => {
-            return Err(ModelError::invalid_value(
-                "drive",
-                format!("{d:?}"),
-                "must be \"speed\" or \"torque\"",
             ))
         }
     };

@@ -181,16 +181,20 @@ fn documentation_sections(sys: &'static FmuSystem) -> String {
             )
         },
     ));
-    s.push_str(
+    let (speed, torque) = (
+        crate::config::Drive::Speed.code(),
+        crate::config::Drive::Torque.code(),
+    );
+    s.push_str(&format!(
         "<h2>Drive modes and wiring</h2>\n\
-         <p>The parameter <code>drive</code> selects how the input shaft is driven. Both modes take \
-         output.loadTorque at the output end.</p>\n\
-         <h3>Speed drive (drive = \"speed\", the default)</h3>\n\
+         <p>The Integer parameter <code>drive</code> selects how the input shaft is driven: \
+         {speed} = speed, {torque} = torque. Both modes take output.loadTorque at the output end.</p>\n\
+         <h3>Speed drive (drive = {speed}, the default)</h3>\n\
          <p>The input end follows the prescribed speed input.speed (an ideal speed source: the input end is \
          held torsionally, boundary.torsion = auto gives input_held). drive.inputTorque is the torque the \
          source needs. Use it to run the transmission at an operating point or along a speed profile.</p>\n\
-",
-    );
+"
+    ));
     let results = format!(
         "                            {}  -->  results",
         each("meshForceStepMax").join(", ")
@@ -201,21 +205,23 @@ fn documentation_sections(sys: &'static FmuSystem) -> String {
         "                            drive.inputTorque    -->  torque the motor must supply (N.m)",
         &results,
     ]));
-    s.push_str(
-        "<h3>Torque drive (drive = \"torque\")</h3>\n\
+    s.push_str(&format!(
+        "<h3>Torque drive (drive = {torque})</h3>\n\
          <p>input.torque is applied at the input end and the rotation of the whole train is integrated \
          (boundary.torsion = auto gives inertias: the motor rotor boundary.motorInertia at the input end, \
          the load boundary.loadInertia at the output end); the initial speed is input.speed. Use it with a \
          motor model that closes a speed loop. Example with the DC motor drive FMU (DcMotorDrive): count the \
          rotor inertia once, in the gearbox.</p>\n\
-",
-    );
+"
+    ));
     s.push_str(&pre(&[
         &format!("DcMotorDrive.shaft.torque          -->  {id}.input.torque"),
         &format!("{id}.shaft.{input_shaft}.speed  -->  DcMotorDrive.shaft.speed"),
         "set-point (rad/s)                  -->  DcMotorDrive.speed.setpoint",
         &format!("load model (N.m)                   -->  {id}.output.loadTorque"),
-        &format!("parameters: {id}.drive = \"torque\", {id}.input.speed = 0 (start at rest),"),
+        &format!(
+            "parameters: {id}.drive = {torque} (torque), {id}.input.speed = 0 (start at rest),"
+        ),
         &format!("            {id}.boundary.motorInertia = DcMotorDrive.motor.inertia"),
     ]));
     if id == super::MODEL_IDENTIFIER {

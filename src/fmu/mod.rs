@@ -70,7 +70,7 @@ pub const MODEL_IDENTIFIER: &str = "TwoStageGearbox";
 /// a system file): [`system::guid_of`] of its name, configuration and table, kept here as a
 /// constant for the layer; the test `fmu_description::guid_is_the_hash_of_the_paper_system`
 /// fails until it is updated after a change of the paper's system or of its table.
-pub const GUID: &str = "{324c77a2-eb06-6b06-c4a1-c31d923db14f}";
+pub const GUID: &str = "{7b6eac45-80dc-de10-ccbd-dddcf3749fba}";
 
 /// The fingerprint of the paper's variable table ([`crate::fmi::variables::table_fingerprint`]).
 pub fn table_fingerprint() -> u64 {

@@ -22,6 +22,7 @@ mod intern;
 mod items;
 mod rows;
 
+use crate::config::Drive;
 use crate::error::{Error, Result};
 use crate::gearbox::Gearbox;
 pub use bind::{Bind, EnergyOutput, Input, Output, Var};
@@ -69,8 +70,8 @@ impl Table {
     pub fn generate(gearbox: &Gearbox) -> Result<Table> {
         let mut config = gearbox.config.clone();
         config.boundary.torsion = match config.simulation.drive {
-            crate::config::Drive::Speed => crate::config::TorsionBoundary::InputHeld,
-            crate::config::Drive::Torque => crate::config::TorsionBoundary::Inertias,
+            Drive::Speed => crate::config::TorsionBoundary::InputHeld,
+            Drive::Torque => crate::config::TorsionBoundary::Inertias,
         };
         config.simulation.time_step_s = 0.0;
         config.resolve_time_step(config.load.input_speed_rpm);
@@ -107,8 +108,19 @@ impl Table {
             "Load torque at the output end (resisting the drive)",
         ));
         let input_shaft = &system.shafts[train.input_end.shaft].name;
-        r.push(r.choice("drive", "simulation.drive", &format!(
-            "Drive mode: speed (input.speed prescribed, drive.inputTorque the needed torque) or torque (input.torque applied, shaft.{input_shaft}.speed integrated)"))?);
+        // the drive mode as an Integer code: SSP hosts apply Integer parameters from a
+        // parameter set, OMSimulator no String ones
+        let codes = Drive::ALL.map(Drive::code);
+        r.push(Var {
+            spec: VariableSpec::integer(0, "drive", intern::intern(&format!(
+                "Drive mode: {} = speed (input.speed prescribed, drive.inputTorque the needed torque), {} = torque (input.torque applied, shaft.{input_shaft}.speed integrated)",
+                Drive::Speed.code(), Drive::Torque.code())))
+                .parameter()
+                .start_integer(config.simulation.drive.code())
+                .min(codes[0] as f64)
+                .max(codes[codes.len() - 1] as f64),
+            bind: Bind::Drive,
+        });
         r.push(Var {
             spec: VariableSpec::string(0, "boundary.torsion",
                 "Torsional boundary: auto (speed drive: input_held, torque drive: inertias), free, input_held, output_held, both_held or inertias")

@@ -1,22 +1,19 @@
-"""The drive + gearbox SSP (build/ssp.py) in its two hosts, each through its own SSP reader:
-FMPy's runner (fmpy.ssp.simulation.simulate_ssp) and OMSimulator's (oms_importFile, the reader
-behind its command line `OMSimulator Drivetrain.ssp`). Both return the run as arrays keyed
-"<component>.<variable>", with "time" the end of each communication step (s).
+"""The drive + gearbox SSP (build/ssp.py) in its two hosts, each through its own SSP reader as
+it is: FMPy's runner (fmpy.ssp.simulation.simulate_ssp) and OMSimulator's (oms_importFile, the
+reader behind its command line `OMSimulator Drivetrain.ssp`). Both return the run as arrays
+keyed "<component>.<variable>", with "time" the end of each communication step (s).
 
-Neither reader applies an ssv:String value, which the SSP 1.0 standard defines:
+What the two readers apply from a parameter set (ssv), read in their sources and tried:
 
-- FMPy 0.3.32's start-value setter knows Real, Integer and Boolean only: it stops at
-  `gearbox.drive` = "torque" with "Unsupported type: String" (and takes every Boolean literal,
-  "false" too, as true). `fmpy_set_value` is that setter extended by the String type and the
-  Boolean literals.
-- OMSimulator's reader logs "Failed to import ssv:Parameter:Unknown ParameterBinding-type" for
-  it, applies every Real and Boolean of the set, and never sets a String start value on an FMU
-  (a String given before instantiation is stored and dropped). Left so, the gearbox stays in its
-  default speed drive at the 0 rad/s input speed of the set, and the drive never turns.
-  `run_omsimulator` sets the SSV's String values through OMSimulator's own setter after
-  instantiation (the FMUs are then in initialisation mode, where FMI 2.0 lets a fixed parameter
-  be set); the system, the FMUs, every other value, the step, the stop time and the master
-  algorithm are what OMSimulator read from the file.
+- OMSimulator's reader applies ssv:Real, ssv:Integer and ssv:Boolean values (its setter for an
+  Integer also serves an FMU's Enumeration variables); ssv:String and ssv:Enumeration values
+  are logged "Failed to import ssv:Parameter:Unknown ParameterBinding-type" and dropped.
+- FMPy 0.3.32's start-value setter knows Real, Integer (and Enumeration variables by their
+  integer value) and Boolean; a String stops it with "Unsupported type: String", and it takes
+  every Boolean literal, "false" too, as true.
+
+So the file's set holds Real, Integer and Boolean values only, and every Boolean is "true"
+(`readable_by_both`); the gearbox's drive mode is its Integer parameter `drive`.
 """
 import ctypes
 import pathlib
@@ -26,38 +23,39 @@ import numpy as np
 from lxml import etree
 
 SSV_NS = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+# the ssv value types that both readers apply
+BOTH_APPLY = ("Real", "Integer", "Boolean")
 
 
-def ssv_strings(ssp_path, ssv_name="resources/RunUp.ssv"):
-    """The ssv:String values of the package's parameter set: {hierarchical name: text}."""
+def ssv_parameters(ssp_path, ssv_name="resources/RunUp.ssv"):
+    """The package's parameter set: {hierarchical name: (ssv type, value text)}."""
     with zipfile.ZipFile(ssp_path) as z:
         root = etree.fromstring(z.read(ssv_name))
-    return {p.get("name"): p.find("ssv:String", SSV_NS).get("value")
-            for p in root.iterfind("ssv:Parameters/ssv:Parameter", SSV_NS)
-            if p.find("ssv:String", SSV_NS) is not None}
+    out = {}
+    for p in root.iterfind("ssv:Parameters/ssv:Parameter", SSV_NS):
+        (value,) = list(p)
+        out[p.get("name")] = (etree.QName(value).localname, value.get("value"))
+    return out
 
 
-def fmpy_set_value(component, name, value):
-    """fmpy.ssp.simulation.set_value with the String type and the Boolean literals of SSV."""
-    from fmpy.ssp import simulation
-    variable = component.variables[name]
-    if variable.type == "String":
-        component.fmu.setString([variable.valueReference], [str(value)])
-    elif variable.type == "Boolean" and isinstance(value, str):
-        assert value in ("true", "false", "1", "0"), value
-        component.fmu.setBoolean([variable.valueReference], [value in ("true", "1")])
-    else:
-        simulation._fmpy_set_value(component, name, value)
+def readable_by_both(parameters):
+    """The parameters (ssv_parameters) that one of the two readers would not apply as written:
+    [(name, type, value, why)]; empty when both apply every value."""
+    bad = []
+    for name, (ty, value) in parameters.items():
+        if ty not in BOTH_APPLY:
+            bad.append((name, ty, value, "neither OMSimulator's reader nor FMPy 0.3.32's setter applies it"))
+        elif ty == "Boolean" and value not in ("true", "1"):
+            bad.append((name, ty, value, "FMPy 0.3.32 sets every Boolean literal as true"))
+    return bad
 
 
-def run_fmpy(ssp_path, stop, step, monkeypatch):
-    """FMPy's SSP runner with `fmpy_set_value`; FMPy labels each row with its step's start time,
-    shifted here to the end. Returns the rows as arrays."""
+def run_fmpy(ssp_path, stop, step):
+    """FMPy's SSP runner as it is, with the package's parameter set; FMPy labels each row with
+    its step's start time, shifted here to the end. Returns the rows as arrays."""
     from fmpy.ssp import simulation
     from fmpy.ssp.ssd import read_ssd
     ps = read_ssd(ssp_path).system.parameterBindings[0].parameterValues[0]
-    monkeypatch.setattr(simulation, "_fmpy_set_value", simulation.set_value, raising=False)
-    monkeypatch.setattr(simulation, "set_value", fmpy_set_value)
     r = simulation.simulate_ssp(ssp_path, stop_time=stop, step_size=step, parameter_set=ps)
     out = {k: np.asarray(r[k]) for k in r.dtype.names}
     out["time"] = out["time"] + step
@@ -75,7 +73,7 @@ def omsimulator_capi():
                        ("oms_getStopTime", [c_str, ctypes.POINTER(c_dbl)]),
                        ("oms_getSystemType", [c_str, ctypes.POINTER(ctypes.c_int)]),
                        ("oms_getReal", [c_str, ctypes.POINTER(c_dbl)]),
-                       ("oms_setString", [c_str, c_str]),
+                       ("oms_getInteger", [c_str, ctypes.POINTER(ctypes.c_int)]),
                        ("oms_setResultFile", [c_str, c_str, ctypes.c_int]),
                        ("oms_setTempDirectory", [c_str]),
                        ("oms_instantiate", [c_str]), ("oms_initialize", [c_str]),
@@ -94,12 +92,12 @@ def _call(lib, name, *args):
                            f"returned status {status}")
 
 
-def run_omsimulator(ssp_path, signals, workdir, set_strings=True, until=None):
-    """Imports the SSP with OMSimulator's reader, runs it to the stop time of its default
-    experiment (or to `until`, s) in steps of its communication step and returns the signals
-    ("gearbox.x") after every step, with "stepSize" (s), "stopTime" (s) and "systemType"
-    (OMSimulator's code; 1 = weakly coupled co-simulation) as OMSimulator read them.
-    `set_strings=False` leaves the SSV's String values to OMSimulator's reader alone."""
+def run_omsimulator(ssp_path, signals, workdir, until=None, integers=()):
+    """Imports the SSP with OMSimulator's reader and runs it as the file says, setting nothing:
+    to the stop time of its default experiment (or to `until`, s) in steps of its communication
+    step. Returns the signals ("gearbox.x", Real) after every step, the Integer variables
+    `integers` ("gearbox.drive") after initialisation, and "stepSize" (s), "stopTime" (s) and
+    "systemType" (OMSimulator's code; 1 = weakly coupled co-simulation) as OMSimulator read them."""
     lib = omsimulator_capi()
     workdir = pathlib.Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
@@ -117,12 +115,14 @@ def run_omsimulator(ssp_path, signals, workdir, set_strings=True, until=None):
         _call(lib, "oms_getStopTime", model, ctypes.byref(stop))
         _call(lib, "oms_setResultFile", model, "", 1)
         _call(lib, "oms_instantiate", model)
-        if set_strings:
-            for name, text in ssv_strings(ssp_path).items():
-                _call(lib, "oms_setString", f"{root}.{name}", text)
         _call(lib, "oms_initialize", model)
+        out = {}
+        number = ctypes.c_int()
+        for k in integers:
+            _call(lib, "oms_getInteger", f"{root}.{k}", ctypes.byref(number))
+            out[k] = number.value
         n = int(round((stop.value if until is None else until) / step.value))
-        out = {k: np.empty(n) for k in ["time", *signals]}
+        out.update({k: np.empty(n) for k in ["time", *signals]})
         value = ctypes.c_double()
         for i in range(n):
             t = (i + 1) * step.value

@@ -109,6 +109,7 @@ class _Slave:
         self.md = read_model_description(path)
         self.fmi3 = self.md.fmiVersion.startswith("3")
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.type = {v.name: v.type for v in self.md.modelVariables}
         unzip = extract(path, unzipdir=str(tmp / name))
         if self.fmi3:
             from fmpy.fmi3 import FMU3Slave as Slave
@@ -128,11 +129,13 @@ class _Slave:
         s.exitInitializationMode()
 
     def set(self, name, x):
-        s, vr = self.s, [self.vr[name]]
-        if isinstance(x, bool):
-            s.setBoolean(vr, [x])
-        elif isinstance(x, str):
-            s.setString(vr, [x])
+        s, vr, ty = self.s, [self.vr[name]], self.type[name]
+        if ty == "Boolean":
+            s.setBoolean(vr, [bool(x)])
+        elif ty == "String":
+            s.setString(vr, [str(x)])
+        elif ty in ("Integer", "Int32"):
+            (s.setInt32 if self.fmi3 else s.setInteger)(vr, [int(x)])
         elif self.fmi3:
             s.setFloat64(vr, [float(x)])
         else:

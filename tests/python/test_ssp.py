@@ -1,13 +1,13 @@
 """The drive + gearbox system as an SSP 1.0 package (build/ssp.py): schema-valid SSD and SSV,
 the run-up scenario of examples/cosim/drivetrain.py (constant load), and FMPy's SSP runner
-(fmpy.ssp.simulation.simulate_ssp) giving the libcosim run-up.
+(fmpy.ssp.simulation.simulate_ssp) as it is giving the libcosim run-up.
 
 FMPy 0.3.32's SSP runner sets start values through its own set_value, which knows Real,
-Integer and Boolean only (and treats every Boolean literal as true): the gearbox's String
-parameter `drive` = "torque" stops it with "Unsupported type: String". The test shows that
-failure, then runs the same FMPy runner with set_value extended by the String type and the
-Boolean literals; everything else (reading the SSD and SSV, instantiation, the Jacobi loop,
-the connections) is FMPy's."""
+Integer and Boolean only (a String stops it with "Unsupported type: String") and takes every
+Boolean literal as true; OMSimulator's reader applies Real, Integer and Boolean values only
+(ssp_hosts.py). The set therefore holds only those, with the gearbox's drive mode as its Integer
+parameter `drive` = 2 (torque), and every Boolean true: a test checks it, so that both hosts
+run the file as it is."""
 import pathlib
 import sys
 import zipfile
@@ -21,7 +21,7 @@ sys.path.insert(0, str(ROOT / "examples" / "cosim"))
 sys.path.insert(0, str(ROOT / "build"))
 import drivetrain as dt  # noqa: E402
 import ssp as ssp_writer  # noqa: E402
-from ssp_hosts import fmpy_set_value  # noqa: E402
+from ssp_hosts import readable_by_both, ssv_parameters  # noqa: E402
 
 STOP = 0.75  # s simulated, as in test_cosim.py
 STEP = 1e-3  # s
@@ -76,6 +76,17 @@ def test_connectors_name_real_variables_with_their_units(ssp_path, fmu_path, dri
         assert var in {v.name for v in mds[comp].modelVariables}, p.name
 
 
+def test_the_parameter_set_holds_only_values_both_readers_apply(ssp_path):
+    parameters = ssv_parameters(ssp_path)
+    assert parameters["gearbox.drive"] == ("Integer", str(dt.TORQUE_DRIVE))
+    assert readable_by_both(parameters) == []
+    # the check finds what a reader would drop or misread
+    bad = readable_by_both({"gearbox.boundary.torsion": ("String", "inertias"),
+                            "gearbox.energy.accounting": ("Boolean", "false"),
+                            "gearbox.drive": ("Enumeration", "torque"), "gearbox.input.speed": ("Real", "0.0")})
+    assert [b[0] for b in bad] == ["gearbox.boundary.torsion", "gearbox.energy.accounting", "gearbox.drive"], bad
+
+
 def test_parameter_values_are_the_run_up_scenario():
     values = {n: v for n, _, v, _ in ssp_writer.PARAMETERS}
     for k, x in dt.gearbox_start(5e-3).items():
@@ -84,15 +95,11 @@ def test_parameter_values_are_the_run_up_scenario():
     assert values["drive.speed.setpoint"] == pytest.approx(dt.TARGET, rel=1e-15)
 
 
-def test_fmpy_ssp_run_up_equals_the_libcosim_run_up(ssp_path, fmu_path, drive_fmu_path, monkeypatch):
+def test_fmpy_ssp_run_up_equals_the_libcosim_run_up(ssp_path, fmu_path, drive_fmu_path):
     from fmpy.ssp import simulation
     from fmpy.ssp.ssd import read_ssd
     ps = read_ssd(ssp_path).system.parameterBindings[0].parameterValues[0]
-    # FMPy 0.3.32 as it is: stops at the String parameter
-    with pytest.raises(Exception, match="Unsupported type: String"):
-        simulation.simulate_ssp(ssp_path, stop_time=STOP, step_size=STEP, parameter_set=ps)
-    monkeypatch.setattr(simulation, "_fmpy_set_value", simulation.set_value, raising=False)
-    monkeypatch.setattr(simulation, "set_value", fmpy_set_value)
+    # FMPy 0.3.32 as it is
     r = simulation.simulate_ssp(ssp_path, stop_time=STOP, step_size=STEP, parameter_set=ps)
     ref = dt.run_libcosim(fmu_path, drive_fmu_path, law="constant", step=STEP, stop=STOP)
     # FMPy labels each row with the step's start time, libcosim with its end time

@@ -95,7 +95,7 @@ def test_bad_parameter_name_is_refused_with_its_name(fmu_path, capsys):
     with pytest.raises(study.StudyError, match=r"stage1\.mesh\.stiffness = 'abc': must be a Real"):
         study.build_grid(fmu_path, [500.0], [100.0], fixed={"stage1.mesh.stiffness": "abc"})
     with pytest.raises(study.StudyError, match=r"drive: cannot be set"):
-        study.build_grid(fmu_path, [500.0], [100.0], fixed={"drive": "torque"})
+        study.build_grid(fmu_path, [500.0], [100.0], fixed={"drive": 2})
     rc = study.main(["--fmu", fmu_path, "--serial", "--speeds", "500", "--grid", "no.such.parameter=1,2"])
     assert rc == 2
     assert "no.such.parameter: not a parameter of the FMU" in capsys.readouterr().err

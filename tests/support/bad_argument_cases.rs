@@ -153,7 +153,7 @@ pub fn cases(standard: Standard) -> Vec<Case> {
         ),
         Running,
         |s| {
-            let r = vr("drive");
+            let r = vr("boundary.torsion");
             let mut p: fmi2String = ptr::null();
             // SAFETY: freeing NULL is a no-op; a NULL instance is refused before any pointer
             // is read.
@@ -208,7 +208,7 @@ pub fn cases(standard: Standard) -> Vec<Case> {
         &format!("{set_string}(value[0] = NULL)"),
         Instantiated,
         |s| {
-            let r = vr("drive");
+            let r = vr("boundary.torsion");
             let p: fmi2String = ptr::null();
             // SAFETY: a live instance; one value reference, one (NULL) string.
             unsafe {
@@ -323,10 +323,10 @@ pub fn cases(standard: Standard) -> Vec<Case> {
     ));
     let get_boolean = name(Function::GetBoolean);
     v.push(case(
-        &format!("{get_boolean} on a String (drive)"),
+        &format!("{get_boolean} on a String (boundary.torsion)"),
         Running,
-        |s| s.get_booleans(&[vr("drive")], &mut [false]),
-        &[get_boolean, "not of type Boolean", "drive"],
+        |s| s.get_booleans(&[vr("boundary.torsion")], &mut [false]),
+        &[get_boolean, "not of type Boolean", "boundary.torsion"],
     ));
     let get_string = name(Function::GetString);
     v.push(case(

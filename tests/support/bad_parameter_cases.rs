@@ -67,6 +67,9 @@ pub fn cases() -> Vec<Case> {
     ));
     v.push(param("gear.pinion1.node", I(0), "0", "below min = 1", &[]));
     v.push(param("gear.pinion1.teeth", I(4), "4", "below min = 5", &[]));
+    // the drive's Integer code: 1 = speed, 2 = torque
+    v.push(param("drive", I(3), "3", "above max = 2", &[]));
+    v.push(param("drive", I(0), "0", "below min = 1", &[]));
     // rejected by fmi2ExitInitializationMode (the model's rules)
     for var in [
         "gear.pinion1.mass",
@@ -170,13 +173,6 @@ pub fn cases() -> Vec<Case> {
         &[],
     ));
     v.push(param(
-        "drive",
-        S("fast"),
-        "\"fast\"",
-        "must be \"speed\" or \"torque\"",
-        &[],
-    ));
-    v.push(param(
         "shaft.formulation",
         S("euler"),
         "\"euler\"",
@@ -195,7 +191,7 @@ pub fn cases() -> Vec<Case> {
         S("input_held"),
         "\"input_held\"",
         "free or inertias",
-        &[("drive", S("torque"))],
+        &[("drive", I(2))],
     ));
     v.push(param(
         "stage1.mesh.model",

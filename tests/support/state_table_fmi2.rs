@@ -91,12 +91,12 @@ pub fn call(f: &mut Inst, func: &str) -> Status {
                 st
             }
             "fmi2GetString" => {
-                let r = vr("drive");
+                let r = vr("boundary.torsion");
                 let mut p: fmi2String = ptr::null();
                 let st = fmi2GetString(c, &r, 1, &mut p);
                 if st == Status::OK {
                     let s = CStr::from_ptr(p).to_string_lossy();
-                    assert!(s == "speed" || s == "fast", "value {s:?}");
+                    assert!(s == "auto" || s == "fast", "value {s:?}");
                 }
                 st
             }
@@ -113,8 +113,8 @@ pub fn call(f: &mut Inst, func: &str) -> Status {
                 fmi2SetBoolean(c, &r, 1, &fmi2False)
             }
             "fmi2SetString" => {
-                let r = vr("drive");
-                let p: *const c_char = c"speed".as_ptr();
+                let r = vr("boundary.torsion");
+                let p: *const c_char = c"auto".as_ptr();
                 fmi2SetString(c, &r, 1, &p)
             }
             "fmi2GetFMUstate" => {

@@ -159,14 +159,14 @@ pub fn call(f: &mut Inst, func: &str) -> Status {
             "fmi3SetBoolean" => fmi3SetBoolean(c, &vr("shaft.rigid"), 1, &0, 1),
             "fmi3GetString" => {
                 let mut p: *const c_char = ptr::null();
-                let st = fmi3GetString(c, &vr("drive"), 1, &mut p, 1);
+                let st = fmi3GetString(c, &vr("boundary.torsion"), 1, &mut p, 1);
                 if st == Status::OK {
                     let s = CStr::from_ptr(p).to_string_lossy();
-                    assert!(s == "speed" || s == "fast", "value {s:?}");
+                    assert!(s == "auto" || s == "fast", "value {s:?}");
                 }
                 st
             }
-            "fmi3SetString" => fmi3SetString(c, &vr("drive"), 1, &c"speed".as_ptr(), 1),
+            "fmi3SetString" => fmi3SetString(c, &vr("boundary.torsion"), 1, &c"auto".as_ptr(), 1),
             "fmi3GetFloat32" => fmi3GetFloat32(c, &five, 1, out.cast(), 1),
             "fmi3SetFloat32" => fmi3SetFloat32(c, &five, 1, out.cast_const().cast(), 1),
             "fmi3GetInt8" => fmi3GetInt8(c, &five, 1, out.cast(), 1),

@@ -8,4 +8,4 @@ vr_of() { sed -n "s/.*ScalarVariable name=\"$1\" valueReference=\"\([0-9]*\)\".*
 # outputs: every Real output (the Boolean mesh.contactLoss is left out)
 OUTS=$(awk '/<ScalarVariable/ { vr = ""; out = 0; if (match($0, /valueReference="[0-9]+"/)) vr = substr($0, RSTART + 16, RLENGTH - 17); out = ($0 ~ /causality="output"/) }
             /<Real/ && out && vr != "" { printf ",%s", vr; out = 0 }' "$XML")
-VRS="$(vr_of output.loadTorque),$(vr_of stage1.meshForce),$(vr_of stage2.meshForce),$(vr_of drive)$OUTS"
+VRS="$(vr_of output.loadTorque),$(vr_of stage1.meshForce),$(vr_of stage2.meshForce),$(vr_of boundary.torsion)$OUTS"

@@ -77,7 +77,7 @@ static int failures = 0;
     } while (0)
 
 /* value references, passed by the run scripts (read from modelDescription.xml) */
-static fmi2ValueReference vr_load, vr_force1, vr_force2, vr_drive;
+static fmi2ValueReference vr_load, vr_force1, vr_force2, vr_torsion;
 static fmi2ValueReference vr_out[64];
 static size_t n_out = 0;
 
@@ -138,8 +138,8 @@ static void cycle(const char *guid, const fmi2CallbackFunctions *cb) {
     EXPECT(fmi2ExitInitializationMode(c), 0);
     for (k = 0; k < 20; k++, t += h) EXPECT(fmi2DoStep(c, t, h, 1), 0);
     outputs_finite(c, NULL);
-    EXPECT(fmi2GetString(c, &vr_drive, 1, &str), 0);
-    if (!str || strcmp(str, "speed") != 0) { printf("FAIL: drive = %s\n", str ? str : "NULL"); failures++; }
+    EXPECT(fmi2GetString(c, &vr_torsion, 1, &str), 0);
+    if (!str || strcmp(str, "auto") != 0) { printf("FAIL: boundary.torsion = %s\n", str ? str : "NULL"); failures++; }
     EXPECT(fmi2GetFMUstate(c, &s), 0);
     EXPECT(fmi2DoStep(c, t, h, 1), 0);
     EXPECT(fmi2SetFMUstate(c, s), 0);
@@ -175,9 +175,9 @@ static void cycle(const char *guid, const fmi2CallbackFunctions *cb) {
     c = make(guid, cb);
     {
         const char *fast = "fast";
-        EXPECT(fmi2SetString(c, &vr_drive, 1, &fast), 0);
+        EXPECT(fmi2SetString(c, &vr_torsion, 1, &fast), 0);
         EXPECT(fmi2EnterInitializationMode(c), 0);
-        EXPECT(fmi2ExitInitializationMode(c), 3); /* invalid drive: state Error */
+        EXPECT(fmi2ExitInitializationMode(c), 3); /* invalid boundary.torsion: state Error */
         EXPECT(fmi2GetFMUstate(c, &s), 0);
         EXPECT(fmi2SetFMUstate(c, s), 3); /* a state recorded in Error is refused */
         EXPECT(fmi2FreeFMUstate(c, &s), 0);
@@ -201,7 +201,7 @@ int main(int argc, char **argv) {
     char *list, *tok;
     if (argc < 6) {
         fprintf(stderr, "usage: %s LIB.so GUID VR_LIST cycles N | soak SECONDS\n"
-                        "  VR_LIST: load,force1,force2,drive,out1,out2,... (value references)\n", argv[0]);
+                        "  VR_LIST: load,force1,force2,torsion,out1,out2,... (value references)\n", argv[0]);
         return 2;
     }
     lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
@@ -222,7 +222,7 @@ int main(int argc, char **argv) {
     vr_load = (fmi2ValueReference)atoi(tok);
     vr_force1 = (fmi2ValueReference)atoi(strtok(NULL, ","));
     vr_force2 = (fmi2ValueReference)atoi(strtok(NULL, ","));
-    vr_drive = (fmi2ValueReference)atoi(strtok(NULL, ","));
+    vr_torsion = (fmi2ValueReference)atoi(strtok(NULL, ","));
     while ((tok = strtok(NULL, ",")) && n_out < 64) vr_out[n_out++] = (fmi2ValueReference)atoi(tok);
     free(list);
     if (strcmp(fmi2GetVersion(), "2.0") != 0) { printf("FAIL: version %s\n", fmi2GetVersion()); return 1; }

@@ -14,6 +14,11 @@ pub enum Bind {
     ConfigArray(&'static str, usize),
     /// `boundary.torsion`, where `"auto"` follows the drive (see [`super::build_config`]).
     Boundary,
+    /// `drive`: the drive mode as an Integer code (1 = speed, 2 = torque,
+    /// [`crate::config::Drive::code`]), written to `simulation.drive` as its name. An Integer,
+    /// not a String, so that SSP hosts apply it from a parameter set (OMSimulator applies
+    /// Real, Integer and Boolean values only).
+    Drive,
     /// `energy.accounting`: the torque drive's energy accounting on or off (not a
     /// configuration key; it costs about a third of a step, so it is off unless asked for).
     EnergyAccounting,
