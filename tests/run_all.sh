@@ -4,7 +4,7 @@
 # floor, built by build/fmu.sh) through dlopen, FMPy
 # and libcosimpy (pytest in .venv with pinned packages); the drive FMU likewise, and the
 # drive + gearbox co-simulation scenarios (libcosimpy, fmucontainer + FMPy). Exits non-zero when any test fails,
-# and when pytest collected no test.
+# and when pytest collected no test; pytest lists each skipped test with its reason (-rs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 target_dir="$(cargo metadata --format-version 1 --no-deps \
@@ -41,7 +41,7 @@ bash tests/ross/run.sh "$cli"
 bash tests/python/venv.sh
 set +e
 GEARBOX_FMU="$fmu" DRIVE_FMU="$drive_fmu" GEARBOX_FMU3="$fmu3" DRIVE_FMU3="$drive_fmu3" GEARBOX_CLI="$cli" \
-    DRIVE_CLI="$drive_cli" .venv/bin/python -m pytest tests/python -q -p no:cacheprovider
+    DRIVE_CLI="$drive_cli" .venv/bin/python -m pytest tests/python -q -rs -p no:cacheprovider
 rc=$?
 set -e
 if [ "$rc" -eq 5 ]; then
