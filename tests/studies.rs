@@ -121,7 +121,6 @@ fn sweep_finds_peak_where_harmonic_meets_mode() {
 /// Short windows: nine speeds of 0.04 s each.
 #[test]
 fn three_stage_sweep_names_every_mesh_order_and_finds_the_predicted_peak() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("systems/three_stage.toml");
     let mut sets = Vec::new();
     for m in ["stage1", "stage2", "stage3"] {
         sets.push(format!("meshes.{m}.model=\"constant\""));
@@ -129,7 +128,9 @@ fn three_stage_sweep_names_every_mesh_order_and_finds_the_predicted_peak() {
         let te = if m == "stage2" { "2e-6" } else { "0.0" };
         sets.push(format!("meshes.{m}.te_amplitudes_m=[{te}]"));
     }
-    let c = Config::load(&path).unwrap().with_overrides(&sets).unwrap();
+    let c = system_file("three_stage.toml")
+        .with_overrides(&sets)
+        .unwrap();
     let gb = Gearbox::new(&c).unwrap();
     let cycles = gb.mesh_cycles_per_input_rev();
     assert!((cycles[1] - 18.0 * 20.0 / 50.0).abs() < 1e-12);
@@ -304,12 +305,11 @@ fn signal_names_parse() {
 }
 
 fn system_file(name: &str) -> Config {
-    Config::load(
-        &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("systems")
-            .join(name),
-    )
-    .unwrap()
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("systems")
+        .join(name);
+    let text = std::fs::read_to_string(&path).unwrap();
+    gearbox::fmu::system::parse(&text, name).unwrap().config
 }
 
 /// The phase angle study between two named meshes: on the paper's gearbox as items

@@ -489,6 +489,27 @@ fn run(cli: Cli) -> Result<()> {
                 );
             }
         }
+        Command::Schematic { model, out } => {
+            let stem = model
+                .config
+                .as_ref()
+                .and_then(|p| p.file_stem())
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "paper".into());
+            let drawing = gearbox::schematic::Schematic::of_config(&load_any(&model)?)?;
+            let paths = drawing.write(&out, &stem)?;
+            if model.json {
+                print_json(&serde_json::json!({
+                    "svg": paths[0].display().to_string(),
+                    "png": paths[1].display().to_string(),
+                    "items": drawing.names(),
+                }));
+            } else {
+                for p in paths {
+                    println!("{}", p.display());
+                }
+            }
+        }
         Command::Fmu {
             config,
             out,
@@ -532,7 +553,7 @@ fn run(cli: Cli) -> Result<()> {
                 memory_durations_s: [memory_durations[0], memory_durations[1]],
             };
             let train = match &config {
-                Some(p) => Some((p.display().to_string(), Gearbox::new(&Config::load(p)?)?)),
+                Some(p) => Some((p.display().to_string(), Gearbox::new(&load_file(p)?)?)),
                 None => None,
             };
             let r = bench::run(opts, command, train)?;
@@ -603,6 +624,12 @@ fn run(cli: Cli) -> Result<()> {
                 ));
             }
             let cfg = load(&model)?;
+            // the plot folder before the sweeps (tens of seconds): an unwritable one fails first
+            let dir = out_dir(&plot, "relief_dlf");
+            std::fs::create_dir_all(&dir).map_err(|e| gearbox::error::Error::Io {
+                path: dir.display().to_string(),
+                message: e.to_string(),
+            })?;
             let r = relief_dlf::relief_dlf(
                 &cfg,
                 &relief_dlf::ReliefDlfOptions {
@@ -610,11 +637,6 @@ fn run(cli: Cli) -> Result<()> {
                     ..Default::default()
                 },
             )?;
-            let dir = out_dir(&plot, "relief_dlf");
-            std::fs::create_dir_all(&dir).map_err(|e| gearbox::error::Error::Io {
-                path: dir.display().to_string(),
-                message: e.to_string(),
-            })?;
             relief_dlf::plot(&r, &dir)?;
             if model.json {
                 print_json(&r)

@@ -107,8 +107,28 @@ fn assign(base: &mut Value, key: &str, new: Value, line: Option<usize>) -> Resul
         Some(l) => Error::Config(format!("line {l}: {msg}")),
         None => Error::Config(msg),
     };
+    use super::names::{resolve, unknown_key_message, Alias};
+    // the FMU's drive code (`names::resolve` maps "drive" to it; not looked up here, where
+    // the paper's own system file is read before the FMU's table exists)
+    if key == "drive" {
+        let drive = match new {
+            Value::Integer(c) => i32::try_from(c).ok().and_then(super::Drive::from_code),
+            _ => None,
+        };
+        return match drive {
+            Some(d) => assign(
+                base,
+                "simulation.drive",
+                Value::String(d.name().into()),
+                line,
+            ),
+            None => Err(at(format!(
+                "{key} = {new}: must be {} (the FMU's code; simulation.drive takes the names)",
+                super::Drive::codes_text()
+            ))),
+        };
+    }
     if !exists(base, key) {
-        use super::names::{resolve, unknown_key_message, Alias};
         return match resolve(key) {
             Some(Alias::Key(k)) => assign(base, k, new, line),
             Some(Alias::InputSpeedRadS) => {
@@ -172,7 +192,8 @@ fn assign(base: &mut Value, key: &str, new: Value, line: Option<usize>) -> Resul
                 }
                 Ok(())
             }
-            None => Err(at(unknown_key_message(key))),
+            // (the drive code is assigned above)
+            Some(Alias::DriveCode) | None => Err(at(unknown_key_message(key))),
         };
     }
     let mut slot = &mut *base;
@@ -321,6 +342,8 @@ impl Config {
                 .split_once('=')
                 .ok_or_else(|| Error::Config(format!("--set {s}: expected key=value")))?;
             let (key, raw) = (key.trim(), raw.trim());
+            let resolved = self.item_variable_key(key);
+            let key = resolved.as_deref().unwrap_or(key);
             let value = format!("v = {raw}")
                 .parse::<toml::Table>()
                 .ok()
@@ -331,7 +354,8 @@ impl Config {
                 assign_item(&mut tree, key, value)?;
                 continue;
             }
-            if head == "drive" {
+            // `drive.<field>`: the system file's [drive] item; `drive` alone: the FMU's drive code
+            if head == "drive" && key != "drive" {
                 assign_drive(&mut tree, key, value)?;
                 continue;
             }
@@ -355,6 +379,31 @@ impl Config {
             })?;
         }
         finish(tree)
+    }
+}
+
+impl Config {
+    /// The item key that FMU variable name `name` of this system file's FMU is bound to
+    /// (`gear.pinion.teeth` -> `gears.pinion.teeth`, `stage.te.amplitude[1]` ->
+    /// `meshes.stage.te_amplitudes_m[0]`), in that key's unit: the FMU's names are accepted
+    /// wherever the item keys are. `None` for a paper-layout configuration, a name that is a
+    /// configuration key already or no variable of the system's table (and when the system does
+    /// not build: the key's own error then says why).
+    fn item_variable_key(&self, name: &str) -> Option<String> {
+        let head = name.split('.').next().unwrap_or("");
+        let item_head = ["shaft", "gear", "bearing", "coupling"].contains(&head)
+            || self.meshes.iter().any(|m| m.name == head);
+        if !self.has_items() || !item_head || super::items::LAYOUT_OPTIONS.contains(&name) {
+            return None;
+        }
+        let gearbox = crate::gearbox::Gearbox::new(self).ok()?;
+        let table = crate::fmu::table::Table::generate(&gearbox).ok()?;
+        use crate::fmu::table::Bind;
+        match table.by_name(name)?.bind {
+            Bind::Config(k) | Bind::ConfigDerived(k) => Some(k.to_string()),
+            Bind::ConfigArray(k, i) => Some(format!("{k}[{i}]")),
+            _ => None,
+        }
     }
 }
 

@@ -272,7 +272,10 @@ mod tests {
     #[test]
     fn messages_name_the_meshes_of_a_system_file() {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("systems/idler.toml");
-        let mut c = Config::load(&path).unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let mut c = crate::fmu::system::parse(&text, "idler.toml")
+            .unwrap()
+            .config;
         c.simulation.time_step_s = 1e-5;
         let gb = Gearbox::new(&c).unwrap();
         let e = MeshHarmonics::of(&gb)

@@ -19,7 +19,7 @@ pub const DEFAULT_STEP_S: f64 = 1e-3;
 pub const RPM_PER_RAD_S: f64 = 9.549296585513721;
 
 /// Every unit the table may use: SI base exponents `[kg, m, s, A, rad]`.
-pub const UNITS: [UnitDef; 18] = [
+pub const UNITS: [UnitDef; 20] = [
     UnitDef::si("rad/s", [0, 0, -1, 0, 1]).display("rpm", RPM_PER_RAD_S),
     UnitDef::si("N.m", [1, 2, -2, 0, 0]),
     UnitDef::si("N", [1, 1, -2, 0, 0]),
@@ -38,6 +38,8 @@ pub const UNITS: [UnitDef; 18] = [
     UnitDef::si("J", [1, 2, -2, 0, 0]),
     UnitDef::si("W", [1, 2, -3, 0, 0]),
     UnitDef::si("1", [0, 0, 0, 0, 0]),
+    UnitDef::si("N.s/m", [1, 0, -1, 0, 0]),
+    UnitDef::si("N.m/rad", [1, 2, -2, 0, -1]),
 ];
 
 /// What the model descriptions of the paper's gearbox are written from.
@@ -135,20 +137,45 @@ fn documentation_sections(sys: &'static FmuSystem) -> String {
         .collect();
     let mut s = String::new();
     s.push_str("<h2>The system</h2>\n<figure>\n");
-    s.push_str(&super::schematic::svg(t));
+    s.push_str(&super::schematic::svg(sys));
+    // the paper layout's bearing outputs go by position (bearing[i]), a system file's by name
+    let items = sys.config.has_items();
+    let bearings: Vec<String> = sys
+        .config
+        .items()
+        .bearings
+        .iter()
+        .enumerate()
+        .map(|(i, b)| {
+            if items {
+                esc(&b.name)
+            } else {
+                format!("bearing[{}] = {}", i + 1, esc(&b.name))
+            }
+        })
+        .collect();
+    let bearing_outputs = if items {
+        "bearing.NAME.force, bearing.NAME.acceleration"
+    } else {
+        "bearing[i].force, bearing[i].acceleration"
+    };
     s.push_str(&format!(
-        "<figcaption>The system's configuration, drawn to scale: {} shafts, {} gears, {} meshes ({}), {} \
-         bearings (bearing[1] to bearing[{}], in the order of the shafts, from each shaft's first end); overall \
-         ratio {ratio:.4}. The inputs act at the input end and the output end; bearing outputs \
-         (bearing[i].force, bearing[i].acceleration) are taken at the bearing nodes, mesh outputs along each \
-         mesh's line of action.</figcaption>\n</figure>\n",
+        "<figcaption>The system drawn from its system file, every item by its name, lengths and diameters to \
+         scale: {} shafts, {} gears, {} meshes ({}), {} bearings ({}); overall ratio {ratio:.4}. Left: the \
+         shafts in power-flow order with their sections, gears, bearings and finite-element nodes; right: the \
+         housing plane with each shaft's sense of rotation and each mesh's line of action. The inputs act at \
+         the driven and the loaded end; bearing outputs ({bearing_outputs}) are taken \
+         at the bearing nodes, mesh outputs along each mesh's line of action.</figcaption>\n</figure>\n",
         sys.items[0],
         sys.items[1],
         sys.items[2],
-        sys.meshes.join(", "),
+        esc(&sys.meshes.join(", ")),
         sys.items[3],
-        sys.items[3],
+        bearings.join(", "),
     ));
+    if items {
+        s.push_str(&super::item_words::items_section(sys));
+    }
     s.push_str(&format!(
         "<h2>Sign conventions</h2>\n<ul>\n\
          <li><b>Mesh force</b> ({}, and their step statistics): along the \
@@ -181,16 +208,20 @@ fn documentation_sections(sys: &'static FmuSystem) -> String {
             )
         },
     ));
-    s.push_str(
+    let (speed, torque) = (
+        crate::config::Drive::Speed.code(),
+        crate::config::Drive::Torque.code(),
+    );
+    s.push_str(&format!(
         "<h2>Drive modes and wiring</h2>\n\
-         <p>The parameter <code>drive</code> selects how the input shaft is driven. Both modes take \
-         output.loadTorque at the output end.</p>\n\
-         <h3>Speed drive (drive = \"speed\", the default)</h3>\n\
+         <p>The Integer parameter <code>drive</code> selects how the input shaft is driven: \
+         {speed} = speed, {torque} = torque. Both modes take output.loadTorque at the output end.</p>\n\
+         <h3>Speed drive (drive = {speed}, the default)</h3>\n\
          <p>The input end follows the prescribed speed input.speed (an ideal speed source: the input end is \
          held torsionally, boundary.torsion = auto gives input_held). drive.inputTorque is the torque the \
          source needs. Use it to run the transmission at an operating point or along a speed profile.</p>\n\
-",
-    );
+"
+    ));
     let results = format!(
         "                            {}  -->  results",
         each("meshForceStepMax").join(", ")
@@ -201,21 +232,23 @@ fn documentation_sections(sys: &'static FmuSystem) -> String {
         "                            drive.inputTorque    -->  torque the motor must supply (N.m)",
         &results,
     ]));
-    s.push_str(
-        "<h3>Torque drive (drive = \"torque\")</h3>\n\
+    s.push_str(&format!(
+        "<h3>Torque drive (drive = {torque})</h3>\n\
          <p>input.torque is applied at the input end and the rotation of the whole train is integrated \
          (boundary.torsion = auto gives inertias: the motor rotor boundary.motorInertia at the input end, \
          the load boundary.loadInertia at the output end); the initial speed is input.speed. Use it with a \
          motor model that closes a speed loop. Example with the DC motor drive FMU (DcMotorDrive): count the \
          rotor inertia once, in the gearbox.</p>\n\
-",
-    );
+"
+    ));
     s.push_str(&pre(&[
         &format!("DcMotorDrive.shaft.torque          -->  {id}.input.torque"),
         &format!("{id}.shaft.{input_shaft}.speed  -->  DcMotorDrive.shaft.speed"),
         "set-point (rad/s)                  -->  DcMotorDrive.speed.setpoint",
         &format!("load model (N.m)                   -->  {id}.output.loadTorque"),
-        &format!("parameters: {id}.drive = \"torque\", {id}.input.speed = 0 (start at rest),"),
+        &format!(
+            "parameters: {id}.drive = {torque} (torque), {id}.input.speed = 0 (start at rest),"
+        ),
         &format!("            {id}.boundary.motorInertia = DcMotorDrive.motor.inertia"),
     ]));
     if id == super::MODEL_IDENTIFIER {
@@ -224,7 +257,9 @@ fn documentation_sections(sys: &'static FmuSystem) -> String {
              2 ms.</p>\n",
         );
     }
-    s.push_str(&format!(
+    // the ltca model needs the paper's layout (a system file's meshes refuse it)
+    if !sys.config.has_items() {
+        s.push_str(&format!(
         "<h2>Tooth contact analysis mesh model: relief and errors</h2>\n\
          <p>With {} = ltca the mesh's stiffness and \
          transmission error come from a loaded tooth contact analysis at the static load of \
@@ -243,6 +278,7 @@ fn documentation_sections(sys: &'static FmuSystem) -> String {
          tooth is a configuration key only.</p>\n",
         each("mesh.model").join(" or ")
     ));
+    }
     let freqs: Vec<String> = sys
         .meshes
         .iter()

@@ -10,7 +10,8 @@
 //! configure.rs    the configuration the values describe, errors naming the variable
 //! state_bytes.rs  the bytes of an FMU state's model part (writer and reader)
 //! description.rs  modelDescription.xml, documentation/index.html, README table (from the table)
-//! schematic.rs    the SVG schematic of the documentation (the system's start values, to scale)
+//! item_words.rs   the documentation page's words for a system file's items
+//! schematic.rs    the schematic of the documentation: the drawing of the FMU's own system
 //! step_resolution.rs  the warnings when the input speed rises above what solver.timeStep resolves
 //!                 and when the communication step samples a mesh less than twice per period
 //! package.rs      the archives of a system: documents, library, resources/system.toml
@@ -42,6 +43,7 @@ pub mod system;
 pub mod table;
 
 mod configure;
+mod item_words;
 mod state_bytes;
 mod step_resolution;
 
@@ -70,7 +72,7 @@ pub const MODEL_IDENTIFIER: &str = "TwoStageGearbox";
 /// a system file): [`system::guid_of`] of its name, configuration and table, kept here as a
 /// constant for the layer; the test `fmu_description::guid_is_the_hash_of_the_paper_system`
 /// fails until it is updated after a change of the paper's system or of its table.
-pub const GUID: &str = "{324c77a2-eb06-6b06-c4a1-c31d923db14f}";
+pub const GUID: &str = "{7b6eac45-80dc-de10-ccbd-dddcf3749fba}";
 
 /// The fingerprint of the paper's variable table ([`crate::fmi::variables::table_fingerprint`]).
 pub fn table_fingerprint() -> u64 {
@@ -288,8 +290,13 @@ impl GearboxFmu {
             run.init,
             self.resources.as_deref(),
         )?;
-        let t = Tunables::from_config(&config)
+        let mut t = Tunables::from_config(&config)
             .map_err(|e| model_error(table, e, "tunable parameters", &self.values))?;
+        if config.has_items() {
+            // a system file's bearings carry their own ball-pass law, fixed in the FMU (the
+            // shared tunable amplitude is the paper layout's [bearing] key): keep it as built
+            t.bearing_fluctuation_n_per_m = run.sim.tunables().bearing_fluctuation_n_per_m;
+        }
         run.sim
             .check_tunables(&t)
             .map_err(|e| model_error(table, e, "tunable parameters", &self.values))?;

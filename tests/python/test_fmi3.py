@@ -2,12 +2,13 @@
 which exports the functions of both standards):
 
 - the FMI 3 model descriptions are valid against the FMI 3.0 schema kept in the repository
-  (fmi2/schema/fmi3, v3.0.2), and `fmpy validate` finds nothing in any of the four archives;
+  (fmi-cs/schema/fmi3, v3.0.2), and `fmpy validate` finds nothing in any of the four archives;
 - the same table: names, value references, causalities, variabilities, units and start values
   of the FMI 3 description are those of the FMI 2 one (Real -> Float64, Integer -> Int32), plus
   the independent variable `time`;
 - FMPy simulates the operating point (the default experiment) through both standards, and the
   results are the same bits;
+- the three above for the generated gearbox FMUs too (GEARBOX_SYSTEM_FMUS, GEARBOX_SYSTEM_FMUS3);
 - the run-up co-simulation (drive -> gearbox, torque drive, 500 rpm against 100 N m, Jacobi
   steps of 1 ms, host loop below, the same for both standards) gives the same bits through
   FMI 2 (FMPy's FMU2Slave) and FMI 3 (FMU3Slave) for every recorded variable.
@@ -26,8 +27,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
 sys.path.insert(0, str(ROOT / "examples" / "cosim"))
 import drivetrain as dt  # noqa: E402
+from conftest import SYSTEM_FMUS, SYSTEM_FMUS3  # noqa: E402
 
-SCHEMA = ROOT / "fmi2" / "schema" / "fmi3" / "fmi3ModelDescription.xsd"
+SCHEMA = ROOT / "fmi-cs" / "schema" / "fmi3" / "fmi3ModelDescription.xsd"
 
 
 def _fmu3(var, name):
@@ -48,7 +50,10 @@ def drive_fmu3_path():
 
 @pytest.fixture(scope="session")
 def pairs(fmu_path, fmu3_path, drive_fmu_path, drive_fmu3_path):
-    return [(fmu_path, fmu3_path), (drive_fmu_path, drive_fmu3_path)]
+    """The (FMI 2.0, FMI 3.0) archives: the paper's gearbox, the drive, and the generated
+    gearbox FMUs of GEARBOX_SYSTEM_FMUS / GEARBOX_SYSTEM_FMUS3 (conftest)."""
+    assert len(SYSTEM_FMUS) == len(SYSTEM_FMUS3), "one FMI 3.0 archive per generated FMI 2.0 one"
+    return [(fmu_path, fmu3_path), (drive_fmu_path, drive_fmu3_path)] + list(zip(SYSTEM_FMUS, SYSTEM_FMUS3))
 
 
 def test_fmi3_descriptions_are_schema_valid_and_fmpy_validates_all_four(pairs):
@@ -109,6 +114,7 @@ class _Slave:
         self.md = read_model_description(path)
         self.fmi3 = self.md.fmiVersion.startswith("3")
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.type = {v.name: v.type for v in self.md.modelVariables}
         unzip = extract(path, unzipdir=str(tmp / name))
         if self.fmi3:
             from fmpy.fmi3 import FMU3Slave as Slave
@@ -128,11 +134,13 @@ class _Slave:
         s.exitInitializationMode()
 
     def set(self, name, x):
-        s, vr = self.s, [self.vr[name]]
-        if isinstance(x, bool):
-            s.setBoolean(vr, [x])
-        elif isinstance(x, str):
-            s.setString(vr, [x])
+        s, vr, ty = self.s, [self.vr[name]], self.type[name]
+        if ty == "Boolean":
+            s.setBoolean(vr, [bool(x)])
+        elif ty == "String":
+            s.setString(vr, [str(x)])
+        elif ty in ("Integer", "Int32"):
+            (s.setInt32 if self.fmi3 else s.setInteger)(vr, [int(x)])
         elif self.fmi3:
             s.setFloat64(vr, [float(x)])
         else:

@@ -9,11 +9,21 @@ pub enum Bind {
     /// A parameter written to this dotted configuration key (`Config::with_overrides`), in
     /// the key's own unit.
     Config(&'static str),
+    /// A parameter at a configuration key the system file leaves out for the build to derive
+    /// (a gear's mass and inertias from its disc, the ISO/TR 10064-2 backlash of a pair): its
+    /// start value is the derived one, and it is written onto the key only when set to another
+    /// value, so that a changed tooth count still derives the mass.
+    ConfigDerived(&'static str),
     /// Element `i` (0-based) of the array at this configuration key. Transmission-error
     /// harmonics with zero amplitude after the last non-zero one are dropped.
     ConfigArray(&'static str, usize),
     /// `boundary.torsion`, where `"auto"` follows the drive (see [`super::build_config`]).
     Boundary,
+    /// `drive`: the drive mode as an Integer code (1 = speed, 2 = torque,
+    /// [`crate::config::Drive::code`]), written to `simulation.drive` as its name. An Integer,
+    /// not a String, so that SSP hosts apply it from a parameter set (OMSimulator applies
+    /// Real, Integer and Boolean values only).
+    Drive,
     /// `energy.accounting`: the torque drive's energy accounting on or off (not a
     /// configuration key; it costs about a third of a step, so it is off unless asked for).
     EnergyAccounting,
