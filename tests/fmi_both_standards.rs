@@ -19,12 +19,11 @@ use gearbox::fmi::host::{Api, Session};
 use gearbox::fmi::types::Status;
 use gearbox::fmi::VarType;
 use gearbox::fmu::exports::*;
-use gearbox::fmu::GUID;
 
 #[path = "support/in_process.rs"]
 mod in_process;
 
-use in_process::{outputs, vr, STANDARDS};
+use in_process::{guid, outputs, resources, vr, STANDARDS};
 
 /// The in-process functions of FMI 2.0 and FMI 3.0.
 fn apis() -> [&'static Api; 2] {
@@ -38,7 +37,7 @@ fn record(api: &Api, steps: usize, h: f64) -> Vec<u64> {
         outputs(VarType::Integer),
         outputs(VarType::Boolean),
     );
-    let mut s = api.instantiate("op", GUID, None).unwrap();
+    let mut s = api.instantiate("op", guid(), resources()).unwrap();
     assert_eq!(s.enter_initialization(0.0, None), Status::OK);
     assert_eq!(s.exit_initialization(), Status::OK);
     let (mut r, mut i, mut b) = (
@@ -98,8 +97,8 @@ fn wrong_calls_and_bad_arguments_name_function_state_and_rule_in_both_standards(
     for api in apis() {
         let p = api.standard().prefix();
         let fmi3 = api.standard() == Standard::Fmi3;
-        let mut s = api.instantiate("w", GUID, None).unwrap();
-        let st = vr("stage1.meshForce");
+        let mut s = api.instantiate("w", guid(), resources()).unwrap();
+        let st = vr(in_process::mesh_force(0).expect("a mesh"));
         refused!(
             s,
             s.do_step(0.0, 1e-3),
@@ -151,7 +150,7 @@ fn wrong_calls_and_bad_arguments_name_function_state_and_rule_in_both_standards(
                 }
             ),
         );
-        let teeth = vr("gear.pinion1.teeth");
+        let teeth = vr(in_process::params_named(VarType::Integer, "gear.", ".teeth")[0]);
         refused!(s, s.set_integers(&[teeth], &[20]), "fixed parameter");
         refused!(s, s.do_step(0.5, 1e-3), "does not match the FMU time");
         refused!(
@@ -187,24 +186,25 @@ fn wrong_calls_and_bad_arguments_name_function_state_and_rule_in_both_standards(
 #[test]
 fn a_state_saved_through_one_abi_continues_bit_for_bit_through_the_other() {
     let [a2, a3] = apis();
-    let f = [vr("stage1.meshForce"), vr("stage2.meshForce")];
+    let f: Vec<u32> = in_process::mesh_forces().into_iter().map(vr).collect();
     for (from, to) in [(&a2, &a3), (&a3, &a2)] {
-        let mut s = from.instantiate("a", GUID, None).unwrap();
+        let mut s = from.instantiate("a", guid(), resources()).unwrap();
         assert_eq!(s.enter_initialization(0.0, None), Status::OK);
         assert_eq!(s.exit_initialization(), Status::OK);
         for k in 0..5 {
             assert_eq!(s.do_step(k as f64 * 1e-3, 1e-3), Status::OK);
         }
         let bytes = s.save().unwrap();
-        let mut t = to.instantiate("b", GUID, None).unwrap();
+        let mut t = to.instantiate("b", guid(), resources()).unwrap();
         assert_eq!(t.restore(&bytes), Status::OK, "{}", t.last_log());
-        let (mut x, mut y) = ([0.0; 2], [0.0; 2]);
+        let (mut x, mut y) = (vec![0.0; f.len()], vec![0.0; f.len()]);
         for k in 5..10 {
             assert_eq!(s.do_step(k as f64 * 1e-3, 1e-3), Status::OK);
             assert_eq!(t.do_step(k as f64 * 1e-3, 1e-3), Status::OK);
             assert_eq!(s.get_reals(&f, &mut x), Status::OK);
             assert_eq!(t.get_reals(&f, &mut y), Status::OK);
-            assert_eq!(x.map(f64::to_bits), y.map(f64::to_bits));
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
+            assert_eq!(bits(&x), bits(&y));
         }
     }
 }
@@ -212,7 +212,7 @@ fn a_state_saved_through_one_abi_continues_bit_for_bit_through_the_other() {
 #[test]
 fn fmi3_functions_of_absent_interfaces_answer_fmi3_error_with_their_rule() {
     let [_, a3] = apis();
-    let mut s = a3.instantiate("u", GUID, None).unwrap();
+    let mut s = a3.instantiate("u", guid(), resources()).unwrap();
     let c = s.raw();
     let null: *mut std::ffi::c_void = ptr::null_mut();
     let mut b = [0u8; 5];
@@ -356,13 +356,15 @@ fn fmi3_functions_of_absent_interfaces_answer_fmi3_error_with_their_rule() {
     // instantiation: event mode and intermediate variables are refused, other interfaces too
     // SAFETY: valid C strings; no logger (NULL is allowed).
     unsafe {
-        let token = std::ffi::CString::new(GUID).unwrap();
+        let token = std::ffi::CString::new(guid()).unwrap();
+        let res = resources().map(|r| std::ffi::CString::new(r).unwrap());
+        let res = res.as_ref().map_or(ptr::null(), |r| r.as_ptr());
         // a co-simulation instance without logger, environment and intermediate variables
         let co_simulation = |name: &std::ffi::CStr, event_mode_used: u8, early_return: u8| {
             fmi3InstantiateCoSimulation(
                 name.as_ptr(),
                 token.as_ptr(),
-                ptr::null(),
+                res,
                 0,
                 0,
                 event_mode_used,

@@ -177,6 +177,12 @@ fn the_fuzz_inputs_and_seeds_run_through_both_standards() {
         .collect();
     seeds.sort();
     assert_eq!(seeds.len(), 9, "{seeds:?}");
+    // the seeds are states of the paper's gearbox: another system's instance refuses them
+    // (through the driver above they still run, as fuzzed bytes)
+    let restore_raw = !fmi_driver::in_process::skip_unless_paper(
+        "restoring the fuzz seeds as they are",
+        "they are FMU states of the paper's gearbox",
+    );
     for path in &seeds {
         let seed = std::fs::read(path).unwrap();
         assert_eq!(seed[0] & 4, 0, "{}: written for FMI 2.0", path.display());
@@ -187,7 +193,7 @@ fn the_fuzz_inputs_and_seeds_run_through_both_standards() {
             if let Err(e) = fuzz_inputs::state(&input) {
                 panic!("{} through {}: {e}", path.display(), standard.prefix());
             }
-            if flags & 2 == 0 {
+            if restore_raw && flags & 2 == 0 {
                 let mut s = fmi_driver::in_process::session(standard, "seed");
                 assert_eq!(
                     s.restore(&input[1..]),
@@ -224,6 +230,10 @@ fn the_fuzz_inputs_and_seeds_run_through_both_standards() {
 #[test]
 #[ignore]
 fn write_fuzz_seeds() {
+    assert!(
+        fmi_driver::in_process::is_paper(),
+        "the seeds are the paper's FMU states: unset GEARBOX_SYSTEM"
+    );
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/seeds");
     std::fs::create_dir_all(dir.join("fmu_state")).unwrap();
     std::fs::create_dir_all(dir.join("config_toml")).unwrap();

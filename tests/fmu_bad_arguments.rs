@@ -18,6 +18,7 @@
 use gearbox::fmi::description::Standard;
 use gearbox::fmi::machine::Function;
 use gearbox::fmi::types::Status;
+use gearbox::fmi::VarType;
 
 #[path = "support/bad_argument_cases.rs"]
 mod bad_argument_cases;
@@ -25,7 +26,7 @@ mod bad_argument_cases;
 mod fmi_driver;
 
 use bad_argument_cases::{cases, init, At};
-use fmi_driver::in_process::{vr, STANDARDS};
+use fmi_driver::in_process::{self, params_named, vr, STANDARDS};
 use fmi_driver::Driver;
 
 /// Reads all Real outputs where the state table allows it (FMI 2 does not in Instantiated).
@@ -102,9 +103,13 @@ fn every_bad_argument_gives_an_error_naming_variable_value_and_rule() {
             report.join("\n")
         );
         assert!(missing.is_empty(), "{}", missing.join("\n"));
-        let least = match standard {
-            Standard::Fmi2 => 101,
-            Standard::Fmi3 => 108,
+        // the paper's table has rows (nodes, ball pass, the phase angle, pitch-error grades)
+        // that a system file's items do not: their cases run on the paper's gearbox only
+        let least = match (in_process::is_paper(), standard) {
+            (true, Standard::Fmi2) => 101,
+            (true, Standard::Fmi3) => 108,
+            (false, Standard::Fmi2) => 92,
+            (false, Standard::Fmi3) => 99,
         };
         assert!(
             report.len() >= least,
@@ -119,11 +124,12 @@ fn every_bad_argument_gives_an_error_naming_variable_value_and_rule() {
 /// the log line.
 struct Numerical {
     name: &'static str,
-    reals: &'static [(&'static str, f64)],
+    reals: Vec<(&'static str, f64)>,
     strings: &'static [(&'static str, &'static str)],
     h: f64,
     fails_at_init: bool,
-    needles: &'static [&'static str],
+    /// The log line must hold every word of one of these sets.
+    needles: &'static [&'static [&'static str]],
 }
 
 #[test]
@@ -131,77 +137,83 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
     const TINY: f64 = 1e-300;
     let cases = [
         Numerical {
-            name: "a 1 ms time step: 3.3 steps per stage-1 mesh period",
-            reals: &[("solver.timeStep", 1e-3)],
+            name: "a 1 ms time step: fewer than 20 steps per stage-1 mesh period",
+            reals: vec![("solver.timeStep", 1e-3)],
             strings: &[],
             h: 1e-3,
             fails_at_init: true,
-            needles: &["solver.timeStep = 0.001", "at least 20 steps per period"],
+            needles: &[&["solver.timeStep = 0.001", "at least 20 steps per period"]],
         },
         Numerical {
             name: "Newmark beta = 0.05 (conditionally stable) with a 0.15 ms time step",
-            reals: &[("solver.newmarkBeta", 0.05), ("solver.timeStep", 1.5e-4)],
+            reals: vec![("solver.newmarkBeta", 0.05), ("solver.timeStep", 1.5e-4)],
             strings: &[],
             h: 1e-3,
             fails_at_init: false,
-            needles: &["unbounded response", "grew without bound"],
+            needles: &[&["unbounded response", "grew without bound"]],
         },
         Numerical {
             name: "Newmark beta = 0.1 with a 0.1 ms time step",
-            reals: &[("solver.newmarkBeta", 0.1), ("solver.timeStep", 1e-4)],
+            reals: vec![("solver.newmarkBeta", 0.1), ("solver.timeStep", 1e-4)],
             strings: &[],
             h: 1e-3,
             fails_at_init: false,
-            needles: &["unbounded response", "grew without bound"],
+            needles: &[&["unbounded response", "grew without bound"]],
         },
         Numerical {
             name: "no mass: shaft density and gear masses and inertias 1e-300",
-            reals: &[
-                ("shaft.density", TINY),
-                ("gear.pinion1.mass", TINY),
-                ("gear.gear1.mass", TINY),
-                ("gear.pinion2.mass", TINY),
-                ("gear.gear2.mass", TINY),
-                ("gear.pinion1.polarInertia", TINY),
-                ("gear.gear1.polarInertia", TINY),
-                ("gear.pinion2.polarInertia", TINY),
-                ("gear.gear2.polarInertia", TINY),
-                // at 1e-5 s, set: at the default 5e-6 s the effective matrix's Cholesky
-                // factorisation fails first ("not positive definite", also named)
-                ("solver.timeStep", 1e-5),
-            ],
+            // every shaft's density, every gear's mass and polar inertia
+            reals: [
+                params_named(VarType::Real, "shaft.", ".density"),
+                params_named(VarType::Real, "gear.", ".mass"),
+                params_named(VarType::Real, "gear.", ".polarInertia"),
+            ]
+            .concat()
+            .into_iter()
+            .map(|n| (n, TINY))
+            // at 1e-5 s, set: at the default 5e-6 s the effective matrix's Cholesky
+            // factorisation fails first ("not positive definite", also named)
+            .chain([("solver.timeStep", 1e-5)])
+            .collect(),
             strings: &[],
             h: 1e-3,
             // the stepper's start-up solve for a0 (M a0 = f - C v0 - K q0) already sees it
             fails_at_init: true,
-            needles: &["initial acceleration", "not finite"],
+            // (a system of more elements may find the effective matrix not positive definite
+            // first, also at 1e-5 s)
+            needles: &[
+                &["initial acceleration", "not finite"],
+                &["not positive definite"],
+            ],
         },
         Numerical {
             name: "free torsion, torque drive, 1e9 N m input torque against 100 N m",
-            reals: &[("input.torque", 1e9)],
+            reals: vec![("input.torque", 1e9)],
             strings: &[("drive", "torque"), ("boundary.torsion", "free")],
             h: 1e-3,
             fails_at_init: false,
-            needles: &["unbounded response", "grew without bound"],
+            needles: &[&["unbounded response", "grew without bound"]],
         },
         Numerical {
             name: "load torque 1e300 N m: the static start is absurd",
-            reals: &[("output.loadTorque", 1e300)],
+            reals: vec![("output.loadTorque", 1e300)],
             strings: &[],
             h: 1e-3,
             fails_at_init: true,
-            needles: &["initial (static) state is not usable", "absurd"],
+            needles: &[&["initial (static) state is not usable", "absurd"]],
         },
         Numerical {
             name: "bearing and mesh stiffness 1e300: singular effective matrix",
-            reals: &[
-                ("bearing.stiffness", 1e300),
-                ("stage1.mesh.stiffness", 1e300),
-            ],
+            // every bearing's and every mesh's stiffness
+            reals: params_named(VarType::Real, "bearing.", ".stiffness")
+                .into_iter()
+                .chain(params_named(VarType::Real, "", ".mesh.stiffness"))
+                .map(|n| (n, 1e300))
+                .collect(),
             strings: &[],
             h: 1e-3,
             fails_at_init: true,
-            needles: &["singular"],
+            needles: &[&["singular"]],
         },
     ];
     for standard in STANDARDS {
@@ -215,7 +227,7 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
             for (n, v) in case.strings {
                 assert_eq!(s.set_strings(&[vr(n)], &[*v]), Status::OK, "{n}");
             }
-            for (n, x) in case.reals {
+            for (n, x) in &case.reals {
                 assert_eq!(s.set_reals(&[vr(n)], &[*x]), Status::OK, "{n}");
             }
             let st = init(s);
@@ -246,7 +258,15 @@ fn diverging_or_singular_configurations_fail_with_the_cause_not_nan() {
                 Function::DoStep.name_in(standard)
             };
             let last = d.log_lines().last().cloned().unwrap_or_default();
-            for n in case.needles.iter().chain([&where_, &failed_state]) {
+            assert!(
+                case.needles
+                    .iter()
+                    .any(|set| set.iter().all(|n| last.contains(n))),
+                "{}: log lacks each of {:?}: {last}",
+                case.name,
+                case.needles
+            );
+            for n in [where_, failed_state] {
                 assert!(last.contains(n), "{}: log lacks {n:?}: {last}", case.name);
             }
             // outputs are never NaN: after a failed step they are those of the last good point

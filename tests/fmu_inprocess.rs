@@ -9,6 +9,7 @@
 use gearbox::fmi::description::Standard;
 use gearbox::fmi::host::Session;
 use gearbox::fmi::types::Status;
+use gearbox::fmi::VarType;
 
 #[path = "support/fmu_runs.rs"]
 mod fmu_runs;
@@ -19,10 +20,16 @@ use fmu_runs::{
     deserialize, expect_error, free_state, run, serialize, set_state, step_through, take_state,
     through_both,
 };
-use in_process::{initialised, session, ByName};
+use in_process::{initialised, session, skip_unless_paper, ByName};
 
 #[test]
 fn paper_operating_point_runs_in_speed_drive() {
+    if skip_unless_paper(
+        "the paper's operating point",
+        "it holds the paper's ratio, base radius and bearing numbering",
+    ) {
+        return;
+    }
     through_both(|standard| {
         let mut f = initialised(standard, "gearbox");
         let w = f.get("input.speed");
@@ -59,39 +66,46 @@ fn paper_operating_point_runs_in_speed_drive() {
 
 #[test]
 fn parameters_are_fixed_after_initialisation_and_named_in_errors() {
+    let stiffness = format!("{}.mesh.stiffness", in_process::mesh(0));
+    let elements = in_process::params_named(VarType::Integer, "shaft.", ".elements")[0];
+    let force = in_process::mesh_force(0).expect("a mesh");
     through_both(|standard| {
         let mut f = session(standard, "gearbox");
-        assert_eq!(f.set("stage1.mesh.stiffness", 3e8), Status::OK);
+        assert_eq!(f.set(&stiffness, 3e8), Status::OK);
         f.init();
-        expect_error(f.set("stage1.mesh.stiffness", 2e8), &f, "fixed parameter");
-        expect_error(f.set_int("shaft.input.elements", 10), &f, "fixed parameter");
+        expect_error(f.set(&stiffness, 2e8), &f, "fixed parameter");
+        expect_error(f.set_int(elements, 10), &f, "fixed parameter");
         expect_error(f.set_str("drive", "torque"), &f, "fixed parameter");
-        assert_eq!(f.get("stage1.mesh.stiffness"), 3e8, "unchanged");
+        assert_eq!(f.get(&stiffness), 3e8, "unchanged");
         assert_eq!(
             f.set("output.loadTorque", 80.0),
             Status::OK,
             "inputs stay settable"
         );
         // An output can never be set.
-        expect_error(f.set("stage1.meshForce", 1.0), &f, "output");
+        expect_error(f.set(force, 1.0), &f, "output");
     });
 }
 
 #[test]
 fn invalid_configuration_fails_initialisation_naming_variable_value_and_rule() {
+    let length = in_process::first_real("shaft.", ".length");
+    // the paper's two-stage phase angle has a min; a system file's meshes have no such row
+    let phase = !skip_unless_paper(
+        "mesh.phaseAngle below its min",
+        "a row of the paper's layout only",
+    );
     through_both(|standard| {
         let mut f = session(standard, "gearbox");
-        assert_eq!(
-            f.set("shaft.input.length", 0.0),
-            Status::OK,
-            "min is inclusive"
-        );
+        assert_eq!(f.set(length, 0.0), Status::OK, "min is inclusive");
         assert_eq!(f.enter_initialization(0.0, None), Status::OK);
-        expect_error(f.exit_initialization(), &f, "shaft.input.length = 0");
+        expect_error(f.exit_initialization(), &f, &format!("{length} = 0"));
         assert!(f.last_log().contains("> 0"), "{}", f.last_log());
 
         let mut f = session(standard, "gearbox");
-        expect_error(f.set("mesh.phaseAngle", 10.0), &f, "below min");
+        if phase {
+            expect_error(f.set("mesh.phaseAngle", 10.0), &f, "below min");
+        }
         assert_eq!(f.set_str("boundary.torsion", "output_held"), Status::OK);
         assert_eq!(f.enter_initialization(0.0, None), Status::OK);
         expect_error(
@@ -149,20 +163,21 @@ fn wrong_guid_is_refused() {
 
 #[test]
 fn reset_repeats_the_first_run() {
+    // the last mesh's stiffness, set away from its start value
+    let meshes = in_process::mesh_forces().len();
+    let stiffness = format!("{}.mesh.stiffness", in_process::mesh(meshes - 1));
+    let start = in_process::start_real(&stiffness);
+    assert_ne!(start, 3e8);
     through_both(|standard| {
         let mut f = session(standard, "gearbox");
-        assert_eq!(f.set("stage2.mesh.stiffness", 3e8), Status::OK);
+        assert_eq!(f.set(&stiffness, 3e8), Status::OK);
         f.init();
         let first = run(&mut f, 0.0, 1e-3, 8);
         assert_eq!(f.reset(), Status::OK);
         expect_error(f.do_step(8e-3, 1e-3), &f, "illegal call sequence");
         assert_eq!(f.enter_initialization(0.0, None), Status::OK);
-        assert_eq!(
-            f.get("stage2.mesh.stiffness"),
-            2.4e8,
-            "reset restores start values"
-        );
-        assert_eq!(f.set("stage2.mesh.stiffness", 3e8), Status::OK);
+        assert_eq!(f.get(&stiffness), start, "reset restores start values");
+        assert_eq!(f.set(&stiffness, 3e8), Status::OK);
         assert_eq!(f.exit_initialization(), Status::OK);
         assert_eq!(run(&mut f, 0.0, 1e-3, 8), first);
     });
@@ -236,12 +251,10 @@ fn communication_steps_h_and_h_over_2_agree() {
             assert_eq!(b.do_step(t, h / 2.0), Status::OK);
             assert_eq!(b.do_step(t + h / 2.0, h / 2.0), Status::OK);
         }
-        for name in [
-            "stage1.meshForce",
-            "stage2.meshForce",
-            "drive.inputTorque",
-            "bearing[4].force.y",
-        ] {
+        let names = in_process::mesh_forces()
+            .into_iter()
+            .chain(["drive.inputTorque", in_process::last_bearing_force_y()]);
+        for name in names {
             let (x, y) = (a.get(name), b.get(name));
             assert!(
                 (x - y).abs() <= 1e-8 * x.abs().max(1.0),
@@ -267,14 +280,19 @@ fn torque_drive_integrates_the_input_speed() {
         f.init();
         let w0 = f.get("input.speed");
         step_through(&mut f, 0..10, 1e-3);
-        assert_eq!(f.get("drive.inputTorque"), 11.6, "the applied input torque");
+        assert_eq!(
+            f.get("drive.inputTorque"),
+            in_process::start_real("input.torque"),
+            "the applied input torque"
+        );
         let w = f.get("shaft.input.speed");
         assert!(
             (w - w0).abs() < 0.1 * w0,
             "balanced torques keep about the initial speed: {w}"
         );
-        // More input torque accelerates the input shaft.
-        assert_eq!(f.set("input.torque", 30.0), Status::OK);
+        // More input torque (three times the balancing one) accelerates the input shaft.
+        let more = 3.0 * in_process::start_real("input.torque");
+        assert_eq!(f.set("input.torque", more), Status::OK);
         step_through(&mut f, 10..30, 1e-3);
         assert!(f.get("shaft.input.speed") > w, "accelerates");
     });

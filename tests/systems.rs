@@ -403,6 +403,26 @@ fn bad_gear_outside_its_shaft() {
     );
 }
 
+/// A zero stiffness is named by the key the file writes (a bearing's radial
+/// `stiffness_n_per_m`, not the `k_yy_n_per_m` it stands for; a mesh's `stiffness_n_per_m`,
+/// not the rectangular model's internal mean), so that the FMU can name its variable.
+#[test]
+fn bad_zero_stiffness_names_the_key_written() {
+    for (set, key) in [
+        (
+            "bearings.input_a.stiffness_n_per_m=0",
+            "bearings.input_a.stiffness_n_per_m = 0",
+        ),
+        (
+            "meshes.stage.stiffness_n_per_m=0",
+            "meshes.stage.stiffness_n_per_m = 0",
+        ),
+    ] {
+        let e = error_of(&[set]);
+        assert!(e.contains(key) && e.contains("> 0"), "{set}: {e}");
+    }
+}
+
 #[test]
 fn bad_bearing_outside_its_shaft() {
     let e = error_of(&["bearings.output_b.position_m=-0.01"]);

@@ -280,6 +280,12 @@ impl Items {
         for m in &self.meshes {
             let p = self.gear_index(&format!("{}.pinion", m.key), &m.pinion)?;
             let q = self.gear_index(&format!("{}.gear", m.key), &m.gear)?;
+            // as the paper layout's rule: whatever the model, so that the error names the
+            // key written (the rectangular model's own check names its internal mean)
+            positive(
+                &format!("{}.stiffness_n_per_m", m.key),
+                m.settings.stiffness_n_per_m,
+            )?;
             let (gp, gq) = (&self.gears[p], &self.gears[q]);
             if gear_shaft[p] == gear_shaft[q] {
                 return Err(Error::invalid(
@@ -860,9 +866,10 @@ impl Items {
                     format!("bearing {:?} sits there already", self.bearings[j].name),
                 ));
             }
-            let (kyy, kzz) = match (b.stiffness_n_per_m, b.k_yy_n_per_m, b.k_zz_n_per_m) {
-                (Some(k), None, None) => (k, k),
-                (None, Some(y), Some(z)) => (y, z),
+            // the keys the file gave, for the errors
+            let (kyy, kzz, y_key, z_key) = match (b.stiffness_n_per_m, b.k_yy_n_per_m, b.k_zz_n_per_m) {
+                (Some(k), None, None) => (k, k, "stiffness_n_per_m", "stiffness_n_per_m"),
+                (None, Some(y), Some(z)) => (y, z, "k_yy_n_per_m", "k_zz_n_per_m"),
                 _ => {
                     return Err(Error::invalid(
                         format!("{}.stiffness_n_per_m", b.key),
@@ -871,8 +878,8 @@ impl Items {
                     ))
                 }
             };
-            positive(&format!("{}.k_yy_n_per_m", b.key), kyy)?;
-            positive(&format!("{}.k_zz_n_per_m", b.key), kzz)?;
+            positive(&format!("{}.{y_key}", b.key), kyy)?;
+            positive(&format!("{}.{z_key}", b.key), kzz)?;
             if !(b.k_yz_n_per_m.is_finite() && b.k_yz_n_per_m.powi(2) < kyy * kzz) {
                 return Err(Error::invalid(
                     format!("{}.k_yz_n_per_m", b.key),

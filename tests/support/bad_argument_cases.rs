@@ -13,7 +13,7 @@ use gearbox::fmi::machine::Function;
 use gearbox::fmi::types::*;
 use gearbox::fmi::VarType;
 
-use super::fmi_driver::{self, in_process::vr, Driver};
+use super::fmi_driver::{self, in_process, in_process::vr, Driver};
 
 #[path = "bad_parameter_cases.rs"]
 mod parameters;
@@ -121,7 +121,13 @@ pub fn cases(standard: Standard) -> Vec<Case> {
         ("vr[]", "value[]")
     };
     let mut v = Vec::new();
-    let mesh_force = vr("stage1.meshForce");
+    // the variables by role, from the instance's own table
+    let force_name = in_process::mesh_force(0).expect("a mesh");
+    let mesh_force = vr(force_name);
+    let integer = in_process::fixed_param(VarType::Integer);
+    let boolean = in_process::fixed_param(VarType::Boolean);
+    let mass = in_process::first_real("gear.", ".mass");
+    let module = in_process::first_real("gear.", ".module");
 
     // --- NULL instance (no instance: an error, nothing to log to, no crash) -----------------
     for (i, f) in fmi_driver::null_component_functions(standard)
@@ -310,16 +316,16 @@ pub fn cases(standard: Standard) -> Vec<Case> {
         &[set_real, "unknown value reference 4294967295"],
     ));
     v.push(case(
-        &format!("{get_integer} on a Real (stage1.meshForce)"),
+        &format!("{get_integer} on a Real ({force_name})"),
         Running,
         move |s| s.get_integers(&[mesh_force], &mut [0]),
-        &[get_integer, "not of type Integer", "stage1.meshForce"],
+        &[get_integer, "not of type Integer", force_name],
     ));
     v.push(case(
-        &format!("{set_real} on an Integer (bearing.balls)"),
+        &format!("{set_real} on an Integer ({integer})"),
         Instantiated,
-        |s| s.set_reals(&[vr("bearing.balls")], &[9.0]),
-        &[set_real, "not of type Real", "bearing.balls"],
+        move |s| s.set_reals(&[vr(integer)], &[9.0]),
+        &[set_real, "not of type Real", integer],
     ));
     let get_boolean = name(Function::GetBoolean);
     v.push(case(
@@ -330,26 +336,26 @@ pub fn cases(standard: Standard) -> Vec<Case> {
     ));
     let get_string = name(Function::GetString);
     v.push(case(
-        &format!("{get_string} on a Boolean (shaft.rigid)"),
+        &format!("{get_string} on a Boolean ({boolean})"),
         Running,
-        |s| match s.get_strings(&[vr("shaft.rigid")]) {
+        move |s| match s.get_strings(&[vr(boolean)]) {
             Ok(_) => Status::OK,
             Err(st) => st,
         },
-        &[get_string, "not of type String", "shaft.rigid"],
+        &[get_string, "not of type String", boolean],
     ));
     v.push(case(
-        &format!("{set_real} on an output (stage1.meshForce)"),
+        &format!("{set_real} on an output ({force_name})"),
         Running,
         move |s| s.set_reals(&[mesh_force], &[1.0]),
-        &[set_real, "stage1.meshForce", "cannot set"],
+        &[set_real, force_name, "cannot set"],
     ));
     v.push(case(
-        &format!("{set_real} on a fixed parameter after initialisation (gear.pinion1.mass)"),
+        &format!("{set_real} on a fixed parameter after initialisation ({mass})"),
         Running,
-        |s| s.set_reals(&[vr("gear.pinion1.mass")], &[1.0]),
+        move |s| s.set_reals(&[vr(mass)], &[1.0]),
         &[
-            "gear.pinion1.mass",
+            mass,
             "fixed parameter can only be set before",
             name(Function::ExitInitializationMode),
         ],
@@ -370,10 +376,10 @@ pub fn cases(standard: Standard) -> Vec<Case> {
             ));
         }
         v.push(case(
-            &format!("{set_real}(parameter gear.module = {shown})"),
+            &format!("{set_real}(parameter {module} = {shown})"),
             Instantiated,
-            move |s| s.set_reals(&[vr("gear.module")], &[x]),
-            &["gear.module", shown, "not a finite number"],
+            move |s| s.set_reals(&[vr(module)], &[x]),
+            &[module, shown, "not a finite number"],
         ));
     }
 

@@ -35,7 +35,6 @@ use gearbox::fmi::instance::{TIME_ABS_TOL, TIME_REL_TOL};
 use gearbox::fmi::types::*;
 use gearbox::fmi::xml3::TIME_VR;
 use gearbox::fmi::{Causality, VarType, Variability, LOG_CATEGORIES};
-use gearbox::fmu::table::VARS;
 
 #[path = "fmi_driver_calls.rs"]
 mod calls;
@@ -47,6 +46,11 @@ mod ops;
 #[allow(unused_imports)] // used by the tests of bad arguments
 pub use calls::null_component_functions;
 pub use ops::*;
+
+/// The rows of the instances' variable table (the system of [`in_process::system`]).
+fn vars() -> &'static [gearbox::fmu::table::Var] {
+    &in_process::system().table.vars
+}
 
 // ----- the state-machine model ----------------------------------------------------------------
 
@@ -266,7 +270,8 @@ impl Driver {
             if !x.is_finite() {
                 return Err(format!(
                     "after {after}: output {} = {x} (t = {})",
-                    VARS[*vr as usize].spec.name, self.time
+                    vars()[*vr as usize].spec.name,
+                    self.time
                 ));
             }
         }
@@ -278,7 +283,7 @@ impl Driver {
     fn sets_tunable_in_step(&self, vrs: &[u32]) -> bool {
         self.st == St::StepComplete
             && vrs.iter().any(|&vr| {
-                VARS.get(vr as usize).is_some_and(|v| {
+                vars().get(vr as usize).is_some_and(|v| {
                     v.spec.causality == Causality::Parameter
                         && v.spec.variability == Variability::Tunable
                 })
@@ -288,7 +293,7 @@ impl Driver {
     /// Whether a set of `vrs` to `values` passes the table's rules in the current state.
     fn set_ok(&self, ty: Ty, vrs: &[u32], values: &[Val]) -> bool {
         vrs.iter().zip(values).all(|(&vr, val)| {
-            let Some(var) = VARS.get(vr as usize) else {
+            let Some(var) = vars().get(vr as usize) else {
                 return false;
             };
             let s = &var.spec;
@@ -319,7 +324,8 @@ impl Driver {
         if self.standard() == Standard::Fmi3 && vr == TIME_VR {
             return ty == Ty::Real;
         }
-        VARS.get(vr as usize)
+        vars()
+            .get(vr as usize)
             .is_some_and(|v| v.spec.var_type == var_type(ty))
     }
 

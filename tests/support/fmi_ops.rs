@@ -4,7 +4,11 @@
 //! `fuzz/fuzz_targets/fmi_calls.rs`).
 
 use gearbox::fmi::{Causality, Start, VarType, LOG_CATEGORIES};
-use gearbox::fmu::table::VARS;
+
+/// The rows of the instances' variable table (the system of `in_process::system`).
+fn vars() -> &'static [gearbox::fmu::table::Var] {
+    &super::in_process::system().table.vars
+}
 
 /// Reads numbers from the front of a byte string; zeros once it is used up.
 pub struct Bytes<'a> {
@@ -169,9 +173,9 @@ fn pick_vr(r: &mut Bytes, ty: Ty) -> u32 {
     let sel = r.u8();
     match sel % 16 {
         // any entry of the table (maybe of another type)
-        0 => u32::from(r.u8()) % VARS.len() as u32,
+        0 => u32::from(r.u8()) % vars().len() as u32,
         // a value reference that is not in the table
-        1 => VARS.len() as u32 + u32::from(r.u16()),
+        1 => vars().len() as u32 + u32::from(r.u16()),
         2 => r.u32(),
         _ => {
             // an entry of the right type; for Real mostly the three inputs
@@ -182,7 +186,7 @@ fn pick_vr(r: &mut Bytes, ty: Ty) -> u32 {
                 Ty::String => VarType::String,
             };
             let of_type: Vec<&gearbox::fmu::table::Var> =
-                VARS.iter().filter(|v| v.spec.var_type == want).collect();
+                vars().iter().filter(|v| v.spec.var_type == want).collect();
             if ty == Ty::Real && sel % 16 < 12 {
                 let inputs: Vec<_> = of_type
                     .iter()
@@ -197,7 +201,7 @@ fn pick_vr(r: &mut Bytes, ty: Ty) -> u32 {
 }
 
 fn pick_value(r: &mut Bytes, ty: Ty, vr: u32) -> Val {
-    let start = VARS.get(vr as usize).and_then(|v| v.spec.start);
+    let start = vars().get(vr as usize).and_then(|v| v.spec.start);
     let sel = r.u8();
     match ty {
         Ty::Real => {

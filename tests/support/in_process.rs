@@ -186,3 +186,133 @@ fn ok(s: &Session, st: Status, what: &str) {
 pub fn fname(standard: Standard, suffix: &str) -> String {
     format!("{}{suffix}", standard.prefix())
 }
+
+// ----- variables by role -------------------------------------------------------------------
+//
+// The tests of the FMI contract (wrong value references and types, out-of-range values, NaN,
+// fixed and tunable parameters, diverging runs) pick their variables from the instance's own
+// table by what they are, not by the paper's names: so they run on the FMU of any system file
+// (`GEARBOX_SYSTEM`). The names follow the table's naming rule (`src/fmu/table.rs`): an item's
+// rows carry its name (`gear.pinion1.mass`, `stage.mesh.stiffness`), the paper's shared rows
+// none (`bearing.stiffness`, `shaft.density`).
+
+/// Whether the instances build the paper's gearbox (no `GEARBOX_SYSTEM`).
+pub fn is_paper() -> bool {
+    std::env::var_os("GEARBOX_SYSTEM").is_none()
+}
+
+/// `true` (and a line saying why on stderr) when the instances build another system than the
+/// paper's: the caller skips `what`, a check of the paper's own numbers or rows.
+pub fn skip_unless_paper(what: &str, why: &str) -> bool {
+    if is_paper() {
+        return false;
+    }
+    eprintln!("skip on {}: {what}: {why}", system().model_identifier);
+    true
+}
+
+fn is_param(v: &gearbox::fmu::table::Var) -> bool {
+    v.spec.causality == Causality::Parameter
+}
+
+/// The parameters of type `ty` whose names start with `prefix` and end with `suffix`, in
+/// table order (`params_named(VarType::Real, "gear.", ".mass")`: every gear's mass).
+pub fn params_named(ty: VarType, prefix: &str, suffix: &str) -> Vec<&'static str> {
+    system()
+        .table
+        .vars
+        .iter()
+        .filter(|v| is_param(v) && v.spec.var_type == ty)
+        .map(|v| v.spec.name)
+        .filter(|n| n.starts_with(prefix) && n.ends_with(suffix))
+        .collect()
+}
+
+/// The first Real parameter named `prefix...suffix` (the first item's, or the paper's shared
+/// row): `first_real("gear.", ".mass")` is the first gear's mass.
+pub fn first_real(prefix: &str, suffix: &str) -> &'static str {
+    let all = params_named(VarType::Real, prefix, suffix);
+    all.first()
+        .copied()
+        .unwrap_or_else(|| panic!("no Real parameter {prefix}*{suffix}"))
+}
+
+/// The last Real parameter named `prefix...suffix` (the last item's).
+pub fn last_real(prefix: &str, suffix: &str) -> &'static str {
+    let all = params_named(VarType::Real, prefix, suffix);
+    all.last()
+        .copied()
+        .unwrap_or_else(|| panic!("no Real parameter {prefix}*{suffix}"))
+}
+
+/// The name of the row bound to output `o`, if the system has it.
+pub fn output_name(o: gearbox::fmu::table::Output) -> Option<&'static str> {
+    use gearbox::fmu::table::Bind;
+    system()
+        .table
+        .vars
+        .iter()
+        .find(|v| v.bind == Bind::Output(o))
+        .map(|v| v.spec.name)
+}
+
+/// The force output of mesh `i` (0-based, in the system's order), if it has that many.
+pub fn mesh_force(i: usize) -> Option<&'static str> {
+    output_name(gearbox::fmu::table::Output::MeshForce(i))
+}
+
+/// Every mesh's force output, in the system's order.
+pub fn mesh_forces() -> Vec<&'static str> {
+    (0..).map_while(mesh_force).collect()
+}
+
+/// The first mesh's name (`stage1` in the paper's gearbox), the prefix of its rows.
+pub fn mesh(i: usize) -> &'static str {
+    &system().meshes[i]
+}
+
+/// The y force output of the last bearing.
+pub fn last_bearing_force_y() -> &'static str {
+    use gearbox::fmu::table::{Bind, Output};
+    system()
+        .table
+        .vars
+        .iter()
+        .rev()
+        .find(|v| matches!(v.bind, Bind::Output(Output::BearingForce(_, 0))))
+        .map(|v| v.spec.name)
+        .expect("a bearing force output")
+}
+
+/// The first fixed parameter of type `ty` (Integer: the first shaft's element count in a
+/// system file, `bearing.balls` in the paper's gearbox).
+pub fn fixed_param(ty: VarType) -> &'static str {
+    system()
+        .table
+        .vars
+        .iter()
+        .find(|v| {
+            is_param(v)
+                && v.spec.var_type == ty
+                && v.spec.variability == gearbox::fmi::Variability::Fixed
+        })
+        .map(|v| v.spec.name)
+        .unwrap_or_else(|| panic!("no fixed {ty:?} parameter"))
+}
+
+/// The start value of Real variable `name`.
+pub fn start_real(name: &str) -> f64 {
+    match system().table.by_vr(vr(name)).and_then(|v| v.spec.start) {
+        Some(gearbox::fmi::Start::Real(x)) => x,
+        other => panic!("{name}: start {other:?}"),
+    }
+}
+
+/// The table's min of variable `name` (as the XML writes it).
+pub fn min_of(name: &str) -> f64 {
+    system()
+        .table
+        .by_vr(vr(name))
+        .and_then(|v| v.spec.min)
+        .unwrap_or_else(|| panic!("{name}: no min"))
+}
