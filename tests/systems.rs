@@ -587,11 +587,31 @@ fn cli_reports_items_by_name_and_refuses_bad_files() {
         "{err}"
     );
     assert!(!shapes.exists());
-    // what the time simulation does not take yet is refused with the reason
-    let (code, _, err) = gearbox_cli(&["simulate", "--config", "systems/coupled.toml"]);
+    // a coupling runs in the time simulation; a bearing damper in a modal reduction and a
+    // train without a mesh are refused with the reason
+    let (code, out, err) = gearbox_cli(&[
+        "simulate",
+        "--config",
+        "systems/coupled.toml",
+        "--duration",
+        "0.02",
+        "--discard",
+        "0.01",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("stage"), "{out}");
+    let (code, _, err) = gearbox_cli(&[
+        "simulate",
+        "--config",
+        "systems/coupled.toml",
+        "--set",
+        "bearings.input_a.c_yy_n_s_per_m=100",
+        "--set",
+        "simulation.reduction=\"modal\"",
+    ]);
     assert_eq!(code, 2);
     assert!(
-        err.contains("couplings.") && err.contains("does not take couplings"),
+        err.contains("bearings.input_a") && err.contains("does not take bearing dampers"),
         "{err}"
     );
     let (code, _, err) = gearbox_cli(&["simulate", "--config", "systems/hollow.toml"]);
@@ -720,4 +740,396 @@ fn anisotropic_damped_bearing_in_k_and_c() {
     let f = r.bearings[0].force_n;
     assert!(rel(f[0], -(4e8 * qv + 1e8 * qw)) < 1e-12 && rel(f[1], -(1e8 * qv + 6e8 * qw)) < 1e-12);
     assert!(r.equilibrium_residual_relative < 1e-9);
+}
+
+// ---- the time simulation of couplings and anisotropic, damped bearings ----
+
+use gearbox::dynamics::Simulation;
+
+/// The reducer's text with its first bearing (`input_a`) given as `k_yy`, `k_zz`, `k_yz`
+/// (N/m) and dampers `c_yy`, `c_zz`, `c_yz` (N s/m), and the extra `sets`.
+fn anisotropic_reducer(k: [f64; 3], c: [f64; 3], sets: &[&str]) -> Gearbox {
+    let text =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("systems/reducer.toml"))
+            .unwrap();
+    let text = text.replacen(
+        "position_m = 0.01\nstiffness_n_per_m = 5e8",
+        &format!(
+            "position_m = 0.01\nk_yy_n_per_m = {:e}\nk_zz_n_per_m = {:e}\nk_yz_n_per_m = {:e}\nc_yy_n_s_per_m = {:e}\nc_zz_n_s_per_m = {:e}\nc_yz_n_s_per_m = {:e}",
+            k[0], k[1], k[2], c[0], c[1], c[2]
+        ),
+        1,
+    );
+    let c = Config::from_toml_str(&text, "anisotropic")
+        .unwrap()
+        .with_overrides(sets)
+        .unwrap();
+    Gearbox::new(&c).unwrap()
+}
+
+/// coupled.toml with its coupling moved to the input shaft's far end (`position_b_m` 0.2 m):
+/// the motor's last node and the input shaft's last node are far apart in the DOF order, so
+/// the coupling is a spring of the low-rank part, not of the band. `input_a`: the stiffness
+/// lines of the input shaft's first bearing instead of its own.
+fn coupled_far_end(sets: &[&str], input_a: Option<&str>) -> Gearbox {
+    let text =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("systems/coupled.toml"))
+            .unwrap();
+    let text = match input_a {
+        Some(lines) => text.replacen(
+            "position_m = 0.01\nstiffness_n_per_m = 5e8",
+            &format!("position_m = 0.01\n{lines}"),
+            1,
+        ),
+        None => text,
+    };
+    let text = text.replacen(
+        "shaft_b = \"input\"\n",
+        "shaft_b = \"input\"\nposition_b_m = 0.2\n",
+        1,
+    );
+    let c = Config::from_toml_str(&text, "coupled at the far end")
+        .unwrap()
+        .with_overrides(sets)
+        .unwrap();
+    Gearbox::new(&c).unwrap()
+}
+
+/// Reduced DOF of a full DOF index (panics when held).
+fn reduced(g: &Gearbox, full: usize) -> usize {
+    g.assembly.dofs.reduced_of_full(full).unwrap()
+}
+
+/// coupled.toml in the time simulation, with the coupling in the band (the file's order)
+/// and in the low-rank part (moved to the input shaft's far end): over 20 ms after 10 ms, the
+/// mean coupling torque k_t (theta_a - theta_b) is the input torque, the mean twist
+/// T_in / k_t and the mean mesh force T_in / r_b, within 0.5 %.
+#[test]
+fn coupling_carries_the_input_torque_in_the_time_simulation() {
+    for g in [gearbox_of("coupled.toml", &[]), coupled_far_end(&[], None)] {
+        let c = &g.assembly.couplings[0];
+        let (ta, tb) = (reduced(&g, c.a[2]), reduced(&g, c.b[2]));
+        let t_in = 100.0 / g.train.overall_ratio;
+        let mut sim = Simulation::new(&g).unwrap();
+        let dt = sim.time_step();
+        let (mut twist, mut force, mut count) = (0.0, 0.0, 0.0);
+        for k in 0..(0.03 / dt).round() as usize {
+            sim.step().unwrap();
+            if k as f64 * dt >= 0.01 {
+                twist += sim.q()[ta] - sim.q()[tb];
+                force += sim.outputs().mesh_force_n[0];
+                count += 1.0;
+            }
+        }
+        let (twist, force) = (twist / count, force / count);
+        let static_force = t_in / g.system.gears[0].base_radius_m;
+        assert!(
+            rel(force, static_force) < 5e-3,
+            "mean mesh force {force} N, static {static_force} N"
+        );
+        assert!(
+            rel(c.k_torsion * twist, t_in) < 5e-3,
+            "coupling torque {} N m, input torque {t_in} N m",
+            c.k_torsion * twist
+        );
+        assert!(rel(twist, t_in / c.k_torsion) < 5e-3, "twist {twist} rad");
+    }
+}
+
+/// A train whose input shaft is two shafts joined by a coupling of very large stiffness
+/// (torsional 1e10 N m/rad, lateral 1e14 N/m) against the same train with the two merged
+/// into one shaft (paper element: a node has v, w, theta only, so the joint is exact in the
+/// limit): the mesh force history agrees within 0.5 % of its largest value.
+#[test]
+fn stiff_coupling_approaches_the_merged_shaft() {
+    let common = r#"
+[shaft]
+formulation = "paper"
+
+[boundary]
+torsion = "output_held"
+
+[load]
+output_torque_n_m = 100.0
+input_speed_rpm = 3000.0
+
+[simulation]
+time_step_s = 2.5e-6
+"#;
+    let rest = r#"
+[[shafts]]
+name = "output"
+from = "input"
+angle_deg = 90.0
+sections = [{ length_m = 0.2, outer_diameter_m = 0.035 }]
+max_element_length_m = 0.01
+
+[[gears]]
+name = "wheel"
+shaft = "output"
+position_m = 0.04
+teeth = 67
+module_m = 0.002
+face_width_m = 0.02
+
+[[meshes]]
+name = "stage"
+pinion = "pinion"
+gear = "wheel"
+
+[[bearings]]
+name = "output_a"
+shaft = "output"
+position_m = 0.01
+stiffness_n_per_m = 5e8
+
+[[bearings]]
+name = "output_b"
+shaft = "output"
+position_m = 0.09
+stiffness_n_per_m = 5e8
+"#;
+    let input = |name: &str, length: f64, at: [f64; 3]| {
+        format!(
+            r#"
+[[shafts]]
+name = "{name}"
+y_m = 0.0
+z_m = 0.0
+sections = [{{ length_m = {length}, outer_diameter_m = 0.03 }}]
+max_element_length_m = 0.01
+
+[[gears]]
+name = "pinion"
+shaft = "{name}"
+position_m = {}
+teeth = 23
+module_m = 0.002
+face_width_m = 0.02
+
+[[bearings]]
+name = "input_a"
+shaft = "{name}"
+position_m = {}
+stiffness_n_per_m = 5e8
+
+[[bearings]]
+name = "input_b"
+shaft = "{name}"
+position_m = {}
+stiffness_n_per_m = 5e8
+"#,
+            at[0], at[1], at[2]
+        )
+    };
+    let extension = r#"
+[[shafts]]
+name = "extension"
+y_m = 0.0
+z_m = 0.0
+sections = [{ length_m = 0.1, outer_diameter_m = 0.03 }]
+max_element_length_m = 0.01
+
+[[bearings]]
+name = "extension_a"
+shaft = "extension"
+position_m = 0.0
+stiffness_n_per_m = 5e8
+
+[[couplings]]
+name = "joint"
+shaft_a = "extension"
+shaft_b = "input"
+torsional_stiffness_n_m_per_rad = 1e10
+lateral_stiffness_n_per_m = 1e14
+"#;
+    let joined = format!(
+        "{common}{extension}{}{rest}",
+        input("input", 0.2, [0.04, 0.01, 0.09])
+    );
+    // the merged shaft: the extension's 0.1 m first, every position moved by it; its first
+    // bearing at its first end
+    let merged = format!(
+        "{common}{}\n[[bearings]]\nname = \"extension_a\"\nshaft = \"input\"\nposition_m = 0.0\nstiffness_n_per_m = 5e8\n{rest}",
+        input("input", 0.3, [0.14, 0.11, 0.19])
+    );
+    let history = |text: &str| {
+        let g = Gearbox::new(&Config::from_toml_str(text, "joint").unwrap()).unwrap();
+        let mut sim = Simulation::new(&g).unwrap();
+        (0..8000)
+            .map(|_| {
+                sim.step().unwrap();
+                sim.outputs().mesh_force_n[0]
+            })
+            .collect::<Vec<f64>>()
+    };
+    let (a, b) = (history(&joined), history(&merged));
+    let peak = b.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let (lo, hi) = b
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
+            (l.min(x), h.max(x))
+        });
+    assert!(
+        hi - lo > 0.05 * peak,
+        "the mesh force varies: {lo} .. {hi} N"
+    );
+    let worst = a
+        .iter()
+        .zip(&b)
+        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
+    assert!(
+        worst < 5e-3 * peak,
+        "largest difference {worst} N against a peak of {peak} N"
+    );
+}
+
+/// An anisotropic bearing with dampers (k_yy 4e8, k_zz 6e8, k_yz 1e8 N/m): the mean bearing
+/// force of a simulation (20 ms after 10 ms) is the static analysis' reaction within 0.1 %;
+/// and released from its static deflection (input torque off; constant mesh stiffness, no
+/// transmission error), the bearing's motion decays faster with its dampers than without.
+#[test]
+fn anisotropic_damped_bearing_in_the_time_simulation() {
+    let k = [4e8, 6e8, 1e8];
+    let g = anisotropic_reducer(k, [300.0, 500.0, 100.0], &[]);
+    let reaction = g.statics().unwrap().bearings[0].force_n;
+    let mut sim = Simulation::new(&g).unwrap();
+    let dt = sim.time_step();
+    let (mut mean, mut count) = ([0.0; 2], 0.0);
+    for s in 0..(0.03 / dt).round() as usize {
+        sim.step().unwrap();
+        if s as f64 * dt >= 0.01 {
+            let f = sim.outputs().bearing_force_n[0];
+            mean[0] += f[0];
+            mean[1] += f[1];
+            count += 1.0;
+        }
+    }
+    let mean = [mean[0] / count, mean[1] / count];
+    let size = reaction[0].hypot(reaction[1]);
+    assert!(size > 10.0, "static reaction {reaction:?} N");
+    assert!(
+        (mean[0] - reaction[0]).hypot(mean[1] - reaction[1]) < 1e-3 * size,
+        "mean bearing force {mean:?} N, static {reaction:?} N"
+    );
+    // free decay: the bearing's displacement over 1..6 ms after the release (later the
+    // lightly damped torsional modes dominate it)
+    let linear = [
+        "meshes.stage.model=\"constant\"",
+        "meshes.stage.te_amplitudes_m=[0.0]",
+        "meshes.stage.contact=\"linear\"",
+    ];
+    let decay = |c: [f64; 3]| {
+        let g = anisotropic_reducer(k, c, &linear);
+        let [v, w] = g.assembly.bearings[0].full.map(|f| reduced(&g, f));
+        let mut sim = Simulation::new(&g).unwrap();
+        sim.set_input_torque(0.0);
+        let dt = sim.time_step();
+        let mut sum = 0.0;
+        for s in 0..(0.03 / dt).round() as usize {
+            sim.step().unwrap();
+            if s as f64 * dt >= 0.001 && (s as f64 * dt) < 0.006 {
+                sum += sim.q()[v].powi(2) + sim.q()[w].powi(2);
+            }
+        }
+        sum.sqrt()
+    };
+    let (damped, undamped) = (decay([3000.0, 5000.0, 1000.0]), decay([0.0; 3]));
+    assert!(undamped > 0.0);
+    assert!(
+        damped < 0.9 * undamped,
+        "bearing motion with dampers {damped:e}, without {undamped:e} (m)"
+    );
+}
+
+/// The dominant frequency of `x` sampled every `dt` s (Hz): the largest magnitude of its
+/// Hann-windowed Fourier sum on a 0.5 Hz grid from `lo` to `hi` Hz.
+fn dominant_frequency(x: &[f64], dt: f64, lo: f64, hi: f64) -> f64 {
+    let n = x.len();
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let w: Vec<f64> = (0..n)
+        .map(|k| {
+            let h = 0.5 - 0.5 * (2.0 * std::f64::consts::PI * k as f64 / n as f64).cos();
+            h * (x[k] - mean)
+        })
+        .collect();
+    let mut best = (0.0, lo);
+    let mut f = lo;
+    while f <= hi {
+        let om = 2.0 * std::f64::consts::PI * f * dt;
+        let (mut re, mut im) = (0.0, 0.0);
+        // the rotation e^{-i om k} by recurrence
+        let (c1, s1) = (om.cos(), om.sin());
+        let (mut c, mut s) = (1.0, 0.0);
+        for &y in &w {
+            re += y * c;
+            im -= y * s;
+            (c, s) = (c * c1 - s * s1, s * c1 + c * s1);
+        }
+        let a = re * re + im * im;
+        if a > best.0 {
+            best = (a, f);
+        }
+        f += 0.5;
+    }
+    best.1
+}
+
+/// A linear system with a coupling (in the low-rank part: at the input shaft's far end) and
+/// an anisotropic bearing (k_yz != 0; constant mesh stiffness, no transmission error, no
+/// damping): released from its static deflection, the dominant frequency of the free
+/// response of the coupling twist and of the bearing's v is a natural frequency of
+/// `gearbox modes` for the same file within 1 %.
+#[test]
+fn free_response_of_a_coupled_anisotropic_train_has_the_modal_frequencies() {
+    let g = coupled_far_end(
+        &[
+            "meshes.stage.model=\"constant\"",
+            "meshes.stage.te_amplitudes_m=[0.0]",
+            "meshes.stage.contact=\"linear\"",
+            "meshes.stage.damping_ratio=0",
+            "damping.mode=\"coefficients\"",
+            "damping.alpha_per_s=0",
+            "damping.beta_s=0",
+            "simulation.time_step_s=5e-6",
+        ],
+        Some("k_yy_n_per_m = 4e8\nk_zz_n_per_m = 6e8\nk_yz_n_per_m = 1e8"),
+    );
+    let modes: Vec<f64> = g
+        .modes()
+        .unwrap()
+        .modes
+        .iter()
+        .map(|m| m.frequency_hz)
+        .collect();
+    let c = &g.assembly.couplings[0];
+    let (ta, tb) = (reduced(&g, c.a[2]), reduced(&g, c.b[2]));
+    let bv = reduced(&g, g.assembly.bearings[2].full[0]);
+    let mut sim = Simulation::new(&g).unwrap();
+    sim.set_input_torque(0.0);
+    let dt = sim.time_step();
+    let (mut twist, mut lateral) = (Vec::new(), Vec::new());
+    // every fourth step (20 us: 25 kHz Nyquist) over 0.1 s
+    for s in 0..(0.1 / dt).round() as usize {
+        sim.step().unwrap();
+        if s % 4 == 0 {
+            twist.push(sim.q()[ta] - sim.q()[tb]);
+            lateral.push(sim.q()[bv]);
+        }
+    }
+    for (what, x) in [("coupling twist", &twist), ("bearing v", &lateral)] {
+        let f = dominant_frequency(x, 4.0 * dt, 50.0, 8000.0);
+
+        let nearest = modes.iter().copied().fold(f64::INFINITY, |m, fm| {
+            if (fm - f).abs() < (m - f).abs() {
+                fm
+            } else {
+                m
+            }
+        });
+        assert!(
+            rel(f, nearest) < 1e-2,
+            "{what}: dominant {f} Hz, nearest natural frequency {nearest} Hz of {modes:?}"
+        );
+    }
 }

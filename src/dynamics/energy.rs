@@ -117,16 +117,29 @@ impl EnergyAccount {
         }
     }
 
-    /// New Rayleigh damping: C_b = alpha M + beta K_shaft + diag(extra), dense damping
+    /// New Rayleigh damping: C_b = alpha M + beta K_shaft + diag(extra) + the entries `pairs`
+    /// (i, j, c) at (i, j) and (j, i) (N s/m), dense damping
     /// coefficients `g` (same order as built). Between steps (allocates).
-    pub fn set_rayleigh(&mut self, alpha: f64, beta: f64, extra: &[f64], g: &[f64]) {
-        let pattern = SymBand::union_offsets(&[&self.m, &self.k_shaft]);
+    pub fn set_rayleigh(
+        &mut self,
+        alpha: f64,
+        beta: f64,
+        extra: &[f64],
+        pairs: &[(usize, usize, f64)],
+        g: &[f64],
+    ) {
+        let pattern = SymBand::union_offsets(&[&self.m, &self.k_shaft, &self.c]);
         let (m, k) = (
             self.m.with_offsets(&pattern),
             self.k_shaft.with_offsets(&pattern),
         );
         let mut c = SymBand::combine(&[(alpha, &m), (beta, &k)]);
         c.add_diag(extra);
+        for &(i, j, x) in pairs {
+            // the dampers across (v, w) are on C's own pattern
+            let stored = c.add_sym(i, j, x);
+            debug_assert!(stored, "damping entry ({i}, {j}) off C's pattern");
+        }
         self.c = c;
         for ((_, coef), &x) in self.dense.iter_mut().zip(g) {
             *coef = x;

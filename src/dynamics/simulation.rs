@@ -8,13 +8,16 @@
 //! so that damping does not brake the free rotation.
 //!
 //! Springs passed to the stepper, in order: one per mesh (u along the line of action), then
-//! v and w of every bearing. Their deviations from the mean are evaluated at t_{n+1} for
+//! v and w of every bearing, then the back flanks, then the couplings that would widen the
+//! band (constant). The meshes' and bearings' stiffnesses are evaluated at t_{n+1} for
 //! every step; the transmission error enters as the force k(t) e(t) sigma u.
 //!
 //! Integrators ([`Integrator`]): the default is the banded fast path ([`BandedStepper`]): the
-//! constant part is shafts + bearings (banded in the natural DOF order), the full mesh and
-//! bearing stiffnesses are the low-rank part, Rayleigh damping beta k_mean u u^T of each mesh
-//! a constant dashpot along u. The dense path ([`NewmarkStepper`], K0 with the mean meshes,
+//! constant part is the shafts, each bearing's stiffness beyond its mean radial stiffness
+//! and its dampers, and the couplings inside the band (banded in the natural DOF order,
+//! `constant_part`); the full mesh stiffnesses, the bearings' radial stiffnesses and the
+//! couplings outside the band are the low-rank part, Rayleigh damping beta k_mean u u^T of
+//! each mesh a constant dashpot along u. The dense path ([`NewmarkStepper`], K0 with the mean meshes,
 //! deviations per step) is kept as the reference; `simulation.reduction = "modal"` steps a
 //! modal reduction ([`ReducedStepper`]). The physics is the same in all three.
 //!
@@ -34,6 +37,7 @@ use crate::gearbox::Gearbox;
 
 mod bearings;
 mod build;
+mod constant_part;
 mod energy_terms;
 mod engine;
 mod load;
@@ -94,6 +98,8 @@ pub struct Simulation {
     /// dashpot along each spring that the integrator's constant part already holds (N s/m)
     dash_const: Vec<f64>,
     bearings: Vec<BearingRuntime>,
+    /// the couplings' springs in the low-rank part (those that would widen the band)
+    couplings: Vec<constant_part::CouplingSpring>,
     /// speed ratio of each shaft to the input (magnitude) and rotation sense
     ratio: Vec<f64>,
     sense: Vec<f64>,
@@ -162,9 +168,9 @@ pub struct Simulation {
     /// the parameters that may change between steps, as applied
     tun: Tunables,
     /// r^T M r of the rigid-rotation projection of the mass-proportional damping (torque
-    /// drive, when built), and the bearing DOFs with their static stiffness (N/m)
+    /// drive, when built), and each bearing's mean radial stiffness k_bs (N/m)
     rigid_rmr: Option<f64>,
-    bearing_dofs: Vec<(usize, f64)>,
+    bearing_k: Vec<f64>,
     /// scratch of a step, per mesh and per shaft (reused)
     scratch: Scratch,
 }
@@ -175,17 +181,38 @@ struct Scratch {
     /// shaft angles now (rad), and for the outputs
     now: Vec<f64>,
     out: Vec<f64>,
-    /// per mesh: position at the step's start (cycles), deflection and rate there (for a
-    /// stiffness jump inside the step), the jump, the statistics state and force at the
-    /// start, the contact states being tried
-    s_old: Vec<f64>,
-    dq_old: Vec<(f64, f64)>,
-    jump: Vec<Option<f64>>,
-    from: Vec<ContactState>,
-    f_old: Vec<f64>,
+    /// per mesh: what the step's start leaves for its end
+    mesh: Vec<MeshScratch>,
+    /// the contact states being tried, per mesh
     states: Vec<ContactState>,
-    gaps_old: Vec<[f64; 2]>,
-    parts_old: Vec<(f64, f64)>,
+}
+
+/// What a step keeps of one mesh's start for its end: position (cycles), the stiffness jump
+/// inside the step and the deflection (m) and rate (m/s) at the start where there is one,
+/// the statistics state, force (N), gaps (m) and back-gap parts at the start.
+#[derive(Debug, Clone, Copy)]
+struct MeshScratch {
+    s_old: f64,
+    jump: Option<f64>,
+    dq_old: (f64, f64),
+    from: ContactState,
+    f_old: f64,
+    gaps_old: [f64; 2],
+    parts_old: (f64, f64),
+}
+
+impl Default for MeshScratch {
+    fn default() -> Self {
+        MeshScratch {
+            s_old: 0.0,
+            jump: None,
+            dq_old: (0.0, 0.0),
+            from: ContactState::Drive,
+            f_old: 0.0,
+            gaps_old: [0.0; 2],
+            parts_old: (f64::NAN, f64::NAN),
+        }
+    }
 }
 
 /// Mesh-force statistics over the internal steps of the last [`Simulation::advance`] (one

@@ -5,8 +5,8 @@
 use super::engine::Engine;
 use super::load::Excitation;
 use super::outputs::Outputs;
-use super::{bearings, energy_terms, engine, meshes, reactions};
-use super::{Integrator, Scratch, Simulation, StepWindow, Tunables};
+use super::{bearings, constant_part, energy_terms, engine, meshes, reactions};
+use super::{Integrator, MeshScratch, Scratch, Simulation, StepWindow, Tunables};
 use crate::config::Drive;
 use crate::dynamics::contact::{ContactLaw, ContactModel, ContactState, ContactStats, MAX_MESHES};
 use crate::dynamics::energy::Energies;
@@ -31,7 +31,7 @@ impl Simulation {
             .map_err(|e| Error::invalid("simulation", "newmark", e.to_string()))?;
         let asm = &gb.assembly;
         let sys = &gb.system;
-        check_time_stepping_covers(sys)?;
+        check_time_stepping_covers(sys, integrator)?;
         let n = asm.n();
         let train = &gb.train;
         let ratio: Vec<f64> = train.shafts.iter().map(|s| s.speed_ratio).collect();
@@ -56,12 +56,14 @@ impl Simulation {
                 format!("the time simulation takes at most {MAX_MESHES} meshes"),
             ));
         }
-        // springs: meshes, then bearings (v, w), then back flanks (backlash model)
+        // springs: meshes, then bearings (v, w), then back flanks (backlash model), then the
+        // couplings that would widen the band
         let mut springs = Vec::new();
         let mut c = asm.c.clone();
         let mut meshes = meshes::build_meshes(gb, &mut c, &mut springs)?;
         let bearings = bearings::build_bearings(gb, &mut springs)?;
         meshes::add_back_flanks(gb, &mut meshes, &mut springs)?;
+        let couplings = constant_part::low_rank_couplings(gb, &mut springs)?;
         let (dense_damping, rigid_rmr) =
             engine::project_rigid_rotation(gb, drive, &sense, &ratio, &mut c);
         let bearing_k: Vec<f64> = asm.bearings.iter().map(|b| b.k).collect();
@@ -71,6 +73,7 @@ impl Simulation {
                 &meshes,
                 &bearings,
                 &bearing_k,
+                &couplings,
                 &springs,
                 &dense_damping,
                 &sense,
@@ -88,6 +91,7 @@ impl Simulation {
             &meshes,
             &bearings,
             &bearing_k,
+            &couplings,
             &dense_damping,
             params,
         )?;
@@ -109,29 +113,23 @@ impl Simulation {
             })
             .collect();
         let tun = Tunables::as_built(gb, &meshes);
-        let bearing_dofs = bearings
-            .iter()
-            .zip(&bearing_k)
-            .flat_map(|(b, &k)| b.dof.map(|i| (i, k)))
-            .collect();
         let output_shaft = train.output_end.shaft;
         let input_torque = t_out / train.overall_ratio;
+        // the couplings' springs are constant: k minus what the constant matrix holds
+        let mut d = vec![0.0; springs.len()];
+        for cs in &couplings {
+            d[cs.spring] = cs.k - base[cs.spring];
+        }
         let scratch = Scratch {
             now: vec![0.0; ns],
             out: vec![0.0; ns],
-            s_old: vec![0.0; nm],
-            dq_old: vec![(0.0, 0.0); nm],
-            jump: vec![None; nm],
-            from: vec![ContactState::Drive; nm],
-            f_old: vec![0.0; nm],
+            mesh: vec![MeshScratch::default(); nm],
             states: vec![ContactState::Drive; nm],
-            gaps_old: vec![[0.0; 2]; nm],
-            parts_old: vec![(f64::NAN, f64::NAN); nm],
         };
         let mut this = Simulation {
             tun,
             rigid_rmr,
-            bearing_dofs,
+            bearing_k,
             stepper,
             integrator,
             base,
@@ -171,7 +169,8 @@ impl Simulation {
             spring_c: vec![0.0; springs.len()],
             f_base_full: vec![0.0; n],
             f_base: vec![0.0; dim],
-            d: vec![0.0; springs.len()],
+            d,
+            couplings,
             f: vec![0.0; dim],
             exc: Excitation::sized(nm, nb, ns),
             out: Outputs::sized(nm, nb, ns),
@@ -273,11 +272,11 @@ impl Simulation {
     }
 }
 
-/// Refuses a system with items the time stepping does not model yet (its constant part is the
-/// shafts, its springs the meshes and the bearings' v and w): a coupling between shafts, a
-/// bearing with unequal or cross-coupled stiffness, a bearing damper. Statics and modes take
-/// them; a simulation that left them out would be another system.
-fn check_time_stepping_covers(sys: &crate::model::System) -> Result<()> {
+/// Refuses a system the time stepping does not take: a train without a mesh, and bearing
+/// dampers in a modal reduction (its damping is modal: Rayleigh and the meshes' own). Every
+/// integrator takes couplings and anisotropic bearings; the banded and the dense path take
+/// bearing dampers.
+fn check_time_stepping_covers(sys: &crate::model::System, integrator: Integrator) -> Result<()> {
     if sys.meshes.is_empty() {
         return Err(Error::invalid(
             "meshes",
@@ -285,31 +284,17 @@ fn check_time_stepping_covers(sys: &crate::model::System) -> Result<()> {
             "a time simulation needs at least one gear mesh (statics and modes take a shaft alone)",
         ));
     }
-    if let Some(c) = sys.couplings.first() {
-        return Err(Error::invalid(
-            format!("couplings.{}", c.name),
-            "a coupling",
-            "the time simulation does not take couplings yet (statics and modes do)",
-        ));
-    }
-    for b in &sys.bearings {
-        let k = b.stiffness_matrix_n_per_m;
-        if k[0][1] != 0.0 || k[0][0] != k[1][1] {
-            return Err(Error::invalid(
-                format!("bearings.{}", b.name),
-                format!("k_yy {:e}, k_zz {:e}, k_yz {:e} N/m", k[0][0], k[1][1], k[0][1]),
-                "the time simulation takes isotropic bearings only (k_yy = k_zz, k_yz = 0) yet (statics and modes take any)",
-            ));
-        }
-        if b.damping_matrix_n_s_per_m
-            .iter()
-            .flatten()
-            .any(|&c| c != 0.0)
-        {
+    if let Integrator::Modal(_) = integrator {
+        if let Some(b) = sys.bearings.iter().find(|b| {
+            b.damping_matrix_n_s_per_m
+                .iter()
+                .flatten()
+                .any(|&c| c != 0.0)
+        }) {
             return Err(Error::invalid(
                 format!("bearings.{}", b.name),
                 "a bearing damper",
-                "the time simulation does not take bearing dampers yet (Rayleigh damping acts on every bearing; statics and modes take them)",
+                "a modal reduction (simulation.reduction = \"modal\") does not take bearing dampers (its damping is modal); the full model (simulation.reduction = \"none\") does",
             ));
         }
     }

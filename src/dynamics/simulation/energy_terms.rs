@@ -3,6 +3,7 @@
 //! dashpots of each load, the torques of each instant.
 
 use super::bearings::BearingRuntime;
+use super::constant_part::CouplingSpring;
 use super::meshes::MeshRuntime;
 use super::Simulation;
 use crate::dynamics::contact::ContactState;
@@ -19,6 +20,7 @@ pub(super) fn energy_account(
     meshes: &[MeshRuntime],
     bearings: &[BearingRuntime],
     bearing_k: &[f64],
+    couplings: &[CouplingSpring],
     springs: &[SparseVec],
     dense_damping: &[(Vec<f64>, f64)],
     sense: &[f64],
@@ -26,14 +28,16 @@ pub(super) fn energy_account(
     let asm = &gb.assembly;
     let sys = &gb.system;
     let d = &asm.dofs;
-    let (kb, cb) = super::engine::shaft_bearing_matrices(gb, bearings, bearing_k);
-    let dash = super::engine::mesh_dashpots(meshes, sys.rayleigh_beta_s, springs.len());
+    let part = super::constant_part::constant_part(gb, bearings, bearing_k);
+    let (kb, cb) = (&part.kb, part.damping(gb));
+    let dash =
+        super::engine::spring_dashpots(meshes, couplings, sys.rayleigh_beta_s, springs.len());
     let theta_end =
         |shaft: usize, node: usize| d.reduced(sys.node_offset(shaft) + node, DofKind::Theta);
     Box::new(EnergyAccount::new(
         SymBand::from_dense(&asm.m),
         SymBand::from_dense(&cb),
-        SymBand::from_dense(&kb),
+        SymBand::from_dense(kb),
         springs.to_vec(),
         dash,
         dense_damping.to_vec(),
@@ -56,6 +60,10 @@ impl Simulation {
             *k = d + b;
             self.spring_te[i] = 0.0;
             self.spring_c[i] = 0.0;
+        }
+        // the couplings of the low-rank part: their share of the Rayleigh damping
+        for c in &self.couplings {
+            self.spring_c[c.spring] = self.tun.rayleigh_beta_s * c.k;
         }
         for i in 0..self.meshes.len() {
             let (k_back, e_back) = if self.contact[i] == ContactState::Back {

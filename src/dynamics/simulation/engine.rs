@@ -3,6 +3,7 @@
 //! construction from the assembled matrices and the springs.
 
 use super::bearings::BearingRuntime;
+use super::constant_part::{constant_part, CouplingSpring};
 use super::meshes::MeshRuntime;
 use super::Integrator;
 use crate::config::Drive;
@@ -226,32 +227,21 @@ pub(super) fn project_rigid_rotation(
     (dense_damping, rigid_rmr)
 }
 
-/// The constant part of the banded path and of the energy accounting: K_b of the shafts and
-/// C_b = alpha M + beta (K_b + bearings), with the system's Rayleigh coefficients.
-pub(super) fn shaft_bearing_matrices(
-    gb: &Gearbox,
-    bearings: &[BearingRuntime],
-    bearing_k: &[f64],
-) -> (Mat<f64>, Mat<f64>) {
-    let asm = &gb.assembly;
-    let n = asm.n();
-    let (alpha, beta) = (gb.system.rayleigh_alpha_per_s, gb.system.rayleigh_beta_s);
-    let kb = crate::assembly::reduce(&asm.dofs, &asm.k_shaft_full);
-    let mut cb = Mat::from_fn(n, n, |i, j| alpha * asm.m[(i, j)] + beta * kb[(i, j)]);
-    for (bi, b) in bearings.iter().enumerate() {
-        for &i in &b.dof {
-            cb[(i, i)] += beta * bearing_k[bi];
-        }
-    }
-    (kb, cb)
-}
-
-/// The meshes' dashpots beta k_mean + c_mesh along their springs (N s/m), 0 for the other
-/// `springs - meshes` springs.
-pub(super) fn mesh_dashpots(meshes: &[MeshRuntime], beta: f64, springs: usize) -> Vec<f64> {
+/// The dashpots along the springs of the banded path (N s/m): beta k_mean + c_mesh along
+/// each mesh, beta k along each coupling spring of the low-rank part (its share of the
+/// Rayleigh damping), 0 for the other springs.
+pub(super) fn spring_dashpots(
+    meshes: &[MeshRuntime],
+    couplings: &[CouplingSpring],
+    beta: f64,
+    springs: usize,
+) -> Vec<f64> {
     let mut dash = vec![0.0; springs];
     for (i, m) in meshes.iter().enumerate() {
         dash[i] = beta * m.k_mean + m.damping;
+    }
+    for c in couplings {
+        dash[c.spring] = beta * c.k;
     }
     dash
 }
@@ -265,7 +255,8 @@ pub(super) struct Built {
 }
 
 /// Builds `integrator` for the assembly of `gb` with the damping `c` (dense path), the
-/// `springs` (meshes, bearings v and w, back flanks) and the dense damping terms.
+/// `springs` (meshes, bearings v and w, back flanks, couplings of the low-rank part) and the
+/// dense damping terms.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn build_engine(
     integrator: Integrator,
@@ -275,6 +266,7 @@ pub(super) fn build_engine(
     meshes: &[MeshRuntime],
     bearings: &[BearingRuntime],
     bearing_k: &[f64],
+    couplings: &[CouplingSpring],
     dense_damping: &[(Vec<f64>, f64)],
     params: NewmarkParams,
 ) -> Result<Built> {
@@ -291,6 +283,10 @@ pub(super) fn build_engine(
             base.extend(meshes.iter().map(|m| m.k_mean));
             base.extend(bearing_k.iter().flat_map(|&k| [k, k]));
             base.resize(springs.len(), 0.0);
+            // the couplings are in K (and their Rayleigh share in C) already
+            for cs in couplings {
+                base[cs.spring] = cs.k;
+            }
             for (i, m) in meshes.iter().enumerate() {
                 dash_const[i] = m.dash;
             }
@@ -300,24 +296,34 @@ pub(super) fn build_engine(
             )
         }
         Integrator::Banded => {
-            // constant part: shafts (K_b) and C_b = alpha M + beta (K_b + bearings); the
-            // meshes' beta k_mean + c_mesh are dashpots along u; the bearings' full
-            // stiffness and the meshes' full stiffness are the low-rank part.
+            // constant part (`constant_part`): shafts, the bearings beyond their mean radial
+            // stiffness, the couplings inside the band (K_b), and C_b = alpha M + beta K_b +
+            // the bearings' beta k_bs and dampers; the meshes' beta k_mean + c_mesh and the
+            // low-rank couplings' beta k are dashpots along u; the bearings' radial and the
+            // meshes' full stiffness and the couplings outside the band are the low-rank part.
             base.resize(springs.len(), 0.0);
-            let (kb, cb) = shaft_bearing_matrices(gb, bearings, bearing_k);
+            let part = constant_part(gb, bearings, bearing_k);
+            let cb = part.damping(gb);
             let lists: Vec<Vec<(usize, f64)>> =
                 springs.iter().map(|u| u.iter().collect()).collect();
-            let dash = mesh_dashpots(meshes, beta, springs.len());
-            let mut st = BandedStepper::new(&asm.m, &cb, &kb, &lists, &dash, dense_damping, params)
-                .map_err(num)?;
-            // C_b = alpha M + beta K_b + bearing dashpots: two banded products per step
-            st.use_rayleigh_split(alpha, beta).map_err(num)?;
+            let dash = spring_dashpots(meshes, couplings, beta, springs.len());
+            let mut st =
+                BandedStepper::new(&asm.m, &cb, &part.kb, &lists, &dash, dense_damping, params)
+                    .map_err(num)?;
+            // C_b = alpha M + beta K_b + a diagonal: two banded products per step (a damper
+            // across v and w takes the three-matrix load)
+            if part.rest_is_diagonal() {
+                st.use_rayleigh_split(alpha, beta).map_err(num)?;
+            }
             Engine::Banded(st)
         }
         Integrator::Modal(modes) => {
             base.extend(meshes.iter().map(|m| m.k_mean));
             base.extend(bearing_k.iter().flat_map(|&k| [k, k]));
             base.resize(springs.len(), 0.0);
+            for cs in couplings {
+                base[cs.spring] = cs.k;
+            }
             // the modal damping holds the meshes' beta k_mean (projected exactly)
             for (i, m) in meshes.iter().enumerate() {
                 dash_const[i] = m.dash - m.damping;

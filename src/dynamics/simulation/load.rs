@@ -7,7 +7,6 @@ use super::meshes::MeshRuntime;
 use super::Simulation;
 use crate::config::Drive;
 use crate::dynamics::contact::ContactState;
-use std::f64::consts::PI;
 
 /// Excitation evaluated for one set of shaft angles, reused by the outputs of the same
 /// instant (speed drive: the angles of the load and of the outputs are bitwise equal).
@@ -94,7 +93,7 @@ impl Simulation {
     /// Mesh position of `m` (cycles, not reduced) at the shaft `angles` (rad).
     #[inline]
     pub(super) fn position(&self, m: &MeshRuntime, angles: &[f64]) -> f64 {
-        m.cycles_per_pinion_rev * angles[m.pinion_shaft] / (2.0 * PI) + m.phase_cycles
+        m.position(angles)
     }
 
     /// Mesh stiffness (mean over the dual cell of the last step's mesh advance) and TE per
@@ -113,21 +112,25 @@ impl Simulation {
     fn evaluate_excitation(&mut self, angles: &[f64]) {
         self.exc.angles.copy_from_slice(angles);
         self.exc.valid = true;
-        for i in 0..self.meshes.len() {
-            let s = self.position(&self.meshes[i], angles);
-            let ds = self.last_ds[i];
-            let m = &mut self.meshes[i];
-            let x = &mut self.exc;
-            x.s[i] = s;
-            x.k[i] = m.cell_mean(s, ds);
-            x.e[i] = m.te.value_at(s);
+        let nm = self.meshes.len();
+        let x = &mut self.exc;
+        let (xs, xk, xe) = (&mut x.s[..nm], &mut x.k[..nm], &mut x.e[..nm]);
+        let (k_back, e_back) = (&mut x.k_back[..nm], &mut x.e_back[..nm]);
+        let last_ds = &self.last_ds[..nm];
+        for (i, m) in self.meshes.iter_mut().enumerate() {
+            let s = m.position(angles);
+            xs[i] = s;
+            xk[i] = m.cell_mean(s, last_ds[i]);
+            xe[i] = m.te.value_at(s);
             let unknown = if m.back.is_some() { f64::NAN } else { 0.0 };
-            x.k_back[i] = unknown;
-            x.e_back[i] = unknown;
+            k_back[i] = unknown;
+            e_back[i] = unknown;
         }
+        let nb = self.bearings.len();
+        let kb = &mut x.kb[..nb];
         for (b, br) in self.bearings.iter().enumerate() {
-            self.exc.kb[b] = if br.as_previous {
-                self.exc.kb[b - 1]
+            kb[b] = if br.as_previous && b > 0 {
+                kb[b - 1]
             } else {
                 br.stiffness_at(angles[br.shaft])
             };
@@ -170,10 +173,15 @@ impl Simulation {
                 }
             }
         }
-        for b in 0..self.bearings.len() {
-            let k = self.exc.kb[b];
-            self.d[nm + 2 * b] = k - self.base[nm + 2 * b];
-            self.d[nm + 2 * b + 1] = k - self.base[nm + 2 * b + 1];
+        let nb = self.bearings.len();
+        let (kb, d, base) = (
+            &self.exc.kb[..nb],
+            &mut self.d[nm..nm + 2 * nb],
+            &self.base[nm..nm + 2 * nb],
+        );
+        for (b, &k) in kb.iter().enumerate() {
+            d[2 * b] = k - base[2 * b];
+            d[2 * b + 1] = k - base[2 * b + 1];
         }
     }
 }

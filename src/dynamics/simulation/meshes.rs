@@ -47,6 +47,12 @@ pub(super) struct MeshRuntime {
 }
 
 impl MeshRuntime {
+    /// Mesh position (cycles, not reduced) at the shaft `angles` (rad).
+    #[inline]
+    pub(super) fn position(&self, angles: &[f64]) -> f64 {
+        self.cycles_per_pinion_rev * angles[self.pinion_shaft] / (2.0 * PI) + self.phase_cycles
+    }
+
     /// The jump positions of the stiffness in a mesh cycle (-).
     #[inline]
     pub(super) fn jump_positions(&self) -> &[f64] {

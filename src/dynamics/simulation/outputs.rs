@@ -29,7 +29,8 @@ pub struct Outputs {
     /// Mesh stiffness per mesh at the current position (N/m).
     pub mesh_stiffness_n_per_m: Vec<f64>,
     /// Force of each bearing on its shaft [F_v, F_w] (N), bearings in the train's order
-    /// (the paper's: input a/b, intermediate a/b, output a/b).
+    /// (the paper's: input a/b, intermediate a/b, output a/b): its springs and dampers,
+    /// `-K_bearing(t) q - C_bearing q'` on its node's (v, w).
     pub bearing_force_n: Vec<[f64; 2]>,
     /// Acceleration of each bearing node [a_v, a_w] (m/s^2).
     pub bearing_acceleration_m_s2: Vec<[f64; 2]>,
@@ -116,46 +117,81 @@ impl Simulation {
         let reuse = after_step && self.exc.valid && self.exc.angles == angles;
         self.excitation(&angles);
         self.out.time_s = self.stepper.time();
-        let mut loss = false;
-        for i in 0..self.meshes.len() {
-            let (force, deflection) = if reuse {
-                (self.forces[i], self.end_deflection[i])
-            } else {
+        let nm = self.meshes.len();
+        if !reuse {
+            for i in 0..nm {
                 let end = self.mesh_end_now(i);
                 let uq = self.stepper.spring_q(i);
-                (force_in(self.contact[i], &end), self.meshes[i].sigma * uq)
-            };
-            loss |= self.contact[i] != ContactState::Drive || force < 0.0;
+                self.out.mesh_force_n[i] = force_in(self.contact[i], &end);
+                self.out.transmission_error_m[i] = self.meshes[i].sigma * uq;
+            }
+        }
+        let mut loss = false;
+        {
             let o = &mut self.out;
-            o.mesh_force_n[i] = force;
-            o.contact_state[i] = self.contact[i];
-            o.transmission_error_m[i] = deflection;
-            o.mesh_stiffness_n_per_m[i] = if self.contact[i] == ContactState::Back {
-                self.exc.k_back[i]
-            } else {
-                self.exc.k[i]
-            };
+            let (force, deflection) =
+                (&mut o.mesh_force_n[..nm], &mut o.transmission_error_m[..nm]);
+            let (state, stiffness) = (
+                &mut o.contact_state[..nm],
+                &mut o.mesh_stiffness_n_per_m[..nm],
+            );
+            let (contact, k, k_back) = (
+                &self.contact[..nm],
+                &self.exc.k[..nm],
+                &self.exc.k_back[..nm],
+            );
+            let (end_force, end_deflection) = (&self.forces[..nm], &self.end_deflection[..nm]);
+            for i in 0..nm {
+                if reuse {
+                    force[i] = end_force[i];
+                    deflection[i] = end_deflection[i];
+                }
+                let c = contact[i];
+                loss |= c != ContactState::Drive || force[i] < 0.0;
+                state[i] = c;
+                stiffness[i] = if c == ContactState::Back {
+                    k_back[i]
+                } else {
+                    k[i]
+                };
+            }
         }
         let (q, v, a) = (self.stepper.q(), self.stepper.v(), self.stepper.a());
         let o = &mut self.out;
+        let nb = self.bearings.len();
+        let (kb, bf) = (&self.exc.kb[..nb], &mut o.bearing_force_n[..nb]);
+        let ba = &mut o.bearing_acceleration_m_s2[..nb];
         for (b, br) in self.bearings.iter().enumerate() {
-            let k = self.exc.kb[b];
-            o.bearing_force_n[b] = [-k * q[br.dof[0]], -k * q[br.dof[1]]];
-            o.bearing_acceleration_m_s2[b] = [a[br.dof[0]], a[br.dof[1]]];
+            let k = kb[b];
+            let [i, j] = br.dof;
+            bf[b] = if br.general {
+                br.force(k, [q[i], q[j]], [v[i], v[j]])
+            } else {
+                [-k * q[i], -k * q[j]]
+            };
+            ba[b] = [a[i], a[j]];
         }
-        for s in 0..self.ratio.len() {
-            let (dev_angle, dev_speed) = match self.shaft_theta[s] {
-                Some(i) => (self.sense[s] * q[i], self.sense[s] * v[i]),
+        let ns = self.ratio.len();
+        let (theta, sense, ratio) = (
+            &self.shaft_theta[..ns],
+            &self.sense[..ns],
+            &self.ratio[..ns],
+        );
+        let (angle, speed) = (&mut o.shaft_angle_rad[..ns], &mut o.shaft_speed_rad_s[..ns]);
+        let nominal = &angles[..ns];
+        for s in 0..ns {
+            let (dev_angle, dev_speed) = match theta[s] {
+                Some(i) => (sense[s] * q[i], sense[s] * v[i]),
                 None => (0.0, 0.0),
             };
             match self.drive {
                 Drive::Speed => {
-                    o.shaft_angle_rad[s] = angles[s] + dev_angle;
-                    o.shaft_speed_rad_s[s] = self.ratio[s] * self.speed_in + dev_speed;
+                    angle[s] = nominal[s] + dev_angle;
+                    speed[s] = ratio[s] * self.speed_in + dev_speed;
                 }
                 Drive::Torque => {
-                    o.shaft_angle_rad[s] = dev_angle;
-                    o.shaft_speed_rad_s[s] = dev_speed;
+                    angle[s] = dev_angle;
+                    speed[s] = dev_speed;
                 }
             }
         }

@@ -267,6 +267,9 @@ impl Simulation {
                     ContactState::Free => {}
                 }
             }
+            for cs in &self.couplings {
+                c[cs.spring] = self.tun.rayleigh_beta_s * cs.k;
+            }
             let (q, v) = (self.stepper.q(), self.stepper.v());
             a.mark(q, v, &k, &te, &c, Instant::default());
             a.set_accumulated(acc);

@@ -2,6 +2,7 @@
 //! consistent with its end point, statistics, growth check), a communication step of any
 //! length, the mesh end points and the dashpots of the contact states.
 
+use super::meshes::MeshRuntime;
 use super::Simulation;
 use crate::config::Drive;
 use crate::dynamics::contact::{
@@ -33,6 +34,9 @@ impl Simulation {
     /// One step of `h` s without the outputs: load, Newmark step with contact states
     /// consistent with its end point, time, statistics and growth check. The stepper checks
     /// that the new state is finite.
+    ///
+    /// The per-mesh loops read each buffer through a slice of the mesh count taken once (no
+    /// bounds check or reload of a `Vec` inside the loop).
     #[inline]
     pub(super) fn advance_state(&mut self, h: f64) -> Result<()> {
         let nm = self.meshes.len();
@@ -41,42 +45,54 @@ impl Simulation {
         self.angles_after(0.0, &mut now);
         self.angles_after(h, &mut next);
         // the deflection and rate at the step's start, kept only for a mesh whose stiffness
-        // jumps inside the step (the in-step extremes interpolate them)
+        // jumps inside the step (the in-step extremes interpolate them); the statistics
+        // state, force and gaps at the start
         let exc_now = self.exc.valid && self.exc.angles == now;
-        for i in 0..nm {
-            let s_old = if exc_now {
-                self.exc.s[i]
-            } else {
-                self.position(&self.meshes[i], &now)
-            };
-            self.scratch.s_old[i] = s_old;
-            let s_new = self.position(&self.meshes[i], &next);
-            let ds = s_new - s_old;
-            if ds != self.last_ds[i] {
-                self.last_ds[i] = ds;
-                self.exc.valid = false;
-            }
-            let jump = self.meshes[i].jump_in(s_old, s_new);
-            self.scratch.jump[i] = jump;
-            if jump.is_some() {
-                let (uq, uv) = self.stepper.spring_q_v(i);
-                let sigma = self.meshes[i].sigma;
-                self.scratch.dq_old[i] = (sigma * uq, sigma * uv);
+        let mut valid = self.exc.valid;
+        {
+            let stepper = &self.stepper;
+            let meshes = &mut self.meshes[..nm];
+            let sc = &mut self.scratch.mesh[..nm];
+            let states = &mut self.scratch.states[..nm];
+            let (exc_s, last_ds) = (&self.exc.s[..nm], &mut self.last_ds[..nm]);
+            let (stat, forces) = (&self.stat_state[..nm], &self.forces[..nm]);
+            let (gaps, parts) = (&self.gaps[..nm], &self.back_gap_parts[..nm]);
+            let contact = &self.contact[..nm];
+            for i in 0..nm {
+                let m = &mut meshes[i];
+                let s_old = if exc_now { exc_s[i] } else { m.position(&now) };
+                let s_new = m.position(&next);
+                let ds = s_new - s_old;
+                if ds != last_ds[i] {
+                    last_ds[i] = ds;
+                    valid = false;
+                }
+                let jump = m.jump_in(s_old, s_new);
+                let c = &mut sc[i];
+                c.s_old = s_old;
+                c.jump = jump;
+                if jump.is_some() {
+                    let (uq, uv) = stepper.spring_q_v(i);
+                    c.dq_old = (m.sigma * uq, m.sigma * uv);
+                }
+                c.from = stat[i];
+                c.f_old = forces[i];
+                c.gaps_old = gaps[i];
+                c.parts_old = parts[i];
+                states[i] = contact[i];
             }
         }
+        self.exc.valid = valid;
         self.scratch.now = now;
         self.pending_angles = next;
         self.pending_h = h;
-        self.scratch.from.copy_from_slice(&self.stat_state);
-        self.scratch.f_old.copy_from_slice(&self.forces);
         let mut states = std::mem::take(&mut self.scratch.states);
-        states.copy_from_slice(&self.contact);
         let laws = std::mem::take(&mut self.laws);
+        // every step the iteration takes sets `contact` to the states it tries: when it
+        // returns, `contact` holds the states of the step taken
         let report = consistent_step(self, &laws, &mut states);
         self.laws = laws;
-        if report.is_ok() {
-            self.contact.copy_from_slice(&states);
-        }
+        debug_assert!(report.is_err() || self.contact == states);
         self.scratch.states = states;
         self.finish_step(h, report?.consistent)
     }
@@ -106,60 +122,79 @@ impl Simulation {
             self.angle_in += self.speed_in * h;
         }
         let t = self.stepper.time();
-        self.scratch.gaps_old.copy_from_slice(&self.gaps);
-        self.scratch.parts_old.copy_from_slice(&self.back_gap_parts);
         self.note_end_point();
-        for i in 0..nm {
-            let to = self.stat_state[i];
-            let sc = &self.scratch;
-            let closing = if to == ContactState::Back {
-                let g_old = self.recorded_back_gap(i, sc.gaps_old[i][1], sc.parts_old[i]);
-                let g = self.recorded_back_gap(i, self.gaps[i][1], self.back_gap_parts[i]);
-                (g - g_old) / h
-            } else {
-                (self.gaps[i][0] - sc.gaps_old[i][0]) / h
-            };
-            let from = sc.from[i];
-            let (f0, s_old, jump, dq_old) = (sc.f_old[i], sc.s_old[i], sc.jump[i], sc.dq_old[i]);
-            for st in [&mut self.contact_total[i], &mut self.contact_window[i]] {
-                st.record(h, t, from, to, closing, consistent);
-            }
-            // extremes inside the step: end points and the stiffness jumps crossed in contact
-            let f1 = self.forces[i];
-            let mut ext = [f0.min(f1), f0.max(f1)];
-            if from == ContactState::Drive && self.contact[i] == ContactState::Drive {
-                // the step's end position is the one the jump was looked for with
-                let s_new = self.exc.s[i];
-                if let Some(sj) = jump {
-                    let m = &self.meshes[i];
-                    let (uq, uv) = self.stepper.spring_q_v(i);
-                    let th = (sj - s_old) / (s_new - s_old);
-                    let (d, dd) = hermite(dq_old, (m.sigma * uq, m.sigma * uv), h, th);
-                    let g = d - m.te.value_at(sj);
-                    // teeth in contact only push: an interpolated pull at the jump means
-                    // they let go for an instant (the linear spring pulls)
-                    let floor = if m.law.model == ContactModel::Linear {
-                        f64::NEG_INFINITY
-                    } else {
-                        0.0
-                    };
-                    for k in [
-                        m.stiffness.stiffness_at(sj - 1e-9),
-                        m.stiffness.stiffness_at(sj + 1e-9),
-                    ] {
-                        let f = (k * g + m.dash * dd).max(floor);
-                        ext = [ext[0].min(f), ext[1].max(f)];
+        {
+            let stepper = &self.stepper;
+            let meshes = &self.meshes[..nm];
+            let sc = &self.scratch.mesh[..nm];
+            let (stat, contact) = (&self.stat_state[..nm], &self.contact[..nm]);
+            let (gaps, parts) = (&self.gaps[..nm], &self.back_gap_parts[..nm]);
+            let (forces, exc_s) = (&self.forces[..nm], &self.exc.s[..nm]);
+            let total = &mut self.contact_total[..nm];
+            let window = &mut self.contact_window[..nm];
+            let extremes = &mut self.step_extremes[..nm];
+            let range = &mut self.force_range[..nm];
+            let w = &mut self.step_window;
+            let (w_max, w_min) = (&mut w.max_n[..nm], &mut w.min_n[..nm]);
+            let (w_mean, w_last) = (&mut w.mean_n[..nm], &mut self.window_last_n[..nm]);
+            for i in 0..nm {
+                let m = &meshes[i];
+                let c = &sc[i];
+                let to = stat[i];
+                let closing = if to == ContactState::Back {
+                    let g_old = recorded_back_gap(m, c.gaps_old[1], c.parts_old);
+                    let g = recorded_back_gap(m, gaps[i][1], parts[i]);
+                    (g - g_old) / h
+                } else {
+                    (gaps[i][0] - c.gaps_old[0]) / h
+                };
+                let from = c.from;
+                total[i].record(h, t, from, to, closing, consistent);
+                window[i].record(h, t, from, to, closing, consistent);
+                // extremes inside the step: end points and the stiffness jumps crossed in
+                // contact
+                let (f0, f1) = (c.f_old, forces[i]);
+                let mut ext = [f0.min(f1), f0.max(f1)];
+                if from == ContactState::Drive && contact[i] == ContactState::Drive {
+                    if let Some(sj) = c.jump {
+                        // the step's end position is the one the jump was looked for with
+                        let s_new = exc_s[i];
+                        let (uq, uv) = stepper.spring_q_v(i);
+                        let th = (sj - c.s_old) / (s_new - c.s_old);
+                        let (d, dd) = hermite(c.dq_old, (m.sigma * uq, m.sigma * uv), h, th);
+                        let g = d - m.te.value_at(sj);
+                        // teeth in contact only push: an interpolated pull at the jump means
+                        // they let go for an instant (the linear spring pulls)
+                        let floor = if m.law.model == ContactModel::Linear {
+                            f64::NEG_INFINITY
+                        } else {
+                            0.0
+                        };
+                        for k in [
+                            m.stiffness.stiffness_at(sj - 1e-9),
+                            m.stiffness.stiffness_at(sj + 1e-9),
+                        ] {
+                            let f = (k * g + m.dash * dd).max(floor);
+                            ext = [ext[0].min(f), ext[1].max(f)];
+                        }
                     }
                 }
+                extremes[i] = ext;
+                let r = &mut range[i];
+                *r = [r[0].min(ext[0]), r[1].max(ext[1])];
+                // the communication step's window (trapezoidal mean from the previous
+                // step's force; extremes including the jumps inside the step)
+                w_max[i] = w_max[i].max(ext[1]);
+                w_min[i] = w_min[i].min(ext[0]);
+                w_mean[i] += 0.5 * h * (w_last[i] + f1);
+                w_last[i] = f1;
             }
-            self.step_extremes[i] = ext;
-            let r = &mut self.force_range[i];
-            *r = [r[0].min(ext[0]), r[1].max(ext[1])];
+            w.duration_s += h;
         }
         if let Some(a) = self.growth.observe(t, &self.forces) {
+            // the window's statistics of this step are kept: the run stops here
             return Err(self.unbounded_error(&a));
         }
-        self.update_step_window(h);
         Ok(())
     }
 
@@ -193,23 +228,6 @@ impl Simulation {
                 ": the integration diverged (check simulation.time_step_s and simulation.newmark_beta: beta < 1/4 is only conditionally stable) or the model is unstable"
             }
         ))
-    }
-
-    /// Adds the mesh forces of the step just taken (after a step of `h` s) to the statistics
-    /// of the current communication step (trapezoidal mean from the forces of the previous
-    /// step; extremes including the stiffness jumps inside the step).
-    #[inline]
-    pub(super) fn update_step_window(&mut self, h: f64) {
-        let w = &mut self.step_window;
-        for i in 0..self.meshes.len() {
-            let f = self.forces[i];
-            let [lo, hi] = self.step_extremes[i];
-            w.max_n[i] = w.max_n[i].max(hi);
-            w.min_n[i] = w.min_n[i].min(lo);
-            w.mean_n[i] += 0.5 * h * (self.window_last_n[i] + f);
-            self.window_last_n[i] = f;
-        }
-        w.duration_s += h;
     }
 
     /// Integrates exactly `h` seconds: whole internal steps, then one shortened step for the
@@ -265,23 +283,34 @@ impl Simulation {
     /// Records the gaps, forces, deflections and the statistics state of the current end
     /// point (the state iteration's last evaluation when it has one).
     pub(super) fn note_end_point(&mut self) {
-        for i in 0..self.meshes.len() {
-            let p = match self.end_cache[i].take() {
-                Some(c) => c,
-                None => self.mesh_end_with_deflection(i),
+        let nm = self.meshes.len();
+        for i in 0..nm {
+            if self.end_cache[i].is_none() {
+                self.end_cache[i] = Some(self.mesh_end_with_deflection(i));
+            }
+        }
+        let meshes = &self.meshes[..nm];
+        let (cache, laws) = (&mut self.end_cache[..nm], &self.laws[..nm]);
+        let (contact, exc_s) = (&self.contact[..nm], &self.exc.s[..nm]);
+        let (deflection, gaps) = (&mut self.end_deflection[..nm], &mut self.gaps[..nm]);
+        let parts = &mut self.back_gap_parts[..nm];
+        let (forces, stat) = (&mut self.forces[..nm], &mut self.stat_state[..nm]);
+        for i in 0..nm {
+            let Some(p) = cache[i].take() else {
+                continue;
             };
             let e = p.end;
-            self.end_deflection[i] = p.deflection;
-            self.gaps[i] = [e.gap_m, e.back_gap_m];
+            deflection[i] = p.deflection;
+            gaps[i] = [e.gap_m, e.back_gap_m];
             if e.back_gap_m.is_nan() {
-                if let Some(b) = &self.meshes[i].back {
-                    self.back_gap_parts[i] = (p.back_deflection, b.origin_cycles - self.exc.s[i]);
+                if let Some(b) = &meshes[i].back {
+                    parts[i] = (p.back_deflection, b.origin_cycles - exc_s[i]);
                 }
             }
-            self.forces[i] = force_in(self.contact[i], &e);
-            self.stat_state[i] = match self.meshes[i].law.model {
-                ContactModel::Linear => self.laws[i].would_be(&e),
-                _ => self.contact[i],
+            forces[i] = force_in(contact[i], &e);
+            stat[i] = match meshes[i].law.model {
+                ContactModel::Linear => laws[i].would_be(&e),
+                _ => contact[i],
             };
         }
     }
@@ -393,11 +422,7 @@ impl Simulation {
     /// left NaN, its back deflection minus the TE at its back-flank position (`parts`),
     /// the same double as if evaluated then.
     pub(super) fn recorded_back_gap(&self, i: usize, gap: f64, parts: (f64, f64)) -> f64 {
-        if gap.is_nan() {
-            parts.0 - self.meshes[i].te.value_at(parts.1)
-        } else {
-            gap
-        }
+        recorded_back_gap(&self.meshes[i], gap, parts)
     }
 
     /// Evaluates the back gaps the current end point left NaN (before the TE changes, or
@@ -434,6 +459,16 @@ pub(super) struct EndPoint {
     pub(super) deflection: f64,
     /// back-flank deflection sigma u_b^T q (m, 0 without back flanks)
     pub(super) back_deflection: f64,
+}
+
+/// [`Simulation::recorded_back_gap`] of mesh `m`.
+#[inline]
+fn recorded_back_gap(m: &MeshRuntime, gap: f64, parts: (f64, f64)) -> f64 {
+    if gap.is_nan() {
+        parts.0 - m.te.value_at(parts.1)
+    } else {
+        gap
+    }
 }
 
 /// The force of a mesh in contact state `st` from its end point (N).

@@ -6,6 +6,7 @@
 //! refactorise the effective matrix once; everything else is a value in the step's load or
 //! in the low-rank part (no refactorisation). Nothing here runs inside a step.
 
+use super::constant_part::damping_rest;
 use super::meshes::MeshRuntime;
 use super::{Engine, Simulation};
 use crate::config::Config;
@@ -337,9 +338,16 @@ impl Simulation {
     /// accounting and the input reaction.
     fn apply_rayleigh(&mut self, alpha: f64, beta: f64) -> Result<()> {
         let n = self.f_base_full.len();
+        // beside alpha M + beta K_b: the bearings' beta k_bs and dampers, on the diagonal
+        // and across (v, w)
         let mut extra = vec![0.0; n];
-        for &(i, k) in &self.bearing_dofs {
-            extra[i] += beta * k;
+        let mut pairs = Vec::new();
+        for (i, j, c) in damping_rest(&self.bearings, &self.bearing_k, beta) {
+            if i == j {
+                extra[i] += c;
+            } else {
+                pairs.push((i, j, c));
+            }
         }
         let g: Vec<f64> = self.rigid_rmr.iter().map(|rmr| -alpha / rmr).collect();
         let num = |e: crate::solve::newmark::NewmarkError| {
@@ -348,7 +356,14 @@ impl Simulation {
             ))
         };
         match &mut self.stepper {
-            Engine::Banded(s) => s.set_rayleigh(alpha, beta, &extra, &g).map_err(num)?,
+            Engine::Banded(s) => {
+                s.set_rayleigh(alpha, beta, &extra, &pairs, &g)
+                    .map_err(num)?;
+                // the low-rank couplings' share of the Rayleigh damping
+                for c in &self.couplings {
+                    s.set_spring_damping(c.spring, beta * c.k);
+                }
+            }
             Engine::Modal(s) => s.set_rayleigh(alpha, beta, &g).map_err(num)?,
             Engine::Dense(_) => unreachable!("refused by check_tunables"),
         }
@@ -359,7 +374,7 @@ impl Simulation {
             }
         }
         if let Some(acc) = self.energy.as_mut() {
-            acc.set_rayleigh(alpha, beta, &extra, &g);
+            acc.set_rayleigh(alpha, beta, &extra, &pairs, &g);
         }
         if let Some(r) = self.input_reaction.as_mut() {
             r.c =

@@ -190,6 +190,23 @@ impl SymBand {
         }
     }
 
+    /// Adds `x` to the entries (i, j) and (j, i); false (and nothing changes) when their
+    /// diagonal is not stored.
+    pub fn add_sym(&mut self, i: usize, j: usize, x: f64) -> bool {
+        let (lo, off) = (i.min(j), i.abs_diff(j));
+        if off == 0 {
+            self.diag[lo] += x;
+            return true;
+        }
+        match self.offsets.iter().position(|&o| o == off) {
+            Some(k) => {
+                self.sub[k][lo] += x;
+                true
+            }
+            None => false,
+        }
+    }
+
     /// Dense copy (set-up and tests).
     pub fn to_dense(&self) -> Mat<f64> {
         let mut a = Mat::<f64>::zeros(self.n, self.n);

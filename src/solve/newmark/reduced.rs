@@ -213,7 +213,7 @@ impl ReducedStepper {
     /// omega^2 per mode, dense damping coefficients `g`; refactorises once.
     pub fn set_rayleigh(&mut self, alpha: f64, beta: f64, g: &[f64]) -> Result<(), NewmarkError> {
         let extra = vec![0.0; self.inner.n()];
-        self.inner.set_rayleigh(alpha, beta, &extra, g)
+        self.inner.set_rayleigh(alpha, beta, &extra, &[], g)
     }
 
     /// Undoes the step just taken (see [`BandedStepper::undo_step`]).

@@ -171,16 +171,18 @@ impl BandedStepper {
         }
     }
 
-    /// Replaces the damping by `C_b = alpha M + beta K_b + diag(extra)` (alpha 1/s, beta s,
-    /// `extra` N s/m or N m s per DOF) and the dense damping coefficients by `g` (one per
-    /// term; 0 switches a term off), then refactorises the effective matrix once (counted).
-    /// The Rayleigh split stays in use if it was. On error nothing changes. Allocates (a
-    /// set-up operation between steps, never inside one).
+    /// Replaces the damping by `C_b = alpha M + beta K_b + diag(extra) + pairs` (alpha 1/s,
+    /// beta s, `extra` N s/m or N m s per DOF, `pairs` (i, j, c) entries off the diagonal,
+    /// added at (i, j) and (j, i), on diagonals C_b stores) and the dense damping coefficients
+    /// by `g` (one per term; 0 switches a term off), then refactorises the effective matrix
+    /// once (counted). The Rayleigh split stays in use if it was and `pairs` is empty. On
+    /// error nothing changes. Allocates (a set-up operation between steps, never inside one).
     pub fn set_rayleigh(
         &mut self,
         alpha: f64,
         beta: f64,
         extra: &[f64],
+        pairs: &[(usize, usize, f64)],
         g: &[f64],
     ) -> Result<(), NewmarkError> {
         check_rayleigh(alpha, beta)?;
@@ -188,6 +190,15 @@ impl BandedStepper {
         check_len("dense damping coefficients", g, self.g.len())?;
         let mut c = SymBand::combine(&[(alpha, &self.m), (beta, &self.k)]);
         c.add_diag(extra);
+        for &(i, j, x) in pairs {
+            if i.max(j) >= self.n || i == j || !c.add_sym(i, j, x) {
+                return Err(NewmarkError::InvalidParameter {
+                    name: "damping entry off the diagonal",
+                    value: x,
+                    rule: "on a stored off-diagonal of C_b (i != j)",
+                });
+            }
+        }
         let old_c = std::mem::replace(&mut self.c, c);
         let old_g = std::mem::replace(&mut self.g, g.to_vec());
         if let Err(e) = self.factorise() {
@@ -197,7 +208,7 @@ impl BandedStepper {
         }
         self.sub_rows = SymBand::structural_rows(&[&self.m, &self.c, &self.k]);
         if self.rayleigh.is_some() {
-            self.rayleigh = Some((alpha, beta, extra.to_vec()));
+            self.rayleigh = pairs.is_empty().then(|| (alpha, beta, extra.to_vec()));
         }
         self.damped |= alpha != 0.0 || beta != 0.0 || extra.iter().any(|&x| x != 0.0);
         Ok(())
