@@ -113,12 +113,14 @@ impl GrowthMonitor {
     /// Adds the mesh forces (N) at time `t` (s), one per mesh.
     #[inline]
     pub fn observe(&mut self, t: f64, forces_n: &[f64]) -> Option<GrowthAlarm> {
+        let n = forces_n.len();
+        let (current, scale) = (&mut self.current[..n], &self.scale[..n]);
         for (i, f) in forces_n.iter().enumerate() {
             let a = f.abs();
-            if a > self.current[i] || a.is_nan() {
-                self.current[i] = a;
+            if a > current[i] || a.is_nan() {
+                current[i] = a;
             }
-            if !(a <= ABSURD_MULTIPLE * self.scale[i]) {
+            if !(a <= ABSURD_MULTIPLE * scale[i]) {
                 let mut maxima = [0.0; GROWING_WINDOWS + 1];
                 maxima[GROWING_WINDOWS] = a;
                 return Some(GrowthAlarm {

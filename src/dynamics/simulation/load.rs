@@ -74,8 +74,10 @@ impl Simulation {
                 } else {
                     self.angle_in + self.speed_in * h
                 };
-                for (o, r) in out.iter_mut().zip(&self.ratio) {
-                    *o = a * r;
+                let n = out.len();
+                let ratio = &self.ratio[..n];
+                for i in 0..n {
+                    out[i] = a * ratio[i];
                 }
             }
             Drive::Torque => {

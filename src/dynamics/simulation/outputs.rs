@@ -115,7 +115,9 @@ impl Simulation {
         self.angles_after(0.0, &mut angles);
         // the end point's excitation is the outputs' one (speed drive: the same angles)
         let reuse = after_step && self.exc.valid && self.exc.angles == angles;
-        self.excitation(&angles);
+        if !reuse {
+            self.excitation(&angles);
+        }
         self.out.time_s = self.stepper.time();
         let nm = self.meshes.len();
         if !reuse {

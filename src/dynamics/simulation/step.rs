@@ -502,9 +502,20 @@ fn hermite((x0, v0): (f64, f64), (x1, v1): (f64, f64), h: f64, th: f64) -> (f64,
 /// of the pending step length and angles with the given contact states.
 impl ContactStepper for Simulation {
     fn take_step(&mut self, states: &[ContactState]) -> Result<()> {
-        self.end_cache.fill(None);
-        self.contact[..states.len()].copy_from_slice(states);
-        self.apply_dashpots();
+        let n = states.len();
+        let mut switch = false;
+        {
+            let (cache, contact) = (&mut self.end_cache[..n], &mut self.contact[..n]);
+            let dash = &self.dash_state[..n];
+            for i in 0..n {
+                cache[i] = None;
+                contact[i] = states[i];
+                switch |= dash[i] != states[i];
+            }
+        }
+        if switch {
+            self.apply_dashpots();
+        }
         let angles = std::mem::take(&mut self.pending_angles);
         self.load_at(&angles);
         self.pending_angles = angles;
