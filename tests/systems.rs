@@ -1133,3 +1133,55 @@ fn free_response_of_a_coupled_anisotropic_train_has_the_modal_frequencies() {
         );
     }
 }
+
+/// The energy balance of the torque drive closes (to 1e-8 of the input work) with a coupling
+/// in the band and in the low-rank part and an anisotropic damped bearing, for the banded and
+/// the dense integrator: the couplings' and the dampers' work are in the accounting.
+#[test]
+fn energy_balance_closes_with_couplings_and_dampers() {
+    use gearbox::dynamics::Integrator;
+    let sets = [
+        "simulation.drive=\"torque\"",
+        "boundary.torsion=\"inertias\"",
+    ];
+    let bearing =
+        "k_yy_n_per_m = 4e8\nk_zz_n_per_m = 6e8\nk_yz_n_per_m = 1e8\nc_yy_n_s_per_m = 300.0\nc_zz_n_s_per_m = 500.0\nc_yz_n_s_per_m = 100.0";
+    let in_band = {
+        let text = std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("systems/coupled.toml"),
+        )
+        .unwrap()
+        .replacen(
+            "position_m = 0.01\nstiffness_n_per_m = 5e8",
+            &format!("position_m = 0.01\n{bearing}"),
+            1,
+        );
+        let c = Config::from_toml_str(&text, "coupled")
+            .unwrap()
+            .with_overrides(&sets)
+            .unwrap();
+        Gearbox::new(&c).unwrap()
+    };
+    for g in [in_band, coupled_far_end(&sets, Some(bearing))] {
+        for integrator in [Integrator::Banded, Integrator::Dense] {
+            let mut sim = Simulation::with_integrator(&g, integrator).unwrap();
+            let e0 = *sim.energies();
+            let t_in = sim.outputs().input_torque_n_m;
+            for k in 0..15 {
+                if k == 5 {
+                    sim.set_input_torque(1.3 * t_in);
+                }
+                sim.advance(1e-3).unwrap();
+            }
+            let e = *sim.energies();
+            let r = e.input_j - e.output_j - e.damping_j + e.excitation_j
+                - (e.kinetic_j + e.potential_j - e0.kinetic_j - e0.potential_j);
+            assert!(e.input_j > 0.0 && e.damping_j > 0.0, "{e:?}");
+            assert!(
+                r.abs() < 1e-8 * e.input_j,
+                "{integrator:?}: residual {r} J of {} J",
+                e.input_j
+            );
+        }
+    }
+}
