@@ -11,9 +11,12 @@
 //!         + 1/2 sum_i (k_i,n+1 - k_i,n) (u_i^T q_n)(u_i^T q_{n+1})   work of the varying stiffness
 //! ```
 //!
-//! K = K_shaft + sum_i k_i(t) u_i u_i^T (meshes, then bearing springs v, w); C = the
-//! simulation's damping: banded alpha M + beta (K_shaft + bearings), mesh dashpots
-//! (beta k_mean + c_mesh) along u_i, minus the projection of alpha M off the rigid rotation.
+//! K = K_shaft + sum_i k_i(t) u_i u_i^T (meshes, bearing springs v, w, back flanks, the
+//! couplings outside the band); K_shaft is the banded constant part (shaft elements, the
+//! bearings beyond their radial springs, the couplings inside the band). C = the
+//! simulation's damping: banded alpha M + beta (K_shaft + bearings) + the bearings' dampers,
+//! mesh dashpots (beta k_mean + c_mesh) and the low-rank couplings' beta k along u_i, minus
+//! the projection of alpha M off the rigid rotation.
 //! The "excitation work" is the TE forces' work plus the varying stiffness term: what the
 //! internal excitation puts into the structure. So, over a run,
 //! W_input - W_output - W_damping + W_excitation = (T + V)(end) - (T + V)(start)
