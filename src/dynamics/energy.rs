@@ -11,9 +11,12 @@
 //!         + 1/2 sum_i (k_i,n+1 - k_i,n) (u_i^T q_n)(u_i^T q_{n+1})   work of the varying stiffness
 //! ```
 //!
-//! K = K_shaft + sum_i k_i(t) u_i u_i^T (meshes, then bearing springs v, w); C = the
-//! simulation's damping: banded alpha M + beta (K_shaft + bearings), mesh dashpots
-//! (beta k_mean + c_mesh) along u_i, minus the projection of alpha M off the rigid rotation.
+//! K = K_shaft + sum_i k_i(t) u_i u_i^T (meshes, bearing springs v, w, back flanks, the
+//! couplings outside the band); K_shaft is the banded constant part (shaft elements, the
+//! bearings beyond their radial springs, the couplings inside the band). C = the
+//! simulation's damping: banded alpha M + beta (K_shaft + bearings) + the bearings' dampers,
+//! mesh dashpots (beta k_mean + c_mesh) and the low-rank couplings' beta k along u_i, minus
+//! the projection of alpha M off the rigid rotation.
 //! The "excitation work" is the TE forces' work plus the varying stiffness term: what the
 //! internal excitation puts into the structure. So, over a run,
 //! W_input - W_output - W_damping + W_excitation = (T + V)(end) - (T + V)(start)
@@ -117,16 +120,29 @@ impl EnergyAccount {
         }
     }
 
-    /// New Rayleigh damping: C_b = alpha M + beta K_shaft + diag(extra), dense damping
+    /// New Rayleigh damping: C_b = alpha M + beta K_shaft + diag(extra) + the entries `pairs`
+    /// (i, j, c) at (i, j) and (j, i) (N s/m), dense damping
     /// coefficients `g` (same order as built). Between steps (allocates).
-    pub fn set_rayleigh(&mut self, alpha: f64, beta: f64, extra: &[f64], g: &[f64]) {
-        let pattern = SymBand::union_offsets(&[&self.m, &self.k_shaft]);
+    pub fn set_rayleigh(
+        &mut self,
+        alpha: f64,
+        beta: f64,
+        extra: &[f64],
+        pairs: &[(usize, usize, f64)],
+        g: &[f64],
+    ) {
+        let pattern = SymBand::union_offsets(&[&self.m, &self.k_shaft, &self.c]);
         let (m, k) = (
             self.m.with_offsets(&pattern),
             self.k_shaft.with_offsets(&pattern),
         );
         let mut c = SymBand::combine(&[(alpha, &m), (beta, &k)]);
         c.add_diag(extra);
+        for &(i, j, x) in pairs {
+            // the dampers across (v, w) are on C's own pattern
+            let stored = c.add_sym(i, j, x);
+            debug_assert!(stored, "damping entry ({i}, {j}) off C's pattern");
+        }
         self.c = c;
         for ((_, coef), &x) in self.dense.iter_mut().zip(g) {
             *coef = x;
