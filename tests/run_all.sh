@@ -41,13 +41,10 @@ cargo build -p dc-motor-drive --lib --bin drive-simulate 2>&1
 GEARBOX_FMU="$fmu" GEARBOX_FMU3="$fmu3" cargo test --all-targets 2>&1
 # the state tables, the bad arguments, the random call sequences, the two ABIs and the
 # in-process runs of both standards on the FMUs of those two system files (their cases of the
-# paper's own rows and numbers print why they skip). Not yet on the three-stage FMU: replaying
-# an FMU state bit for bit (its first step after the restore differs in stage2.meshForceStepMax).
+# paper's own rows and numbers print why they skip).
 for f in reducer three_stage; do
-    skip=()
-    [ "$f" = three_stage ] && skip=(--skip fmu_state_replays_bit_for_bit_in_place_and_serialised)
     GEARBOX_SYSTEM="systems/$f.toml" cargo test --test fmi_state_table --test fmu_bad_arguments \
-        --test fmi_sequences --test fmi_both_standards --test fmu_inprocess -- ${skip[@]+"${skip[@]}"} 2>&1
+        --test fmi_sequences --test fmi_both_standards --test fmu_inprocess 2>&1
 done
 # the workspace's other packages: the FMI layer and the drive FMU
 DRIVE_FMU="$drive_fmu" DRIVE_FMU3="$drive_fmu3" cargo test -p fmi-cs -p dc-motor-drive --all-targets 2>&1

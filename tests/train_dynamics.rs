@@ -168,3 +168,81 @@ fn three_meshes_in_series_run_at_their_static_mesh_forces() {
     );
     check(&gb);
 }
+
+/// What the next steps of `sim` give: the extremes of each of three internal steps, then
+/// the window of a 1 ms communication step, the force range and the outputs.
+fn next_steps(
+    sim: &mut Simulation,
+) -> (
+    Vec<Vec<[f64; 2]>>,
+    gearbox::dynamics::StepWindow,
+    Vec<[f64; 2]>,
+    Vec<f64>,
+) {
+    let mut extremes = Vec::new();
+    for _ in 0..3 {
+        sim.step().unwrap();
+        extremes.push(sim.step_extremes().to_vec());
+    }
+    sim.advance(1e-3).unwrap();
+    (
+        extremes,
+        sim.step_window().clone(),
+        sim.force_range().to_vec(),
+        sim.outputs().mesh_force_n.clone(),
+    )
+}
+
+/// A three-mesh simulation saved mid-run takes the same next steps bit for bit when the
+/// state is restored in place (after running on) and in a fresh simulation, in the speed
+/// drive (input end held) and in the torque drive (torsion free): the first step's extremes
+/// start from the mesh forces the state holds, not from the forces where the simulation was
+/// before the restore.
+#[test]
+fn three_meshes_restored_mid_run_replay_the_step_extremes_bit_for_bit() {
+    let mut c = Config::default();
+    c.simulation.drive = Drive::Torque;
+    c.boundary.torsion = TorsionBoundary::Free;
+    for p in [paper(), Gearbox::new(&c).unwrap()] {
+        restored_mid_run_replays(&train_of(&p, &[0, 1, 1, 2], &[0, 1, 1], T_OUT));
+    }
+}
+
+fn restored_mid_run_replays(gb: &Gearbox) {
+    let gb = gb.clone();
+    let mut a = Simulation::new(&gb).unwrap();
+    a.advance(3e-3).unwrap();
+    let saved = a.save_state();
+    let want = next_steps(&mut a);
+    a.restore_state(&saved).unwrap();
+    let in_place = next_steps(&mut a);
+    let mut b = Simulation::new(&gb).unwrap();
+    b.restore_state(&saved).unwrap();
+    let fresh = next_steps(&mut b);
+    let bits = |r: &(
+        Vec<Vec<[f64; 2]>>,
+        gearbox::dynamics::StepWindow,
+        Vec<[f64; 2]>,
+        Vec<f64>,
+    )| {
+        let w = &r.1;
+        r.0.iter()
+            .flatten()
+            .chain(&r.2)
+            .flatten()
+            .chain(w.max_n.iter().chain(&w.min_n).chain(&w.mean_n).chain(&r.3))
+            .map(|x| x.to_bits())
+            .collect::<Vec<u64>>()
+    };
+    assert_eq!(want.0.len(), 3);
+    assert_eq!(
+        bits(&in_place),
+        bits(&want),
+        "restored in place: {in_place:?} vs {want:?}"
+    );
+    assert_eq!(
+        bits(&fresh),
+        bits(&want),
+        "restored in a fresh simulation: {fresh:?} vs {want:?}"
+    );
+}

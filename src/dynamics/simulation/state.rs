@@ -1,6 +1,13 @@
 //! A [`Simulation`]'s complete dynamic state as bytes (FMU states, checkpoints): the
 //! integrator's snapshot, drive, energy accounting, statistics, contact and the tunable
 //! parameters as applied; little-endian f64/u64, versioned, checked before anything changes.
+//!
+//! Version 5 adds, after the contact part, the mesh force per mesh at the current time (N,
+//! the value the next step's extremes start from) and the force range per mesh since the
+//! start (N). A version 4 state still loads: its mesh forces are then evaluated from the
+//! restored state (the same value in the speed drive; in the torque drive a step's forces
+//! are those of the excitation at its predicted angles, which a version 4 state does not
+//! hold) and the force range is left as it was.
 
 use super::{Simulation, Tunables};
 use crate::dynamics::contact::{ContactState, ContactStats};
@@ -12,12 +19,19 @@ use crate::solve::newmark::StepperSnapshot;
 /// state 1, statistics 2 x 9, step extremes 2; then the growth monitor's.
 const CONTACT_FLOATS_PER_MESH: usize = 24;
 
+/// Floats per mesh after the contact part (version 5): mesh force 1, force range 2.
+const FORCE_FLOATS_PER_MESH: usize = 3;
+
+/// The format written, and the older one still read (without the mesh forces).
+const MAGIC: &[u8; 8] = b"GBSIM005";
+const MAGIC_V4: &[u8; 8] = b"GBSIM004";
+
 impl Simulation {
     /// The complete dynamic state as bytes (little-endian f64/u64; versioned).
     pub fn save_state(&self) -> Vec<u8> {
         let s = self.stepper.snapshot();
         let mut b = Vec::with_capacity(16 + 8 * (12 + 3 * s.q.len()));
-        b.extend_from_slice(b"GBSIM004");
+        b.extend_from_slice(MAGIC);
         b.extend_from_slice(&(s.q.len() as u64).to_le_bytes());
         for x in [
             s.epoch_time,
@@ -69,6 +83,10 @@ impl Simulation {
         }
         // contact: gaps, step advance, statistics (total, window), step extremes, growth
         for x in self.contact_floats() {
+            b.extend_from_slice(&x.to_le_bytes());
+        }
+        // the mesh forces now (where the next step's extremes start) and the force range
+        for x in self.forces.iter().chain(self.force_range.iter().flatten()) {
             b.extend_from_slice(&x.to_le_bytes());
         }
         // the parameters changed between steps, as applied (variable length, last)
@@ -167,8 +185,13 @@ impl Simulation {
     pub fn restore_state(&mut self, bytes: &[u8]) -> Result<()> {
         let n = self.stepper.dim();
         let bad = |why: &str| Error::Numerical(format!("simulation state rejected: {why}"));
-        if bytes.len() < 16 || &bytes[..8] != b"GBSIM004" {
-            return Err(bad("unknown format or version"));
+        let with_forces = match bytes.get(..8) {
+            Some(m) if m == MAGIC => true,
+            Some(m) if m == MAGIC_V4 => false,
+            _ => return Err(bad("unknown format or version")),
+        };
+        if bytes.len() < 16 {
+            return Err(bad("wrong size"));
         }
         let word = |k: usize| -> [u8; 8] { bytes[8 + 8 * k..16 + 8 * k].try_into().unwrap() };
         if u64::from_le_bytes(word(0)) as usize != n {
@@ -179,7 +202,12 @@ impl Simulation {
         // header: dofs, 6 floats, 2 counts, one contact state per mesh; then q, v, a
         let h0 = 9 + nm;
         let contact_floats = self.contact_float_count();
-        let words = h0 + 3 * n + 6 + 2 * r + 3 * nm + 1 + contact_floats;
+        let force_floats = if with_forces {
+            FORCE_FLOATS_PER_MESH * nm
+        } else {
+            0
+        };
+        let words = h0 + 3 * n + 6 + 2 * r + 3 * nm + 1 + contact_floats + force_floats;
         if bytes.len() < 8 + 8 * words || (bytes.len() - 8) % 8 != 0 {
             return Err(bad("wrong size"));
         }
@@ -192,13 +220,16 @@ impl Simulation {
         let u = |k: usize| u64::from_le_bytes(word(k));
         let vec_at = |k: usize| -> Vec<f64> { (0..n).map(|i| f(k + i)).collect() };
         // the first separation time is NaN until one happens (statistics, 2 per mesh)
-        let c0 = words - contact_floats;
+        let c0 = words - force_floats - contact_floats;
         let may_be_nan = |k: usize| {
             k >= c0 && k - c0 >= 4 * nm && k - c0 < 22 * nm && (k - c0 - 4 * nm) % 9 == 7
         };
+        // the force range is [inf, -inf] before the first step
+        let r0 = words - force_floats + nm;
+        let may_be_infinite = |k: usize| k >= r0 && !f(k).is_nan();
         if let Some(k) = (1..7)
             .chain(h0..words)
-            .find(|&k| !f(k).is_finite() && !may_be_nan(k))
+            .find(|&k| !f(k).is_finite() && !may_be_nan(k) && !may_be_infinite(k))
         {
             return Err(bad(&format!("value {k} is not finite ({})", f(k))));
         }
@@ -225,7 +256,7 @@ impl Simulation {
         let contact = (0..nm)
             .map(|i| state(u(9 + i)))
             .collect::<Result<Vec<_>>>()?;
-        let floats: Vec<f64> = (c0..words).map(f).collect();
+        let floats: Vec<f64> = (c0..words - force_floats).map(f).collect();
         let kept = self.clone();
         if let Err(e) = self.set_tunables(&tun) {
             *self = kept;
@@ -283,6 +314,15 @@ impl Simulation {
         }
         self.step_window.duration_s = f(w0 + 3 * nm);
         self.compute_outputs();
+        if with_forces {
+            let f0 = words - force_floats;
+            for i in 0..nm {
+                self.forces[i] = f(f0 + i);
+                self.force_range[i] = [f(r0 + 2 * i), f(r0 + 2 * i + 1)];
+            }
+        } else {
+            self.forces.copy_from_slice(&self.out.mesh_force_n);
+        }
         self.check_state()
     }
 }
