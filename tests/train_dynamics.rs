@@ -211,6 +211,10 @@ fn three_meshes_restored_mid_run_replay_the_step_extremes_bit_for_bit() {
 fn restored_mid_run_replays(gb: &Gearbox) {
     let gb = gb.clone();
     let mut a = Simulation::new(&gb).unwrap();
+    // before the first step (the force range is still [inf, -inf]) a state restores too
+    let start = a.save_state();
+    a.restore_state(&start).unwrap();
+    assert_eq!(a.force_range()[0], [f64::INFINITY, f64::NEG_INFINITY]);
     a.advance(3e-3).unwrap();
     let saved = a.save_state();
     let want = next_steps(&mut a);

@@ -226,7 +226,15 @@ impl Simulation {
         };
         // the force range is [inf, -inf] before the first step
         let r0 = words - force_floats + nm;
-        let may_be_infinite = |k: usize| k >= r0 && !f(k).is_nan();
+        let may_be_infinite = |k: usize| {
+            k >= r0
+                && f(k)
+                    == if (k - r0) % 2 == 0 {
+                        f64::INFINITY
+                    } else {
+                        f64::NEG_INFINITY
+                    }
+        };
         if let Some(k) = (1..7)
             .chain(h0..words)
             .find(|&k| !f(k).is_finite() && !may_be_nan(k) && !may_be_infinite(k))
