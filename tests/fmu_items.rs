@@ -306,29 +306,27 @@ fn bad_values_fail_initialisation_in_one_line() {
     }
 }
 
-/// What the time simulation does not take yet (a coupling, a bearing with unequal stiffness)
-/// is an FMU all the same, refused at initialisation with the dynamics' one line.
+/// A coupling and a bearing with unequal stiffness run in the FMU as in the time simulation:
+/// the step-mean mesh force balances the load torque (T_out / r_b of the wheel, 1 %).
 #[test]
-fn couplings_and_anisotropic_bearings_are_refused_at_initialisation() {
+fn couplings_and_anisotropic_bearings_run_and_balance_the_torque() {
     let anisotropic = text_of("reducer.toml").replacen(
         "position_m = 0.01\nstiffness_n_per_m = 5e8",
         "position_m = 0.01\nk_yy_n_per_m = 4e8\nk_zz_n_per_m = 6e8",
         1,
     );
-    for (text, origin, says) in [
-        (text_of("coupled.toml"), "systems/coupled.toml", "coupling"),
-        (anisotropic, "anisotropic", "input_a"),
+    assert_ne!(anisotropic, text_of("reducer.toml"), "the bearing replaced");
+    for (text, origin) in [
+        (text_of("coupled.toml"), "systems/coupled.toml"),
+        (anisotropic, "anisotropic"),
     ] {
         let sys = system_of(&text, origin);
+        let want = 100.0 / base_radius(&text, "wheel");
         for standard in [Standard::Fmi2, Standard::Fmi3] {
-            let mut s = instance(sys, standard);
-            assert_eq!(s.enter_initialization(0.0, None), Status::OK);
-            assert_eq!(s.exit_initialization(), Status::Error, "{origin}");
-            let line = s.last_log();
-            assert!(
-                line.contains(says) && !line.contains('\n'),
-                "{origin}: {line}"
-            );
+            let f = step_mean_forces(sys, standard, 120, 100);
+            let e = f[0] / want - 1.0;
+            eprintln!("{origin} {standard:?}: {:.2} N against {want:.2} N ({:+.3} %)", f[0], 100.0 * e);
+            assert!(e.abs() < 0.01, "{origin}: {} N against {want} N", f[0]);
         }
     }
     let anisotropic = system_of(

@@ -102,11 +102,19 @@ pub fn vr(name: &str) -> u32 {
     let row = t.by_name(name).or_else(|| match name {
         "stage1.meshForce" => t.by_name(&format!("{}.meshForce", system().meshes[0])),
         "bearing.balls" => t.vars.iter().find(|v| {
-            v.spec.causality == Causality::Parameter && v.spec.var_type == VarType::Integer
+            v.spec.causality == Causality::Parameter
+                && v.spec.var_type == VarType::Integer
+                && !is_choice_code(v)
         }),
         _ => None,
     });
     row.unwrap_or_else(|| panic!("no variable {name}")).spec.vr
+}
+
+/// The drive mode's Integer code (1 = speed, 2 = torque) is a choice, not a count: the generic
+/// cases that set a count (8 balls, 10 elements) take another Integer parameter.
+fn is_choice_code(v: &gearbox::fmu::table::Var) -> bool {
+    v.spec.name == "drive"
 }
 
 /// The start value of Integer variable `name` of the system's table.
@@ -295,6 +303,7 @@ pub fn fixed_param(ty: VarType) -> &'static str {
             is_param(v)
                 && v.spec.var_type == ty
                 && v.spec.variability == gearbox::fmi::Variability::Fixed
+                && !is_choice_code(v)
         })
         .map(|v| v.spec.name)
         .unwrap_or_else(|| panic!("no fixed {ty:?} parameter"))
