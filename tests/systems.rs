@@ -942,7 +942,7 @@ fn anisotropic_reducer(k: [f64; 3], c: [f64; 3], sets: &[&str]) -> Gearbox {
         ),
         1,
     );
-    let c = Config::from_toml_str(&text, "anisotropic")
+    let c = system_file(&text, "anisotropic")
         .unwrap()
         .with_overrides(sets)
         .unwrap();

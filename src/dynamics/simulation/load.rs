@@ -65,7 +65,7 @@ impl Simulation {
     /// Shaft angles (own sense, rad) h seconds after the current time into `out` (speed
     /// drive: nominal; torque drive: predicted from the current state). With h = 0 in the
     /// speed drive these are bitwise the angles the previous step's load used.
-    #[inline]
+    #[inline(always)]
     pub(super) fn angles_after(&self, h: f64, out: &mut [f64]) {
         match self.drive {
             Drive::Speed => {
@@ -74,10 +74,8 @@ impl Simulation {
                 } else {
                     self.angle_in + self.speed_in * h
                 };
-                let n = out.len();
-                let ratio = &self.ratio[..n];
-                for i in 0..n {
-                    out[i] = a * ratio[i];
+                for (o, r) in out.iter_mut().zip(&self.ratio) {
+                    *o = a * r;
                 }
             }
             Drive::Torque => {
@@ -181,9 +179,13 @@ impl Simulation {
             &mut self.d[nm..nm + 2 * nb],
             &self.base[nm..nm + 2 * nb],
         );
-        for (b, &k) in kb.iter().enumerate() {
-            d[2 * b] = k - base[2 * b];
-            d[2 * b + 1] = k - base[2 * b + 1];
+        for ((&k, d), base) in kb
+            .iter()
+            .zip(d.chunks_exact_mut(2))
+            .zip(base.chunks_exact(2))
+        {
+            d[0] = k - base[0];
+            d[1] = k - base[1];
         }
     }
 }

@@ -163,15 +163,19 @@ impl Simulation {
         let nb = self.bearings.len();
         let (kb, bf) = (&self.exc.kb[..nb], &mut o.bearing_force_n[..nb]);
         let ba = &mut o.bearing_acceleration_m_s2[..nb];
-        for (b, br) in self.bearings.iter().enumerate() {
-            let k = kb[b];
+        let rows = self
+            .bearings
+            .iter()
+            .zip(kb)
+            .zip(bf.iter_mut().zip(ba.iter_mut()));
+        for ((br, &k), (force, acceleration)) in rows {
             let [i, j] = br.dof;
-            bf[b] = if br.general {
+            *force = if br.general {
                 br.force(k, [q[i], q[j]], [v[i], v[j]])
             } else {
                 [-k * q[i], -k * q[j]]
             };
-            ba[b] = [a[i], a[j]];
+            *acceleration = [a[i], a[j]];
         }
         let ns = self.ratio.len();
         let (theta, sense, ratio) = (
