@@ -4,6 +4,7 @@
 
 use super::engine::Engine;
 use super::meshes::MeshRuntime;
+use super::step::{back_stiffness_of, back_te_of};
 use super::Simulation;
 use crate::config::Drive;
 use crate::dynamics::contact::ContactState;
@@ -143,33 +144,33 @@ impl Simulation {
         self.excitation(angles);
         self.f.copy_from_slice(&self.f_base);
         let nm = self.meshes.len();
-        for i in 0..nm {
-            let st = self.contact[i];
-            let (k_back, e_back) = if st == ContactState::Back {
-                (self.back_stiffness(i), self.back_te(i))
-            } else {
-                (0.0, 0.0)
-            };
-            let m = &self.meshes[i];
+        let x = &mut self.exc;
+        let (xk, xe, xs) = (&x.k[..nm], &x.e[..nm], &x.s[..nm]);
+        let (k_back, e_back) = (&mut x.k_back[..nm], &mut x.e_back[..nm]);
+        let (contact, last_ds) = (&self.contact[..nm], &self.last_ds[..nm]);
+        let (d, base, f) = (&mut self.d[..], &self.base[..], &mut self.f[..]);
+        let stepper = &self.stepper;
+        for (i, m) in self.meshes.iter().enumerate() {
+            let st = contact[i];
             if st == ContactState::Drive {
-                let k = self.exc.k[i];
-                self.d[i] = k - self.base[i];
-                let e = self.exc.e[i];
+                let k = xk[i];
+                d[i] = k - base[i];
+                let e = xe[i];
                 if e != 0.0 {
-                    self.stepper.spring_axpy(i, k * e * m.sigma, &mut self.f);
+                    stepper.spring_axpy(i, k * e * m.sigma, f);
                 }
             } else {
-                self.d[i] = -self.base[i];
+                d[i] = -base[i];
             }
             if let Some(b) = &m.back {
                 let j = b.spring;
                 if st == ContactState::Back {
-                    let k = k_back;
-                    self.d[j] = k - self.base[j];
-                    let off = e_back - m.law.backlash_m;
-                    self.stepper.spring_axpy(j, k * off * m.sigma, &mut self.f);
+                    let k = back_stiffness_of(m, &mut k_back[i], xs[i], last_ds[i]);
+                    let off = back_te_of(m, &mut e_back[i], xs[i]) - m.law.backlash_m;
+                    d[j] = k - base[j];
+                    stepper.spring_axpy(j, k * off * m.sigma, f);
                 } else {
-                    self.d[j] = -self.base[j];
+                    d[j] = -base[j];
                 }
             }
         }

@@ -282,6 +282,7 @@ impl Simulation {
 
     /// Records the gaps, forces, deflections and the statistics state of the current end
     /// point (the state iteration's last evaluation when it has one).
+    #[inline(always)]
     pub(super) fn note_end_point(&mut self) {
         let nm = self.meshes.len();
         for i in 0..nm {
@@ -355,7 +356,7 @@ impl Simulation {
     /// where it is open whatever the back-flank TE (its deflection beyond the backlash by
     /// more than the TE can reach) and the flank is not in contact: no law reads it there,
     /// and the TE is not evaluated.
-    #[inline]
+    #[inline(always)]
     pub(super) fn mesh_end_with_deflection(&mut self, i: usize) -> EndPoint {
         let m = &self.meshes[i];
         let (sigma, dash, backlash) = (m.sigma, m.dash, m.law.backlash_m);
@@ -405,17 +406,7 @@ impl Simulation {
     /// Back-flank TE of mesh `i` (m) at the excitation last evaluated, e(s_b) at the back
     /// flank's position, computed on first use and kept with the excitation.
     pub(super) fn back_te(&mut self, i: usize) -> f64 {
-        let e = self.exc.e_back[i];
-        if !e.is_nan() {
-            return e;
-        }
-        let m = &self.meshes[i];
-        let e = match &m.back {
-            Some(b) => m.te.value_at(b.origin_cycles - self.exc.s[i]),
-            None => 0.0,
-        };
-        self.exc.e_back[i] = e;
-        e
+        back_te_of(&self.meshes[i], &mut self.exc.e_back[i], self.exc.s[i])
     }
 
     /// The back gap of mesh `i` as an end point recorded it (m): `gap`, or where that was
@@ -437,17 +428,12 @@ impl Simulation {
     /// of the drive curve over the dual cell at the back flank's position, computed on
     /// first use and kept with the excitation.
     pub(super) fn back_stiffness(&mut self, i: usize) -> f64 {
-        let k = self.exc.k_back[i];
-        if !k.is_nan() {
-            return k;
-        }
-        let m = &self.meshes[i];
-        let k = match &m.back {
-            Some(b) => b.ratio * m.back_cell_mean(b.origin_cycles - self.exc.s[i], self.last_ds[i]),
-            None => 0.0,
-        };
-        self.exc.k_back[i] = k;
-        k
+        back_stiffness_of(
+            &self.meshes[i],
+            &mut self.exc.k_back[i],
+            self.exc.s[i],
+            self.last_ds[i],
+        )
     }
 }
 
@@ -459,6 +445,36 @@ pub(super) struct EndPoint {
     pub(super) deflection: f64,
     /// back-flank deflection sigma u_b^T q (m, 0 without back flanks)
     pub(super) back_deflection: f64,
+}
+
+/// [`Simulation::back_te`] of mesh `m` at mesh position `s` (cycles), kept in `cache` (m,
+/// NaN until first asked for).
+#[inline]
+pub(super) fn back_te_of(m: &MeshRuntime, cache: &mut f64, s: f64) -> f64 {
+    if !cache.is_nan() {
+        return *cache;
+    }
+    let e = match &m.back {
+        Some(b) => m.te.value_at(b.origin_cycles - s),
+        None => 0.0,
+    };
+    *cache = e;
+    e
+}
+
+/// [`Simulation::back_stiffness`] of mesh `m` at mesh position `s` with mesh advance `ds`
+/// per step (cycles), kept in `cache` (N/m, NaN until first asked for).
+#[inline]
+pub(super) fn back_stiffness_of(m: &MeshRuntime, cache: &mut f64, s: f64, ds: f64) -> f64 {
+    if !cache.is_nan() {
+        return *cache;
+    }
+    let k = match &m.back {
+        Some(b) => b.ratio * m.back_cell_mean(b.origin_cycles - s, ds),
+        None => 0.0,
+    };
+    *cache = k;
+    k
 }
 
 /// [`Simulation::recorded_back_gap`] of mesh `m`.
