@@ -325,7 +325,11 @@ fn couplings_and_anisotropic_bearings_run_and_balance_the_torque() {
         for standard in [Standard::Fmi2, Standard::Fmi3] {
             let f = step_mean_forces(sys, standard, 120, 100);
             let e = f[0] / want - 1.0;
-            eprintln!("{origin} {standard:?}: {:.2} N against {want:.2} N ({:+.3} %)", f[0], 100.0 * e);
+            eprintln!(
+                "{origin} {standard:?}: {:.2} N against {want:.2} N ({:+.3} %)",
+                f[0],
+                100.0 * e
+            );
             assert!(e.abs() < 0.01, "{origin}: {} N against {want} N", f[0]);
         }
     }
