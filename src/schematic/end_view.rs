@@ -4,18 +4,14 @@
 //! a = 180 deg - psi_c + s alpha_w, from the driving gear's base circle at r_bp (-cos a, sin a)
 //! to the driven gear's at r_bg (cos a, -sin a), the arrow along n.
 
-use super::{bar_length_m, mm, Schematic};
-use crate::plot::canvas::{Align, Canvas, Rect, Spot};
+use super::{spot, title_and_scale_bar, Schematic};
+use crate::plot::canvas::{Align, Canvas, Rect};
 
 /// Larger side of the view at most (px).
 const SIZE_PX: f64 = 520.0;
 
 const GEAR_STROKE: &str = "#8a5a00";
 const MESH: &str = "#c00";
-
-fn spot(x: f64, y_mid: f64, align: Align) -> Spot {
-    Spot { x, y_mid, align }
-}
 
 /// The tangent points of mesh `k`'s line of action on the driving and the driven gear's base
 /// circles, (y, z) in m.
@@ -60,27 +56,11 @@ pub fn draw(s: &Schematic) -> Canvas {
     let at = |p: [f64; 2]| (scale * (p[0] - lo_y), scale * (hi_z - p[1]));
 
     let top = -58.0;
-    c.text(
+    title_and_scale_bar(
+        &mut c,
         "End view from +x: housing plane, y to the right, z up, to scale",
-        13.0,
-        "#111",
-        spot(0.0, top, Align::Start),
-    );
-    let bar_m = bar_length_m(120.0 / scale);
-    let bar_y = top + 22.0;
-    c.solid(
-        &format!(
-            "<path d=\"M0,{:.1} v6 h{:.1} v-6\" fill=\"none\" stroke=\"#111\" stroke-width=\"1.2\"/>",
-            bar_y - 3.0,
-            bar_m * scale
-        ),
-        Rect::new(0.0, bar_y - 3.0, bar_m * scale, bar_y + 3.0),
-    );
-    c.text(
-        &format!("{} mm", mm(bar_m)),
-        11.0,
-        "#111",
-        spot(bar_m * scale + 6.0, bar_y, Align::Start),
+        top,
+        scale,
     );
 
     // base circles of the meshing gears, dashed, behind

@@ -20,7 +20,7 @@ pub mod side_view;
 use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::model::NodeRef;
-use crate::plot::canvas::{compose, Placed};
+use crate::plot::canvas::{compose, Align, Canvas, Placed, Rect, Spot};
 use std::path::{Path, PathBuf};
 
 /// A section run of a shaft: consecutive elements of one section.
@@ -385,6 +385,33 @@ pub(crate) fn mm(v_m: f64) -> String {
     } else {
         format!("{v:.1}")
     }
+}
+
+/// A label's spot: its left, middle or right end at `x`, its middle at `y_mid` (px).
+pub(crate) fn spot(x: f64, y_mid: f64, align: Align) -> Spot {
+    Spot { x, y_mid, align }
+}
+
+/// A view's title at `top` (px) and below it a scale bar of a round length (at most 120 px at
+/// `scale` px/m), as both views draw them.
+pub(crate) fn title_and_scale_bar(c: &mut Canvas, title: &str, top: f64, scale: f64) {
+    c.text(title, 13.0, "#111", spot(0.0, top, Align::Start));
+    let bar_m = bar_length_m(120.0 / scale);
+    let bar_y = top + 22.0;
+    c.solid(
+        &format!(
+            "<path d=\"M0,{:.1} v6 h{:.1} v-6\" fill=\"none\" stroke=\"#111\" stroke-width=\"1.2\"/>",
+            bar_y - 3.0,
+            bar_m * scale
+        ),
+        Rect::new(0.0, bar_y - 3.0, bar_m * scale, bar_y + 3.0),
+    );
+    c.text(
+        &format!("{} mm", mm(bar_m)),
+        11.0,
+        "#111",
+        spot(bar_m * scale + 6.0, bar_y, Align::Start),
+    );
 }
 
 /// A scale bar's length (m): the largest of 1, 2, 5 x 10^k no longer than `max_m`.

@@ -4,8 +4,8 @@
 //! developed into one plane); a mesh is drawn as a spring joining the facing pitch edges of its
 //! two gears, dashed where it passes other rows.
 
-use super::{axial_offsets, bar_length_m, mm, power_flow_order, Schematic};
-use crate::plot::canvas::{Align, Canvas, Rect, Spot};
+use super::{axial_offsets, mm, power_flow_order, spot, title_and_scale_bar, Schematic};
+use crate::plot::canvas::{Align, Canvas, Rect};
 
 /// Axial extent of the drawing at most (px).
 const WIDTH_PX: f64 = 760.0;
@@ -23,10 +23,6 @@ const SHAFT_STROKE: &str = "#333";
 const BEARING_STROKE: &str = "#245";
 const MESH: &str = "#c00";
 const COUPLING: &str = "#1d6b2f";
-
-fn spot(x: f64, y_mid: f64, align: Align) -> Spot {
-    Spot { x, y_mid, align }
-}
 
 fn zigzag(x: f64, ya: f64, yb: f64) -> String {
     // a spring of six strokes in the middle third of a vertical segment
@@ -98,27 +94,11 @@ pub fn draw(s: &Schematic) -> Canvas {
 
     // title and scale bar above the first row
     let top = row_y[order[0]] - reach(order[0]) - 58.0;
-    c.text(
+    title_and_scale_bar(
+        &mut c,
         "Side view: shafts in power-flow order, lengths and diameters to scale",
-        13.0,
-        "#111",
-        spot(0.0, top, Align::Start),
-    );
-    let bar_m = bar_length_m(120.0 / scale);
-    let bar_y = top + 22.0;
-    c.solid(
-        &format!(
-            "<path d=\"M0,{:.1} v6 h{:.1} v-6\" fill=\"none\" stroke=\"#111\" stroke-width=\"1.2\"/>",
-            bar_y - 3.0,
-            bar_m * scale
-        ),
-        Rect::new(0.0, bar_y - 3.0, bar_m * scale, bar_y + 3.0),
-    );
-    c.text(
-        &format!("{} mm", mm(bar_m)),
-        11.0,
-        "#111",
-        spot(bar_m * scale + 6.0, bar_y, Align::Start),
+        top,
+        scale,
     );
 
     // meshes: a spring joining the facing pitch edges; one that passes other rows runs
